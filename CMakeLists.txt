@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(EDL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(EDL_WITH_DDS "Build the Cyclone DDS transport" OFF)
+option(EDL_WITH_DDS "Build the Cyclone DDS transport (Debian: cyclonedds-dev, cyclonedds-tools)" ON)
 option(EDL_WITH_CAN "Build the SocketCAN transport" OFF)
 option(EDL_WITH_MPI "Build the MPI Monte Carlo driver" OFF)
 option(EDL_BUILD_TESTS "Build the cmocka unit and integration tests" ON)
@@ -32,8 +32,14 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 find_library(MATH_LIB m REQUIRED)
 find_package(Threads REQUIRED)
 
+if(EDL_WITH_DDS)
+  find_package(CycloneDDS REQUIRED)
+  add_subdirectory(idl)
+endif()
+
 add_subdirectory(fsw)
 add_subdirectory(bus)
+add_subdirectory(rt)
 add_subdirectory(plant)
 add_subdirectory(tools)
 

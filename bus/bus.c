@@ -30,6 +30,14 @@ bus_status_t bus_recv(bus_t *bus, bus_msg_t *msg, int64_t timeout_ns)
     return st;
 }
 
+bus_status_t bus_wait_peer(bus_t *bus, int64_t timeout_ns)
+{
+    if (bus == NULL || timeout_ns < 0) {
+        return BUS_E_ARG;
+    }
+    return bus->ops->wait_peer != NULL ? bus->ops->wait_peer(bus, timeout_ns) : BUS_OK;
+}
+
 void bus_close(bus_t *bus)
 {
     if (bus != NULL) {

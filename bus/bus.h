@@ -1,12 +1,13 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * The transport-neutral bus API: the only public face of bus/ (STYLE: Cyclone DDS layering).
- * A bus endpoint sends and receives bus_msg_t with a timeout; backends (inproc now; DDS and
+ * A bus endpoint sends and receives bus_msg_t with a timeout; backends (inproc, Cyclone DDS;
  * CAN later) live behind it privately. Every call returns a bus_status_t the caller checks.
  */
 #ifndef EDL_BUS_H
 #define EDL_BUS_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "bus_msg.h"
@@ -31,6 +32,9 @@ typedef struct {
 
 bus_status_t bus_send(bus_t *bus, const bus_msg_t *msg);
 bus_status_t bus_recv(bus_t *bus, bus_msg_t *msg, int64_t timeout_ns);
+/* Waits until the peer's endpoints are discovered (messages sent before would be lost on a
+ * networked transport); BUS_E_TIMEOUT if it does not appear. Immediate for inproc. */
+bus_status_t bus_wait_peer(bus_t *bus, int64_t timeout_ns);
 void bus_close(bus_t *bus);
 const char *bus_transport_name(const bus_t *bus);
 bus_stats_t bus_stats(const bus_t *bus);
@@ -46,5 +50,21 @@ bus_status_t bus_inproc_open_pair(bus_t **plant_end, bus_t **fsw_end);
  * returns BUS_E_TIMEOUT at once instead of waiting. */
 typedef void (*bus_inproc_pump_t)(void *ctx);
 bus_status_t bus_inproc_set_pump(bus_t *end, bus_inproc_pump_t pump, void *ctx);
+
+/* Cyclone DDS transport (built with EDL_WITH_DDS): one endpoint per process and role, on a
+ * DDS domain. The domain uses the project's loopback-only configuration (never leaves the
+ * host) unless the environment variable CYCLONEDDS_URI names another configuration. */
+#define BUS_DDS_DOMAIN_MAX 230u /* Cyclone's port mapping: 7400 + 250 * domain < 65536 */
+typedef struct {
+    bus_role_t role;
+    uint32_t domain_id;
+} bus_dds_options_t;
+
+/* The domain for this process: arg (a --domain value) if not NULL, else $EDL_DDS_DOMAIN,
+ * else 0. 0 ok; -1 with a message naming where the bad value came from. */
+int bus_dds_choose_domain(const char *arg, uint32_t *domain, char *err, size_t err_len);
+
+/* On failure *out is NULL and err says why. */
+bus_status_t bus_dds_open(const bus_dds_options_t *opt, bus_t **out, char *err, size_t err_len);
 
 #endif

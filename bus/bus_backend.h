@@ -12,6 +12,7 @@ typedef struct {
     const char *name;
     bus_status_t (*send)(bus_t *bus, const bus_msg_t *msg);
     bus_status_t (*recv)(bus_t *bus, bus_msg_t *msg, int64_t timeout_ns);
+    bus_status_t (*wait_peer)(bus_t *bus, int64_t timeout_ns); /* NULL: always connected */
     void (*close)(bus_t *bus);
 } bus_ops_t;
 

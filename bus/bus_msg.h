@@ -61,7 +61,7 @@ typedef struct {
 } bus_table_ack_t;
 
 typedef struct {
-    fsw_commands_t commands;
+    fsw_commands_t cmd;
     uint32_t telemetry_follows; /* 1: an FswTelemetry with the same seq was sent too */
 } bus_commands_t;
 

@@ -85,13 +85,28 @@ static lockstep_status_t handshake(lockstep_plant_t *lp, const uint8_t *table, s
     hello.body.hello.table_crc = crc32_compute(table, len);
     int64_t waited_ns = 0;
     bus_msg_t reply;
+    bus_status_t peer = bus_wait_peer(lp->bus, lp->timing.startup_timeout_ns);
+    if (peer != BUS_OK) {
+        snprintf(lp->error, sizeof lp->error, "%s: no FSW appeared within %.1f s: %s",
+                 bus_transport_name(lp->bus), (double)lp->timing.startup_timeout_ns * 1e-9,
+                 bus_strerror(peer));
+        return peer == BUS_E_TIMEOUT ? LOCKSTEP_E_TIMEOUT : LOCKSTEP_E_BUS;
+    }
     while (waited_ns < lp->timing.startup_timeout_ns) {
         if (send_or_fail(lp, &hello, "Hello") != LOCKSTEP_OK) {
             return LOCKSTEP_E_BUS;
         }
         bus_status_t st = wait_for(lp, BUS_MSG_HELLO, 0u, false, HELLO_PERIOD_NS, &reply);
         if (st == BUS_OK && reply.body.hello.role == BUS_ROLE_FSW) {
-            return LOCKSTEP_OK;
+            if (reply.body.hello.protocol_version == BUS_PROTOCOL_VERSION) {
+                return LOCKSTEP_OK;
+            }
+            snprintf(lp->error, sizeof lp->error,
+                     "%s: the FSW speaks bus protocol version %u, this plant version %u: "
+                     "refusing to run",
+                     bus_transport_name(lp->bus), reply.body.hello.protocol_version,
+                     BUS_PROTOCOL_VERSION);
+            return LOCKSTEP_E_REJECTED;
         }
         if (st != BUS_OK && st != BUS_E_TIMEOUT) {
             snprintf(lp->error, sizeof lp->error, "%s: waiting for the FSW's Hello: %s",
@@ -187,7 +202,7 @@ static bus_status_t collect_frame(lockstep_plant_t *lp, uint32_t seq, fsw_comman
         } else if (in.header.seq != seq) {
             lp->counters.stale_ignored++;
         } else if (in.type == BUS_MSG_COMMANDS) {
-            *commands = in.body.commands.commands;
+            *commands = in.body.commands.cmd;
             tlm_follows = in.body.commands.telemetry_follows != 0u;
             have_commands = true;
         } else {

@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
+add_subdirectory(cli)
 add_subdirectory(scenario)
 add_subdirectory(edl)
 add_subdirectory(gen)

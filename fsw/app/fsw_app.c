@@ -22,18 +22,36 @@ static bus_status_t reply(fsw_app_t *app, bus_msg_t *m, bus_msg_type_t type, uin
     return bus_send(app->bus, m);
 }
 
-static bus_status_t on_hello(fsw_app_t *app, const bus_msg_t *in)
+/* Answers a plant's Hello (0), or refuses a plant of another protocol version (-1). */
+static int on_hello(fsw_app_t *app, const bus_msg_t *in, fsw_app_result_t *res)
 {
-    if (in->body.hello.role != BUS_ROLE_PLANT || app->configured) {
-        return BUS_OK; /* a late Hello of a run already going is answered by nothing */
+    if (in->body.hello.role != BUS_ROLE_PLANT) {
+        return 0;
+    }
+    if (app->have_run && in->header.run_id != app->run_id) {
+        res->counters.foreign_ignored++;
+        return 0;
     }
     app->run_id = in->header.run_id;
     app->have_run = true;
     bus_msg_t m;
     memset(&m, 0, sizeof m);
     m.body.hello.role = BUS_ROLE_FSW;
-    m.body.hello.protocol_version = BUS_PROTOCOL_VERSION;
-    return reply(app, &m, BUS_MSG_HELLO, 0u, 0);
+    m.body.hello.protocol_version = BUS_PROTOCOL_VERSION; /* so a mismatched plant can say so */
+    if (reply(app, &m, BUS_MSG_HELLO, 0u, 0) != BUS_OK) {
+        snprintf(res->message, sizeof res->message, "%s: cannot answer the plant's Hello",
+                 bus_transport_name(app->bus));
+        return -1;
+    }
+    if (in->body.hello.protocol_version != BUS_PROTOCOL_VERSION) {
+        snprintf(res->message, sizeof res->message,
+                 "%s: the plant speaks bus protocol version %u, this FSW version %u: refusing "
+                 "to run",
+                 bus_transport_name(app->bus), in->body.hello.protocol_version,
+                 BUS_PROTOCOL_VERSION);
+        return -1;
+    }
+    return 0;
 }
 
 /* Stores one segment; when all are in, checks the CRC, configures the partition and acks. */
@@ -69,6 +87,7 @@ static bus_status_t on_table_load(fsw_app_t *app, const bus_msg_t *in)
     }
     m.body.table_ack.status = (uint32_t)cs;
     app->configured = cs == FSW_CONFIG_OK;
+    app->table_status = cs;
     return reply(app, &m, BUS_MSG_TABLE_ACK, 0u, 0);
 }
 
@@ -102,7 +121,7 @@ static bus_status_t on_sensors(fsw_app_t *app, const bus_msg_t *in, fsw_app_resu
         return BUS_E_ARG;
     }
     memset(&app->last_commands, 0, sizeof app->last_commands);
-    app->last_commands.body.commands.commands = cmd;
+    app->last_commands.body.commands.cmd = cmd;
     app->last_commands.body.commands.telemetry_follows = tlm_due ? 1u : 0u;
     app->last_commands.type = BUS_MSG_COMMANDS;
     app->last_commands.header = in->header;
@@ -118,11 +137,28 @@ static bus_status_t on_sensors(fsw_app_t *app, const bus_msg_t *in, fsw_app_resu
     return send_cached(app);
 }
 
+/* The end of the run: 1 after a completed run, -1 when the plant aborted it. */
+static int on_stop(const fsw_app_t *app, const bus_msg_t *in, fsw_app_result_t *res)
+{
+    if (in->body.stop.reason == (uint32_t)BUS_STOP_COMPLETE) {
+        return 1;
+    }
+    if (app->table_status != FSW_CONFIG_OK) {
+        snprintf(res->message, sizeof res->message,
+                 "the plant stopped the run: this FSW rejected its table (%s)",
+                 fsw_config_strerror(app->table_status));
+    } else {
+        snprintf(res->message, sizeof res->message,
+                 "the plant aborted the run after %u frames (see its summary)", res->frames);
+    }
+    return -1;
+}
+
 /* Handles one message; returns 1 when the run is over (Stop), 0 to go on, -1 on failure. */
 static int dispatch(fsw_app_t *app, const bus_msg_t *in, fsw_app_result_t *res)
 {
     if (in->type == BUS_MSG_HELLO && !app->configured) {
-        return on_hello(app, in) == BUS_OK ? 0 : -1;
+        return on_hello(app, in, res);
     }
     if (!app->have_run || !lockstep_is_own_run(in, app->run_id, &res->counters)) {
         return 0;
@@ -136,7 +172,7 @@ static int dispatch(fsw_app_t *app, const bus_msg_t *in, fsw_app_result_t *res)
         st = on_sensors(app, in, res);
         break;
     case BUS_MSG_STOP:
-        return 1;
+        return on_stop(app, in, res);
     default:
         res->counters.unexpected++;
         break;
@@ -149,11 +185,13 @@ static int dispatch(fsw_app_t *app, const bus_msg_t *in, fsw_app_result_t *res)
     return 0;
 }
 
-void fsw_app_init(fsw_app_t *app, bus_t *bus, fsw_app_result_t *res)
+void fsw_app_init(fsw_app_t *app, bus_t *bus, uint32_t run_id, fsw_app_result_t *res)
 {
     memset(app, 0, sizeof *app);
     memset(res, 0, sizeof *res);
     app->bus = bus;
+    app->run_id = run_id;
+    app->have_run = run_id != 0u;
     res->exit_code = 1;
 }
 
@@ -181,8 +219,15 @@ fsw_app_poll_t fsw_app_poll(fsw_app_t *app, int64_t timeout_ns, fsw_app_result_t
 
 void fsw_app_run(bus_t *bus, const fsw_app_options_t *opt, fsw_app_result_t *res)
 {
-    fsw_app_t app;
-    fsw_app_init(&app, bus, res);
+    static fsw_app_t app; /* one run per process; large (frame cache, table buffer) */
+    fsw_app_init(&app, bus, opt->run_id, res);
+    bus_status_t peer = bus_wait_peer(bus, opt->startup_timeout_ns);
+    if (peer != BUS_OK) {
+        snprintf(res->message, sizeof res->message, "%s: no plant appeared within %.1f s: %s",
+                 bus_transport_name(bus), (double)opt->startup_timeout_ns * 1e-9,
+                 bus_strerror(peer));
+        return;
+    }
     for (;;) {
         int64_t timeout = app.configured ? opt->frame_timeout_ns : opt->startup_timeout_ns;
         fsw_app_poll_t p = fsw_app_poll(&app, timeout, res);

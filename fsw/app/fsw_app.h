@@ -16,7 +16,8 @@
 #include "lockstep.h"
 
 typedef struct {
-    int64_t startup_timeout_ns; /* waiting for Hello and the table */
+    uint32_t run_id;            /* serve only this run (0: the first plant that says Hello) */
+    int64_t startup_timeout_ns; /* waiting for the plant, its Hello and the table */
     int64_t frame_timeout_ns;   /* silence from the plant that ends the run */
 } fsw_app_options_t;
 
@@ -32,15 +33,16 @@ typedef struct {
 typedef struct {
     bus_t *bus;
     uint32_t run_id;
-    bool have_run;
+    bool have_run; /* run_id is set: pinned at init or adopted from the first Hello */
     uint8_t table[BUS_TABLE_SEGMENT_BYTES * BUS_TABLE_SEGMENTS_MAX];
     uint32_t table_len;
     uint32_t table_crc;     /* CRC-32 announced by the transfer being assembled */
     uint32_t segments_seen; /* bit mask of received segment indices */
     fsw_partition_t partition;
     bool configured;
-    uint32_t next_seq;       /* the frame expected next */
-    bus_msg_t last_commands; /* cache for re-sent Sensors */
+    fsw_config_status_t table_status; /* verdict on the last table assembled */
+    uint32_t next_seq;                /* the frame expected next */
+    bus_msg_t last_commands;          /* cache for re-sent Sensors */
     bus_msg_t last_telemetry;
     bool last_has_telemetry;
     bool done; /* Stop received or a failure: res says which */
@@ -52,12 +54,14 @@ typedef enum {
     FSW_APP_DONE      /* the run is over (res->exit_code says how) */
 } fsw_app_poll_t;
 
-void fsw_app_init(fsw_app_t *app, bus_t *bus, fsw_app_result_t *res);
+/* run_id 0: adopt the run of the first plant Hello; otherwise serve only that run. */
+void fsw_app_init(fsw_app_t *app, bus_t *bus, uint32_t run_id, fsw_app_result_t *res);
 
 /* Waits up to timeout_ns for one message and handles it. */
 fsw_app_poll_t fsw_app_poll(fsw_app_t *app, int64_t timeout_ns, fsw_app_result_t *res);
 
-/* The whole process life: poll until Stop, or until the plant is silent for a timeout. */
+/* The whole process life: wait for the plant's endpoints, then poll until Stop, or until the
+ * plant is silent for a timeout. */
 void fsw_app_run(bus_t *bus, const fsw_app_options_t *opt, fsw_app_result_t *res);
 
 #endif

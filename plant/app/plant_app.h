@@ -8,6 +8,7 @@
 #ifndef EDL_PLANT_APP_H
 #define EDL_PLANT_APP_H
 
+#include <signal.h>
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -41,7 +42,8 @@ typedef struct {
     const char *transport_name; /* for the summary */
     uint32_t run_id;
     lockstep_timing_t timing;
-    bool progress; /* print progress to stderr (a terminal) */
+    bool progress;                            /* print progress to stderr (a terminal) */
+    const volatile sig_atomic_t *interrupted; /* set by a signal handler: stop cleanly (or NULL) */
 } plant_run_options_t;
 
 typedef struct {

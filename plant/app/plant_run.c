@@ -35,6 +35,7 @@ typedef struct {
     bool event_armed[SCENARIO_EVENTS_MAX];
     double last_bank_sign;
     double wall_start_s, last_progress_s;
+    timing_hist_t frame_round_trip;
 } run_t;
 
 static double wall_now_s(void)
@@ -254,11 +255,13 @@ static int exchange(run_t *r, uint32_t frame)
     fsw_telemetry_t tlm;
     bool have_tlm = false;
     make_sensors(r, &aux, &sensors);
+    double sent_s = wall_now_s();
     if (lockstep_plant_frame(&r->lockstep, frame, r->t_ns, &sensors, &cmd, &tlm, &have_tlm) !=
         LOCKSTEP_OK) {
         fail(r, "fsw_timeout", r->lockstep.error);
         return -1;
     }
+    timing_hist_add(&r->frame_round_trip, (uint64_t)((wall_now_s() - sent_s) * 1e9));
     r->controls.bank_rad = cmd.bank_rad;
     r->controls.alpha_rad = cmd.alpha_rad;
     count_bank_reversal(r, cmd.bank_rad);
@@ -273,16 +276,26 @@ static void fly(run_t *r)
 {
     if (lockstep_plant_start(&r->lockstep, r->ps->fsw_table, r->ps->fsw_table_len) != LOCKSTEP_OK) {
         fail(r, "fsw_start", r->lockstep.error);
+        (void)lockstep_plant_stop(&r->lockstep, BUS_STOP_FAILED); /* a waiting FSW ends too */
         return;
     }
     int rc = 0;
+    double loop_start_s = wall_now_s();
     for (uint32_t frame = 0u; rc == 0; frame++) {
+        if (r->opt->interrupted != NULL && *r->opt->interrupted != 0) {
+            char msg[96];
+            snprintf(msg, sizeof msg, "interrupted by a signal before frame %u (t = %.3f s)", frame,
+                     (double)r->t_ns * 1e-9);
+            fail(r, "interrupted", msg);
+            break;
+        }
         rc = exchange(r, frame);
         if (rc == 0) {
             rc = integrate_frame(r, frame);
         }
     }
     (void)lockstep_plant_stop(&r->lockstep, rc > 0 ? BUS_STOP_COMPLETE : BUS_STOP_FAILED);
+    r->summary.lockstep_wall_s = wall_now_s() - loop_start_s;
 }
 
 static void finish_summary(run_t *r)
@@ -329,6 +342,8 @@ void plant_run(plant_setup_t *ps, bus_t *bus, const plant_run_options_t *opt, pl
     r.summary.scenario = &ps->scenario;
     r.summary.transport = opt->transport_name;
     r.summary.run_id = opt->run_id;
+    timing_hist_reset(&r.frame_round_trip);
+    r.summary.frame_round_trip = &r.frame_round_trip;
     lockstep_plant_init(&r.lockstep, bus, opt->run_id, &opt->timing);
     char err[320];
     if (run_output_open(&r.out, opt->out_dir, err, sizeof err) != 0) {

@@ -73,10 +73,25 @@ static void add_counters(cJSON *root, const run_summary_t *s)
     cJSON_AddNumberToObject(root, "envelope_violations", (double)s->envelope_violations);
     cJSON *l = cJSON_AddObjectToObject(root, "lockstep");
     cJSON_AddNumberToObject(l, "frames", s->frames);
+    cJSON_AddNumberToObject(
+        l, "frames_per_s", s->lockstep_wall_s > 0.0 ? (double)s->frames / s->lockstep_wall_s : 0.0);
     cJSON_AddNumberToObject(l, "resends", (double)s->counters.resends);
     cJSON_AddNumberToObject(l, "stale_ignored", (double)s->counters.stale_ignored);
     cJSON_AddNumberToObject(l, "foreign_ignored", (double)s->counters.foreign_ignored);
     cJSON_AddNumberToObject(l, "unexpected", (double)s->counters.unexpected);
+    const timing_hist_t *h = s->frame_round_trip;
+    cJSON *rt = cJSON_AddObjectToObject(l, "frame_round_trip_us");
+    cJSON_AddNumberToObject(rt, "n", (double)h->n);
+    cJSON_AddNumberToObject(rt, "mean", timing_hist_mean(h) * 1e-3);
+    static const struct {
+        const char *name;
+        double p;
+    } pct[] = {{"p50", 50.0}, {"p90", 90.0}, {"p99", 99.0}};
+    for (size_t i = 0u; i < sizeof pct / sizeof pct[0]; i++) {
+        cJSON_AddNumberToObject(rt, pct[i].name,
+                                (double)timing_hist_percentile(h, pct[i].p) * 1e-3);
+    }
+    cJSON_AddNumberToObject(rt, "max", h->n > 0u ? (double)h->max_ns * 1e-3 : 0.0);
 }
 
 static void add_run(cJSON *root, const run_summary_t *s)

@@ -13,6 +13,7 @@
 #include "orbit.h"
 #include "run_output.h"
 #include "scenario.h"
+#include "timing_hist.h"
 
 #define RUN_SUMMARY_EVENTS_MAX (SCENARIO_EVENTS_MAX + 1)
 
@@ -39,7 +40,9 @@ typedef struct {
     uint32_t bank_reversals;
     uint64_t envelope_violations;
     lockstep_counters_t counters;
+    const timing_hist_t *frame_round_trip; /* wall time from Sensors(k) out to frame k complete */
     uint32_t frames;
+    double lockstep_wall_s; /* wall time of the frame loop (frames per second = frames / this) */
     uint64_t plant_steps;
     double wall_time_s;
 } run_summary_t;

@@ -1,12 +1,29 @@
 # SPDX-License-Identifier: Apache-2.0
-# Integration tests through the real edl executable (bad input, shipped scenarios + goldens).
+# Integration tests through the real executables (bad input, shipped scenarios + goldens,
+# the IDL mirror, the two-process DDS run and its faults).
 add_test(NAME integration_cli_bad_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_bad_input.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME integration_scenarios
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_scenarios.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(integration_cli_bad_input integration_scenarios PROPERTIES
-  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+# Each test that may open DDS has its own domain ids (parallel ctest never mixes runs).
+set_tests_properties(integration_cli_bad_input PROPERTIES
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=40" TIMEOUT 600)
+set_tests_properties(integration_scenarios PROPERTIES
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=41" TIMEOUT 600)
+# idl/edl.idl and the C message structs mirror each other field for field.
+add_test(NAME integration_idl_matches_c
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_idl.py ${CMAKE_SOURCE_DIR})
+if(EDL_WITH_DDS)
+  # Two processes over DDS: start order, killed peers, SIGTERM, two runs on one domain
+  # (domains 60-65).
+  add_test(NAME integration_dds_processes
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_dds_processes.sh $<TARGET_FILE_DIR:edl>
+      ${CMAKE_SOURCE_DIR} 60
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(integration_dds_processes PROPERTIES
+    ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
+endif()
 add_test(NAME integration_fsw_symbols
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_fsw_symbols.sh $<TARGET_FILE:edl_fsw> $<TARGET_FILE:edl_fswlib>)

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Every shipped scenario through the real CLI: exit 0, the three outputs present with the
-# DESIGN §9 columns, summary.json equal to its golden (tests/regression/<scenario>.json), and
-# a second run bit-identical to the first (lockstep determinism).
+# Every shipped scenario through the real CLI: exit 0 over the default transport (edl-plant
+# and edl-fsw processes over Cyclone DDS), the three outputs present with the DESIGN §9
+# columns, summary.json equal to its golden (tests/regression/<scenario>.json), and a second
+# run over the in-process transport bit-identical to the first (lockstep results do not
+# depend on the transport, DESIGN §3).
 # usage: test_scenarios.sh EDL_BINARY SOURCE_DIR
 set -u
 edl=$1
@@ -32,11 +34,12 @@ for scn in "$src"/scenarios/*.yaml; do
   /usr/bin/python3 "$src/tests/regression/check_summary.py" "$src/tests/regression/$name.json" \
     "$work/$name/summary.json" >"$work/$name.golden" 2>&1
   check "$name golden" $? "$(grep -v passed "$work/$name.golden")"
-  "$edl" run "$scn" --out "$work/${name}_again" >/dev/null 2>&1
-  cmp -s "$work/$name/trajectory.csv" "$work/${name}_again/trajectory.csv"
-  check "$name deterministic trajectory.csv" $? "second run differs"
-  cmp -s "$work/$name/fsw.csv" "$work/${name}_again/fsw.csv"
-  check "$name deterministic fsw.csv" $? "second run differs"
+  grep -q '"transport":	"dds"' "$work/$name/summary.json"; check "$name over dds" $? "not a dds run"
+  "$edl" run "$scn" --transport inproc --out "$work/${name}_inproc" >/dev/null 2>&1
+  for f in trajectory.csv fsw.csv; do
+    cmp -s "$work/$name/$f" "$work/${name}_inproc/$f"
+    check "$name $f bit-identical over dds and inproc" $? "$(sha256sum "$work/$name/$f" "$work/${name}_inproc/$f")"
+  done
 done
 
 echo "$passed passed, $failed failed"

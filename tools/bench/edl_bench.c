@@ -14,6 +14,7 @@
 #include <sys/resource.h>
 
 #include "inproc_run.h"
+#include "run_common.h"
 
 #define RUNS_MAX 1001
 
@@ -23,22 +24,6 @@ static int compare_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static int setup(const char *path, scenario_t *scn, plant_setup_t *ps)
-{
-    static scenario_errors_t errs;
-    if (scenario_load(path, scn, &errs) != 0) {
-        fputs(errs.text, stderr);
-        return -1;
-    }
-    char err[512];
-    const char *dir = getenv("EDL_DATA_DIR");
-    if (plant_setup(ps, scn, dir != NULL ? dir : EDL_DEFAULT_DATA_DIR, err, sizeof err) != 0) {
-        fprintf(stderr, "%s\n", err);
-        return -1;
-    }
-    return 0;
-}
-
 int main(int argc, char **argv)
 {
     static scenario_t scn;
@@ -46,16 +31,16 @@ int main(int argc, char **argv)
     static double wall_s[RUNS_MAX];
     const char *path = argc > 1 ? argv[1] : "scenarios/mer_ballistic.yaml";
     int runs = argc > 2 ? atoi(argv[2]) : 21;
-    if (runs < 1 || runs > RUNS_MAX || setup(path, &scn, &ps) != 0) {
+    if (runs < 1 || runs > RUNS_MAX || run_load(path, &scn, &ps) != 0) {
         fprintf(stderr, "usage: edl-bench [SCENARIO] [RUNS 1..%d]\n", RUNS_MAX);
         return 2;
     }
     plant_result_t res;
     for (int i = 0; i < runs; i++) {
-        plant_run_options_t opt = {
-            "out/bench", "inproc", (uint32_t)i + 1u, {2000000000LL, 2u, 10000000000LL}, false};
+        plant_run_options_t opt = {"out/bench",          "inproc", (uint32_t)i + 1u,
+                                   run_default_timing(), false,    NULL};
         fsw_app_result_t fsw;
-        if (setup(path, &scn, &ps) != 0 || inproc_run(&ps, &opt, &res, &fsw) != 0 ||
+        if (run_load(path, &scn, &ps) != 0 || inproc_run(&ps, &opt, &res, &fsw) != 0 ||
             res.exit_code != 0) {
             fprintf(stderr, "edl-bench: run %d failed: %s\n", i, res.message);
             return 1;

@@ -25,7 +25,7 @@ int inproc_run(plant_setup_t *ps, plant_run_options_t *opt, plant_result_t *res,
     if (bus_inproc_open_pair(&plant_end, &fsw_end) != BUS_OK) {
         return -1;
     }
-    fsw_app_init(&fsw.app, fsw_end, &fsw.result);
+    fsw_app_init(&fsw.app, fsw_end, 0u, &fsw.result);
     (void)bus_inproc_set_pump(plant_end, fsw_pump, &fsw);
     opt->transport_name = "inproc";
     plant_run(ps, plant_end, opt, res);

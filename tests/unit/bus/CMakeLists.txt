@@ -3,3 +3,8 @@
 # side (bus/lockstep.c) driving the real FSW application (fsw/app) over an in-process pair.
 edl_unit_test(test_inproc SOURCES test_inproc.c LIBS edl_bus)
 edl_unit_test(test_lockstep SOURCES test_lockstep.c LIBS edl_fsw_app edl_bus)
+if(EDL_WITH_DDS)
+  # Over Cyclone DDS, FSW app in a thread; its own domain (117) for parallel ctest.
+  edl_unit_test(test_dds SOURCES test_dds.c LIBS edl_fsw_app edl_bus Threads::Threads)
+  set_tests_properties(test_dds PROPERTIES TIMEOUT 120)
+endif()

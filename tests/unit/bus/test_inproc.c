@@ -188,7 +188,7 @@ static void *echo_thread(void *arg)
         memset(&out, 0, sizeof out);
         out.type = BUS_MSG_COMMANDS;
         out.header = in.header;
-        out.body.commands.commands.bank_rad = (double)i;
+        out.body.commands.cmd.bank_rad = (double)i;
         a->status = bus_send(a->bus, &out);
     }
     return NULL;
@@ -211,7 +211,7 @@ static void test_two_thread_ping_pong(void **state)
         bus_msg_t r;
         assert_int_equal(bus_recv(p->plant, &r, LONG_WAIT_NS), BUS_OK);
         if (r.type != BUS_MSG_COMMANDS || r.header.seq != i ||
-            r.body.commands.commands.bank_rad != (double)i) {
+            r.body.commands.cmd.bank_rad != (double)i) {
             bad++;
         }
     }

@@ -97,7 +97,7 @@ static int rig_setup(void **state)
     *state = r;
     r->cfg = table_config();
     r->table_len = fsw_config_encode(&r->cfg, r->table, sizeof r->table);
-    fsw_app_init(&r->app, r->fsw_end, &r->result);
+    fsw_app_init(&r->app, r->fsw_end, 0u, &r->result);
     lockstep_timing_t timing = {REPLY_NS, MAX_RESENDS, 200000000LL};
     lockstep_plant_init(&r->lp, r->plant_end, RUN_ID, &timing);
     if (r->table_len == 0u || bus_inproc_set_pump(r->plant_end, fsw_pump, r) != BUS_OK) {
@@ -163,7 +163,7 @@ static void inject_commands(rig_t *r, uint32_t run_id, uint32_t seq, bus_msg_typ
     m.type = type;
     m.header.run_id = run_id;
     m.header.seq = seq;
-    m.body.commands.commands.bank_rad = -2.0; /* would show if it were taken */
+    m.body.commands.cmd.bank_rad = -2.0; /* would show if it were taken */
     assert_int_equal(bus_send(r->fsw_end, &m), BUS_OK);
 }
 

@@ -57,12 +57,12 @@ static void test_silent_fsw_leaves_complete_outputs(void **state)
     assert_int_equal(plant_setup(&ps, &scn, EDL_SOURCE_DIR "/data", err, sizeof err), 0);
     bus_t *plant_end, *fsw_end;
     assert_int_equal(bus_inproc_open_pair(&plant_end, &fsw_end), BUS_OK);
-    fsw_app_init(&fsw.app, fsw_end, &fsw.result);
+    fsw_app_init(&fsw.app, fsw_end, 0u, &fsw.result);
     assert_int_equal(bus_inproc_set_pump(plant_end, pump_until_silent, &fsw), BUS_OK);
     char out_dir[] = "/tmp/edl_test_failure_XXXXXX";
     assert_non_null(mkdtemp(out_dir));
     /* Short timeouts: with the pump, a missing answer is known at once anyway. */
-    plant_run_options_t opt = {out_dir, "inproc", 77u, {10000000LL, 2u, 100000000LL}, false};
+    plant_run_options_t opt = {out_dir, "inproc", 77u, {10000000LL, 2u, 100000000LL}, false, NULL};
     plant_result_t res;
     plant_run(&ps, plant_end, &opt, &res);
     bus_close(plant_end);

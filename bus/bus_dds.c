@@ -1,0 +1,359 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * Eclipse Cyclone DDS backend of the bus API (DESIGN §3-§4; idl/edl.idl). One participant
+ * per endpoint; one keyless topic per message and direction; the endpoint writes the topics
+ * of its role and reads the peer's. QoS, set explicitly on both ends: RELIABLE, KEEP_ALL,
+ * VOLATILE -- nothing is ever dropped or overwritten, and the lockstep protocol bounds what
+ * is in flight (one Sensors, one Commands, one FswTelemetry; a table of at most 32 segments).
+ * Samples are converted to bus_msg_t by copying the header and the body, whose layouts are
+ * the IDL's one for one (asserted below; field names and types checked by
+ * tests/integration/check_idl.py). The domain is created from the project's loopback-only
+ * configuration unless CYCLONEDDS_URI says otherwise.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include "bus_backend.h"
+
+#include <dds/dds.h>
+#include <pthread.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "dds_loopback_config.h"
+#include "edl.h"
+
+/* Layout mirror checks: header first, then the C body at the same offsets. */
+#define MIRRORS(idl_t, first, last, body_t, body_last)                                             \
+    _Static_assert(                                                                                \
+        offsetof(idl_t, header) == 0 && sizeof(struct edl_Header) == sizeof(bus_header_t) &&       \
+            offsetof(idl_t, first) == sizeof(bus_header_t) &&                                      \
+            offsetof(idl_t, last) == sizeof(bus_header_t) + offsetof(body_t, body_last) &&         \
+            sizeof(idl_t) >= sizeof(bus_header_t) + sizeof(body_t),                                \
+        #idl_t " does not mirror " #body_t)
+MIRRORS(edl_Hello, role, table_crc, bus_hello_t, table_crc);
+MIRRORS(edl_TableLoad, table_len, bytes, bus_table_load_t, bytes);
+MIRRORS(edl_TableAck, table_crc, status, bus_table_ack_t, status);
+MIRRORS(edl_Sensors, t_ns, status_flags, fsw_sensors_t, status_flags);
+MIRRORS(edl_Commands, cmd, telemetry_follows, bus_commands_t, telemetry_follows);
+MIRRORS(edl_FswTelemetry, frame, health, fsw_telemetry_t, health);
+MIRRORS(edl_Stop, reason, reason, bus_stop_t, reason);
+_Static_assert(sizeof(edl_FswCommands) == sizeof(fsw_commands_t), "FswCommands mirror");
+_Static_assert(edl_PROTOCOL_VERSION == BUS_PROTOCOL_VERSION, "protocol version");
+_Static_assert(edl_TABLE_SEGMENT_BYTES == BUS_TABLE_SEGMENT_BYTES, "table segment size");
+
+typedef struct {
+    bus_msg_type_t type;
+    bus_role_t sender;
+    const char *topic;
+    const dds_topic_descriptor_t *desc;
+    size_t body_size;
+} dds_channel_t;
+
+static const dds_channel_t CHANNELS[] = {
+    {BUS_MSG_HELLO, BUS_ROLE_PLANT, "edl_plant_hello", &edl_Hello_desc, sizeof(bus_hello_t)},
+    {BUS_MSG_HELLO, BUS_ROLE_FSW, "edl_fsw_hello", &edl_Hello_desc, sizeof(bus_hello_t)},
+    {BUS_MSG_TABLE_LOAD, BUS_ROLE_PLANT, "edl_table_load", &edl_TableLoad_desc,
+     sizeof(bus_table_load_t)},
+    {BUS_MSG_TABLE_ACK, BUS_ROLE_FSW, "edl_table_ack", &edl_TableAck_desc, sizeof(bus_table_ack_t)},
+    {BUS_MSG_SENSORS, BUS_ROLE_PLANT, "edl_sensors", &edl_Sensors_desc, sizeof(fsw_sensors_t)},
+    {BUS_MSG_COMMANDS, BUS_ROLE_FSW, "edl_commands", &edl_Commands_desc, sizeof(bus_commands_t)},
+    {BUS_MSG_TELEMETRY, BUS_ROLE_FSW, "edl_fsw_telemetry", &edl_FswTelemetry_desc,
+     sizeof(fsw_telemetry_t)},
+    {BUS_MSG_STOP, BUS_ROLE_PLANT, "edl_stop", &edl_Stop_desc, sizeof(bus_stop_t)},
+};
+#define N_CHANNELS        (sizeof CHANNELS / sizeof CHANNELS[0])
+#define N_READS           4u /* each role reads four of the eight channels */
+#define CLOSE_ACK_WAIT_MS 500
+
+/* Big enough for any sample of edl.idl. */
+typedef union {
+    edl_Hello hello;
+    edl_TableLoad table_load;
+    edl_TableAck table_ack;
+    edl_Sensors sensors;
+    edl_Commands commands;
+    edl_FswTelemetry telemetry;
+    edl_Stop stop;
+} dds_sample_t;
+
+typedef struct {
+    bus_t bus;
+    bus_role_t role;
+    uint32_t domain_id;
+    dds_entity_t participant;
+    dds_entity_t waitset;
+    dds_entity_t writer[N_CHANNELS]; /* 0 where this role does not write */
+    dds_entity_t reader[N_READS];
+    const dds_channel_t *read_channel[N_READS];
+    unsigned next_read; /* round-robin start, so no topic can starve another */
+} dds_end_t;
+
+/* Domains this process created, shared by its endpoints (a test may open both ends). */
+typedef struct {
+    uint32_t domain_id;
+    dds_entity_t domain;
+    unsigned users;
+} dds_domain_use_t;
+
+static pthread_mutex_t domain_lock = PTHREAD_MUTEX_INITIALIZER;
+static dds_domain_use_t domains[8];
+
+static dds_end_t *end_of(bus_t *bus)
+{
+    return (dds_end_t *)bus->impl;
+}
+
+static int64_t monotonic_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
+}
+
+static const dds_channel_t *write_channel(const dds_end_t *e, bus_msg_type_t type, size_t *index)
+{
+    for (size_t i = 0u; i < N_CHANNELS; i++) {
+        if (CHANNELS[i].type == type && CHANNELS[i].sender == e->role) {
+            *index = i;
+            return &CHANNELS[i];
+        }
+    }
+    return NULL;
+}
+
+static bus_status_t dds_send(bus_t *bus, const bus_msg_t *msg)
+{
+    dds_end_t *e = end_of(bus);
+    size_t i = 0u;
+    const dds_channel_t *ch = write_channel(e, msg->type, &i);
+    if (ch == NULL) {
+        return BUS_E_ARG;
+    }
+    dds_sample_t sample;
+    memset(&sample, 0, sizeof sample);
+    memcpy(&sample, &msg->header, sizeof msg->header);
+    memcpy((unsigned char *)&sample + sizeof msg->header, &msg->body, ch->body_size);
+    return dds_write(e->writer[i], &sample) == DDS_RETCODE_OK ? BUS_OK : BUS_E_TRANSPORT;
+}
+
+/* Takes one valid sample from any reader, starting after the last one served. */
+static int take_one(dds_end_t *e, bus_msg_t *msg)
+{
+    for (unsigned n = 0u; n < N_READS; n++) {
+        unsigned r = (e->next_read + n) % N_READS;
+        dds_sample_t sample;
+        void *ptrs[1] = {&sample};
+        dds_sample_info_t info;
+        while (dds_take(e->reader[r], ptrs, &info, 1, 1) == 1) {
+            if (!info.valid_data) {
+                continue; /* a writer went away: no data in this sample */
+            }
+            const dds_channel_t *ch = e->read_channel[r];
+            memset(msg, 0, sizeof *msg);
+            msg->type = ch->type;
+            memcpy(&msg->header, &sample, sizeof msg->header);
+            memcpy(&msg->body, (unsigned char *)&sample + sizeof msg->header, ch->body_size);
+            e->next_read = (r + 1u) % N_READS;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static bus_status_t dds_recv(bus_t *bus, bus_msg_t *msg, int64_t timeout_ns)
+{
+    dds_end_t *e = end_of(bus);
+    int64_t deadline = monotonic_ns() + timeout_ns;
+    for (;;) {
+        if (take_one(e, msg)) {
+            return BUS_OK;
+        }
+        int64_t left = deadline - monotonic_ns();
+        if (left <= 0) {
+            return BUS_E_TIMEOUT;
+        }
+        if (dds_waitset_wait(e->waitset, NULL, 0, left) < 0) {
+            return BUS_E_TRANSPORT;
+        }
+    }
+}
+
+static void release_domain(uint32_t domain_id)
+{
+    pthread_mutex_lock(&domain_lock);
+    for (size_t i = 0u; i < sizeof domains / sizeof domains[0]; i++) {
+        if (domains[i].users > 0u && domains[i].domain_id == domain_id &&
+            --domains[i].users == 0u) {
+            dds_delete(domains[i].domain);
+        }
+    }
+    pthread_mutex_unlock(&domain_lock);
+}
+
+/* Creates the domain with our configuration the first time this process uses it. */
+static int acquire_domain(uint32_t domain_id, char *err, size_t err_len)
+{
+    pthread_mutex_lock(&domain_lock);
+    dds_domain_use_t *slot = NULL;
+    for (size_t i = 0u; i < sizeof domains / sizeof domains[0]; i++) {
+        if (domains[i].users > 0u && domains[i].domain_id == domain_id) {
+            domains[i].users++;
+            pthread_mutex_unlock(&domain_lock);
+            return 0;
+        }
+        if (slot == NULL && domains[i].users == 0u) {
+            slot = &domains[i];
+        }
+    }
+    const char *uri = getenv("CYCLONEDDS_URI");
+    const char *config = uri != NULL && uri[0] != '\0' ? uri : EDL_DDS_LOOPBACK_CONFIG;
+    dds_entity_t d = slot != NULL ? dds_create_domain((dds_domainid_t)domain_id, config) : 0;
+    if (d > 0) {
+        slot->domain_id = domain_id;
+        slot->domain = d;
+        slot->users = 1u;
+    }
+    pthread_mutex_unlock(&domain_lock);
+    if (d <= 0) {
+        snprintf(err, err_len, "dds: cannot create domain %u with %s: %s", domain_id,
+                 config == uri ? "$CYCLONEDDS_URI" : "the loopback configuration",
+                 slot == NULL ? "too many domains in one process" : dds_strretcode(-d));
+        return -1;
+    }
+    return 0;
+}
+
+static void dds_close_end(bus_t *bus)
+{
+    dds_end_t *e = end_of(bus);
+    for (size_t i = 0u; i < N_CHANNELS; i++) {
+        if (e->writer[i] > 0) {
+            /* One bounded wait for the whole publisher lets a last message (Stop) reach a live
+             * peer; a dead peer costs this timeout once. */
+            (void)dds_wait_for_acks(dds_get_publisher(e->writer[i]), DDS_MSECS(CLOSE_ACK_WAIT_MS));
+            break;
+        }
+    }
+    dds_delete(e->participant);
+    release_domain(e->domain_id);
+    free(e);
+}
+
+static dds_qos_t *lockstep_qos(void)
+{
+    dds_qos_t *q = dds_create_qos();
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+    dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+    dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+    return q;
+}
+
+static int create_endpoints(dds_end_t *e, char *err, size_t err_len)
+{
+    dds_qos_t *qos = lockstep_qos();
+    unsigned nr = 0u;
+    int rc = 0;
+    for (size_t i = 0u; i < N_CHANNELS && rc == 0; i++) {
+        const dds_channel_t *ch = &CHANNELS[i];
+        dds_entity_t topic = dds_create_topic(e->participant, ch->desc, ch->topic, qos, NULL);
+        dds_entity_t ent = topic;
+        if (topic > 0 && ch->sender == e->role) {
+            ent = e->writer[i] = dds_create_writer(e->participant, topic, qos, NULL);
+        } else if (topic > 0 && nr < N_READS) {
+            ent = e->reader[nr] = dds_create_reader(e->participant, topic, qos, NULL);
+            e->read_channel[nr] = ch;
+            dds_entity_t cond = ent > 0 ? dds_create_readcondition(ent, DDS_ANY_STATE) : ent;
+            ent = cond > 0 ? dds_waitset_attach(e->waitset, cond, (dds_attach_t)nr) : cond;
+            ent = ent == DDS_RETCODE_OK ? 1 : ent;
+            nr++;
+        }
+        if (ent <= 0) {
+            snprintf(err, err_len, "dds: cannot create the endpoint of topic %s: %s", ch->topic,
+                     dds_strretcode(-ent));
+            rc = -1;
+        }
+    }
+    dds_delete_qos(qos);
+    return rc;
+}
+
+static bus_status_t dds_wait_peer(bus_t *bus, int64_t timeout_ns);
+static const bus_ops_t DDS_OPS = {"dds", dds_send, dds_recv, dds_wait_peer, dds_close_end};
+
+bus_status_t bus_dds_open(const bus_dds_options_t *opt, bus_t **out, char *err, size_t err_len)
+{
+    *out = NULL;
+    if (opt->role != BUS_ROLE_PLANT && opt->role != BUS_ROLE_FSW) {
+        snprintf(err, err_len, "dds: bad role %d", (int)opt->role);
+        return BUS_E_ARG;
+    }
+    if (opt->domain_id > BUS_DDS_DOMAIN_MAX) {
+        snprintf(err, err_len, "dds: domain id %u out of range 0..%u", opt->domain_id,
+                 BUS_DDS_DOMAIN_MAX);
+        return BUS_E_ARG;
+    }
+    dds_end_t *e = calloc(1, sizeof *e);
+    if (e == NULL) {
+        snprintf(err, err_len, "dds: out of memory");
+        return BUS_E_NOMEM;
+    }
+    e->role = opt->role;
+    e->domain_id = opt->domain_id;
+    if (acquire_domain(opt->domain_id, err, err_len) != 0) {
+        free(e);
+        return BUS_E_TRANSPORT;
+    }
+    e->participant = dds_create_participant((dds_domainid_t)opt->domain_id, NULL, NULL);
+    e->waitset = e->participant > 0 ? dds_create_waitset(e->participant) : e->participant;
+    if (e->waitset <= 0) {
+        snprintf(err, err_len, "dds: cannot join domain %u: %s", opt->domain_id,
+                 dds_strretcode(-e->waitset));
+    }
+    if (e->waitset <= 0 || create_endpoints(e, err, err_len) != 0) {
+        if (e->participant > 0) {
+            dds_delete(e->participant);
+        }
+        release_domain(opt->domain_id);
+        free(e);
+        return BUS_E_TRANSPORT;
+    }
+    e->bus.ops = &DDS_OPS;
+    e->bus.impl = e;
+    *out = &e->bus;
+    return BUS_OK;
+}
+
+/* Every writer has a reader and every reader a writer: volatile samples are no longer lost. */
+static bool all_matched(const dds_end_t *e)
+{
+    for (size_t i = 0u; i < N_CHANNELS; i++) {
+        dds_publication_matched_status_t ps;
+        if (e->writer[i] > 0 && (dds_get_publication_matched_status(e->writer[i], &ps) != 0 ||
+                                 ps.current_count == 0u)) {
+            return false;
+        }
+    }
+    for (size_t r = 0u; r < N_READS; r++) {
+        dds_subscription_matched_status_t ss;
+        if (dds_get_subscription_matched_status(e->reader[r], &ss) != 0 || ss.current_count == 0u) {
+            return false;
+        }
+    }
+    return true;
+}
+
+static bus_status_t dds_wait_peer(bus_t *bus, int64_t timeout_ns)
+{
+    const dds_end_t *e = end_of(bus);
+    int64_t deadline = monotonic_ns() + timeout_ns;
+    while (!all_matched(e)) {
+        if (monotonic_ns() >= deadline) {
+            return BUS_E_TIMEOUT;
+        }
+        dds_sleepfor(DDS_MSECS(1));
+    }
+    return BUS_OK;
+}

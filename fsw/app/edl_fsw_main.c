@@ -1,0 +1,133 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * edl-fsw: the flight-software process. Opens the bus (Cyclone DDS), waits for a plant,
+ * answers its Hello, takes the configuration table over the bus (it reads no files), then
+ * serves one Sensors -> Commands frame at a time until Stop (DESIGN §3). Started by
+ * `edl run`, or by hand on another machine for a hardware-in-the-loop set-up (README).
+ * Exit status: 0 after a completed run, 1 when the run failed or the plant went silent,
+ * 2 on bad usage.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <getopt.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "bus.h"
+#include "cli_args.h"
+#include "fsw_app.h"
+
+static void usage(FILE *f)
+{
+    fputs("usage: edl-fsw [--transport dds] [--domain N] [--run-id N] [--startup-timeout S]\n"
+          "               [--frame-timeout S] [--quiet]\n\n"
+          "  --transport NAME     dds (the only bus of this process)\n"
+          "  --domain N           DDS domain id (default: $EDL_DDS_DOMAIN, else 0)\n"
+          "  --run-id N           serve only this run (default: the first plant that says "
+          "Hello)\n"
+          "  --startup-timeout S  wait this long for a plant and its table (default 30)\n"
+          "  --frame-timeout S    a plant silent this long ends the run (default 10)\n"
+          "  --quiet              no start and end lines\n\n"
+          "Environment: CYCLONEDDS_URI replaces the built-in loopback-only DDS configuration\n"
+          "Exit status: 0 run completed, 1 run failed, 2 bad usage\n",
+          f);
+}
+
+typedef struct {
+    const char *domain_arg;
+    fsw_app_options_t app;
+    bool quiet;
+} fsw_cli_t;
+
+/* 0 to run, 1 after --help, 2 on bad usage. */
+static int parse(int argc, char **argv, fsw_cli_t *cli)
+{
+    static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
+                                             {"transport", required_argument, NULL, 't'},
+                                             {"domain", required_argument, NULL, 'd'},
+                                             {"run-id", required_argument, NULL, 'r'},
+                                             {"startup-timeout", required_argument, NULL, 's'},
+                                             {"frame-timeout", required_argument, NULL, 'f'},
+                                             {"quiet", no_argument, NULL, 'q'},
+                                             {NULL, 0, NULL, 0}};
+    char err[160] = "";
+    int c, rc = 0;
+    while (rc == 0 && (c = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'h':
+            usage(stdout);
+            return 1;
+        case 't':
+            if (strcmp(optarg, "dds") != 0) {
+                snprintf(err, sizeof err, "--transport %s: edl-fsw speaks dds", optarg);
+                rc = -1;
+            }
+            break;
+        case 'd':
+            cli->domain_arg = optarg;
+            break;
+        case 'r':
+            rc = cli_parse_u32("--run-id", optarg, &cli->app.run_id, err, sizeof err);
+            break;
+        case 's':
+            rc = cli_parse_seconds("--startup-timeout", optarg, &cli->app.startup_timeout_ns, err,
+                                   sizeof err);
+            break;
+        case 'f':
+            rc = cli_parse_seconds("--frame-timeout", optarg, &cli->app.frame_timeout_ns, err,
+                                   sizeof err);
+            break;
+        case 'q':
+            cli->quiet = true;
+            break;
+        default:
+            rc = -1;
+            break;
+        }
+    }
+    if (rc != 0 || optind != argc) {
+        if (err[0] != '\0') {
+            fprintf(stderr, "edl-fsw: %s\n", err);
+        }
+        usage(stderr);
+        return 2;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    fsw_cli_t cli = {NULL, {0u, 30000000000LL, 10000000000LL}, false};
+    int rc = parse(argc, argv, &cli);
+    if (rc != 0) {
+        return rc == 1 ? 0 : 2;
+    }
+    char err[256];
+    bus_dds_options_t bus_opt = {BUS_ROLE_FSW, 0u};
+    if (bus_dds_choose_domain(cli.domain_arg, &bus_opt.domain_id, err, sizeof err) != 0) {
+        fprintf(stderr, "edl-fsw: %s\n", err);
+        return 2;
+    }
+    bus_t *bus = NULL;
+    if (bus_dds_open(&bus_opt, &bus, err, sizeof err) != BUS_OK) {
+        fprintf(stderr, "edl-fsw: %s\n", err);
+        return 1;
+    }
+    if (!cli.quiet) {
+        fprintf(stderr, "edl-fsw: waiting for a plant on DDS domain %u (run %s)\n",
+                bus_opt.domain_id, cli.app.run_id != 0u ? "pinned" : "any");
+    }
+    fsw_app_result_t res;
+    fsw_app_run(bus, &cli.app, &res);
+    bus_close(bus);
+    if (res.exit_code != 0 || !cli.quiet) {
+        fprintf(stderr,
+                "edl-fsw: %s (%u frames; %u re-sent Sensors answered from the cache; ignored: "
+                "%llu foreign, %llu stale, %llu unexpected)\n",
+                res.message, res.frames, res.resent_commands,
+                (unsigned long long)res.counters.foreign_ignored,
+                (unsigned long long)res.counters.stale_ignored,
+                (unsigned long long)res.counters.unexpected);
+    }
+    return res.exit_code == 0 ? 0 : 1;
+}

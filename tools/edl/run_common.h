@@ -1,0 +1,39 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * What every plant-side command shares (edl, edl-plant, edl-bench): the data folder, loading
+ * and checking a scenario into a plant set-up (every error printed, nothing written), run ids,
+ * default lockstep timing, the default output folder and the one-paragraph result report.
+ */
+#ifndef EDL_RUN_COMMON_H
+#define EDL_RUN_COMMON_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "plant_app.h"
+
+#define EXIT_RUN_FAILED 1
+#define EXIT_BAD_INPUT  2
+
+/* $EDL_DATA_DIR, or the source tree's data/ */
+const char *run_data_dir(void);
+
+/* Loads, validates and sets up; 0, or EXIT_BAD_INPUT with every error printed to stderr. */
+int run_load(const char *path, scenario_t *scn, plant_setup_t *ps);
+
+/* A run id that differs between runs (and processes); never 0. */
+uint32_t run_new_id(void);
+
+/* Default lockstep timing: 2 s per reply attempt, 2 re-sends, 30 s for the peer to appear. */
+lockstep_timing_t run_default_timing(void);
+
+/* out/<scenario name> */
+void run_default_out_dir(const scenario_t *scn, char *dir, size_t len);
+
+/* A progress line is wanted: not --quiet, stderr a terminal, not under CI. */
+bool run_progress_wanted(bool quiet);
+
+void run_print_result(const plant_result_t *res, const char *out_dir);
+
+#endif

@@ -1,0 +1,23 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * `edl run --transport dds`: plant and flight software as two processes (edl-plant and
+ * edl-fsw, DESIGN §2) talking over Cyclone DDS in lockstep; edl supervises them.
+ */
+#ifndef EDL_TWO_PROCESS_RUN_H
+#define EDL_TWO_PROCESS_RUN_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+typedef struct {
+    const char *scenario; /* already validated by the caller */
+    const char *out_dir;
+    uint32_t domain_id;
+    uint32_t run_id; /* given to both processes, so parallel runs on one domain never pair up */
+    bool progress;
+} two_process_options_t;
+
+/* The edl exit status: 0 both succeeded, 2 the plant found bad input, 1 otherwise. */
+int two_process_run(const two_process_options_t *opt);
+
+#endif
