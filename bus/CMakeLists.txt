@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # bus/: transport-neutral API (bus.h), backends, lockstep protocol (DESIGN §3-§4).
-add_library(edl_bus STATIC bus.c bus_inproc.c bus_dds_domain.c lockstep.c)
+add_library(edl_bus STATIC bus.c bus_inproc.c bus_dds_domain.c lockstep.c can_catalogue.c
+  can_codec.c)
 target_include_directories(edl_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edl_bus PUBLIC edl_fsw edl_fswlib Threads::Threads)
 
@@ -20,4 +21,11 @@ if(EDL_WITH_DDS)
   target_include_directories(edl_bus PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(edl_bus PRIVATE edl_idl)
   target_compile_definitions(edl_bus PUBLIC EDL_HAVE_DDS=1)
+endif()
+
+if(EDL_WITH_CAN)
+  pkg_check_modules(SOCKETCAN REQUIRED IMPORTED_TARGET libsocketcan)
+  target_sources(edl_bus PRIVATE bus_can.c)
+  target_link_libraries(edl_bus PRIVATE PkgConfig::SOCKETCAN)
+  target_compile_definitions(edl_bus PUBLIC EDL_HAVE_CAN=1)
 endif()

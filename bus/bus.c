@@ -5,6 +5,7 @@
 #include "bus_backend.h"
 
 #include <stddef.h>
+#include <stdio.h>
 
 bus_status_t bus_send(bus_t *bus, const bus_msg_t *msg)
 {
@@ -76,3 +77,31 @@ const char *bus_strerror(bus_status_t status)
     }
     return "unknown bus status";
 }
+
+/* Transports left out of this build say so instead of failing to link. */
+#ifndef EDL_HAVE_DDS
+bus_status_t bus_dds_open(const bus_dds_options_t *opt, bus_t **out, char *err, size_t err_len)
+{
+    (void)opt;
+    *out = NULL;
+    snprintf(err, err_len, "dds: this build has no Cyclone DDS transport (EDL_WITH_DDS=OFF)");
+    return BUS_E_ARG;
+}
+#endif
+
+#ifndef EDL_HAVE_CAN
+bus_status_t bus_can_open(const bus_can_options_t *opt, bus_t **out, char *err, size_t err_len)
+{
+    (void)opt;
+    *out = NULL;
+    snprintf(err, err_len, "can: this build has no SocketCAN transport (EDL_WITH_CAN=OFF)");
+    return BUS_E_ARG;
+}
+
+bus_status_t bus_can_get_stats(const bus_t *bus, bus_can_stats_t *stats)
+{
+    (void)bus;
+    (void)stats;
+    return BUS_E_ARG;
+}
+#endif

@@ -1,12 +1,13 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * The transport-neutral bus API: the only public face of bus/ (STYLE: Cyclone DDS layering).
- * A bus endpoint sends and receives bus_msg_t with a timeout; backends (inproc, Cyclone DDS;
- * CAN later) live behind it privately. Every call returns a bus_status_t the caller checks.
+ * A bus endpoint sends and receives bus_msg_t with a timeout; backends (inproc, Cyclone DDS,
+ * SocketCAN) live behind it privately. Every call returns a bus_status_t the caller checks.
  */
 #ifndef EDL_BUS_H
 #define EDL_BUS_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -66,5 +67,45 @@ int bus_dds_choose_domain(const char *arg, uint32_t *domain, char *err, size_t e
 
 /* On failure *out is NULL and err says why. */
 bus_status_t bus_dds_open(const bus_dds_options_t *opt, bus_t **out, char *err, size_t err_len);
+
+/* SocketCAN transport (Linux, built with EDL_WITH_CAN): a raw socket on one CAN interface,
+ * CAN FD frames (or classic 8-byte ones), the frame catalogue of bus/can_catalogue.c. */
+typedef struct {
+    bus_role_t role;
+    const char *ifname;         /* e.g. "vcan0" */
+    bool classic;               /* classic CAN (8-byte frames) instead of CAN FD */
+    const char *log_path;       /* every frame sent and received, candump -L format; or NULL */
+    double nominal_bitrate_bps; /* for the bus-load figures (arbitration phase) */
+    double data_bitrate_bps;    /* CAN FD data phase */
+} bus_can_options_t;
+
+typedef struct {
+    uint64_t frames;            /* frames taken into a transfer */
+    uint64_t transfers;         /* complete messages delivered */
+    uint64_t rejected_crc;      /* complete transfers whose CRC-32 did not match */
+    uint64_t rejected_sequence; /* frames out of order or of another transfer counter */
+    uint64_t rejected_length;   /* frames of the wrong length or index, or bad padding */
+    uint64_t unknown_id;        /* identifiers not in the catalogue for our peer */
+    uint64_t transfer_gaps;     /* a transfer counter skipped (a transfer lost before us) */
+} bus_can_rx_counters_t;
+
+typedef struct {
+    uint64_t tx_frames[8], rx_frames[8]; /* per catalogue entry (can_catalogue order) */
+    bus_can_rx_counters_t rx;
+    uint64_t enobufs_retries; /* transmit queue full: waited and retried */
+    uint64_t error_frames;    /* CAN error frames received */
+    uint64_t rx_queue_drops;  /* frames the kernel dropped from our receive queue */
+    double bus_time_s; /* worst-case bus time of every frame sent and received (bit stuffing) */
+    bool classic;
+    double nominal_bitrate_bps, data_bitrate_bps;
+    char link_state[16];       /* libsocketcan state, or "n/a" (vcan) */
+    uint32_t link_bitrate_bps; /* the interface's own bit rate, 0 if it has none (vcan) */
+    bool have_berr;            /* error counters available */
+    uint32_t tx_errors, rx_errors;
+} bus_can_stats_t;
+
+bus_status_t bus_can_open(const bus_can_options_t *opt, bus_t **out, char *err, size_t err_len);
+/* BUS_E_ARG if bus is not a CAN endpoint. */
+bus_status_t bus_can_get_stats(const bus_t *bus, bus_can_stats_t *stats);
 
 #endif

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * edl-fsw: the flight-software process. Opens the bus (Cyclone DDS), waits for a plant,
+ * edl-fsw: the flight-software process. Opens the bus (Cyclone DDS or SocketCAN), waits for a
+ * plant,
  * answers its Hello, takes the configuration table over the bus (it reads no files), then
  * serves one Sensors -> Commands frame at a time until Stop (DESIGN §3). Started by
  * `edl run`, or by hand on another machine for a hardware-in-the-loop set-up (README).
@@ -15,26 +16,27 @@
 
 #include "bus.h"
 #include "cli_args.h"
+#include "cli_bus.h"
 #include "fsw_app.h"
 
 static void usage(FILE *f)
 {
-    fputs("usage: edl-fsw [--transport dds] [--domain N] [--run-id N] [--startup-timeout S]\n"
-          "               [--frame-timeout S] [--quiet]\n\n"
-          "  --transport NAME     dds (the only bus of this process)\n"
-          "  --domain N           DDS domain id (default: $EDL_DDS_DOMAIN, else 0)\n"
-          "  --run-id N           serve only this run (default: the first plant that says "
+    fputs("usage: edl-fsw [--transport dds|can] [--domain N] [--can-if IF] [--can-classic]\n"
+          "               [--run-id N] [--startup-timeout S] [--frame-timeout S] [--quiet]\n\n",
+          f);
+    fputs(CLI_BUS_USAGE, f);
+    fputs("  --run-id N             serve only this run (default: the first plant that says "
           "Hello)\n"
-          "  --startup-timeout S  wait this long for a plant and its table (default 30)\n"
-          "  --frame-timeout S    a plant silent this long ends the run (default 10)\n"
-          "  --quiet              no start and end lines\n\n"
+          "  --startup-timeout S    wait this long for a plant and its table (default 30)\n"
+          "  --frame-timeout S      a plant silent this long ends the run (default 10)\n"
+          "  --quiet                no start and end lines\n\n"
           "Environment: CYCLONEDDS_URI replaces the built-in loopback-only DDS configuration\n"
           "Exit status: 0 run completed, 1 run failed, 2 bad usage\n",
           f);
 }
 
 typedef struct {
-    const char *domain_arg;
+    cli_bus_t bus;
     fsw_app_options_t app;
     bool quiet;
 } fsw_cli_t;
@@ -43,8 +45,7 @@ typedef struct {
 static int parse(int argc, char **argv, fsw_cli_t *cli)
 {
     static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
-                                             {"transport", required_argument, NULL, 't'},
-                                             {"domain", required_argument, NULL, 'd'},
+                                             CLI_BUS_LONGOPTS,
                                              {"run-id", required_argument, NULL, 'r'},
                                              {"startup-timeout", required_argument, NULL, 's'},
                                              {"frame-timeout", required_argument, NULL, 'f'},
@@ -57,15 +58,6 @@ static int parse(int argc, char **argv, fsw_cli_t *cli)
         case 'h':
             usage(stdout);
             return 1;
-        case 't':
-            if (strcmp(optarg, "dds") != 0) {
-                snprintf(err, sizeof err, "--transport %s: edl-fsw speaks dds", optarg);
-                rc = -1;
-            }
-            break;
-        case 'd':
-            cli->domain_arg = optarg;
-            break;
         case 'r':
             rc = cli_parse_u32("--run-id", optarg, &cli->app.run_id, err, sizeof err);
             break;
@@ -80,10 +72,15 @@ static int parse(int argc, char **argv, fsw_cli_t *cli)
         case 'q':
             cli->quiet = true;
             break;
-        default:
-            rc = -1;
+        default: {
+            int b = cli_bus_option(&cli->bus, c, optarg, err, sizeof err);
+            rc = b == 1 ? 0 : -1;
             break;
         }
+        }
+    }
+    if (rc == 0 && optind == argc && cli_bus_finish(&cli->bus, err, sizeof err) != 0) {
+        rc = -1;
     }
     if (rc != 0 || optind != argc) {
         if (err[0] != '\0') {
@@ -97,28 +94,27 @@ static int parse(int argc, char **argv, fsw_cli_t *cli)
 
 int main(int argc, char **argv)
 {
-    fsw_cli_t cli = {NULL, {0u, 30000000000LL, 10000000000LL}, false};
+    fsw_cli_t cli = {{0}, {0u, 30000000000LL, 10000000000LL}, false};
+    cli_bus_defaults(&cli.bus, "dds");
     int rc = parse(argc, argv, &cli);
     if (rc != 0) {
         return rc == 1 ? 0 : 2;
     }
-    char err[256];
-    bus_dds_options_t bus_opt = {BUS_ROLE_FSW, 0u};
-    if (bus_dds_choose_domain(cli.domain_arg, &bus_opt.domain_id, err, sizeof err) != 0) {
-        fprintf(stderr, "edl-fsw: %s\n", err);
-        return 2;
-    }
+    char err[256], where[64];
     bus_t *bus = NULL;
-    if (bus_dds_open(&bus_opt, &bus, err, sizeof err) != BUS_OK) {
+    if (cli_bus_open(&cli.bus, BUS_ROLE_FSW, &bus, err, sizeof err) != 0) {
         fprintf(stderr, "edl-fsw: %s\n", err);
         return 1;
     }
+    cli_bus_describe(&cli.bus, where, sizeof where);
     if (!cli.quiet) {
-        fprintf(stderr, "edl-fsw: waiting for a plant on DDS domain %u (run %s)\n",
-                bus_opt.domain_id, cli.app.run_id != 0u ? "pinned" : "any");
+        fprintf(stderr, "edl-fsw: waiting for a plant on %s (run %s)\n", where,
+                cli.app.run_id != 0u ? "pinned" : "any");
     }
     fsw_app_result_t res;
     fsw_app_run(bus, &cli.app, &res);
+    bus_can_stats_t can;
+    bool have_can = bus_can_get_stats(bus, &can) == BUS_OK;
     bus_close(bus);
     if (res.exit_code != 0 || !cli.quiet) {
         fprintf(stderr,
@@ -128,6 +124,14 @@ int main(int argc, char **argv)
                 (unsigned long long)res.counters.foreign_ignored,
                 (unsigned long long)res.counters.stale_ignored,
                 (unsigned long long)res.counters.unexpected);
+    }
+    if (have_can && (res.exit_code != 0 || !cli.quiet)) {
+        fprintf(stderr,
+                "edl-fsw: can: %llu transfers received; rejected %llu CRC, %llu sequence, %llu "
+                "length; %llu error frames\n",
+                (unsigned long long)can.rx.transfers, (unsigned long long)can.rx.rejected_crc,
+                (unsigned long long)can.rx.rejected_sequence,
+                (unsigned long long)can.rx.rejected_length, (unsigned long long)can.error_frames);
     }
     return res.exit_code == 0 ? 0 : 1;
 }

@@ -309,6 +309,7 @@ static void finish_summary(run_t *r)
     s->orbit_ref_radius_m = ps->planet.eq_radius_m;
     s->envelope_violations = ps->aero.envelope_violations;
     s->counters = r->lockstep.counters;
+    s->have_can = bus_can_get_stats(r->lockstep.bus, &s->can) == BUS_OK;
     s->wall_time_s = wall_now_s() - r->wall_start_s;
 }
 

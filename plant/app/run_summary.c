@@ -5,6 +5,8 @@
  */
 #include "run_summary.h"
 
+#include "can_catalogue.h"
+
 #include <cjson/cJSON.h>
 #include <errno.h>
 #include <math.h>
@@ -94,6 +96,56 @@ static void add_counters(cJSON *root, const run_summary_t *s)
     cJSON_AddNumberToObject(rt, "max", h->n > 0u ? (double)h->max_ns * 1e-3 : 0.0);
 }
 
+/* Frames per message, rejects, and the bus time they need: the load the bus would carry if the
+ * run went at its FSW frame rate in real time. */
+static void add_can(cJSON *root, const run_summary_t *s)
+{
+    const bus_can_stats_t *c = &s->can;
+    cJSON *j = cJSON_AddObjectToObject(root, "can");
+    cJSON_AddStringToObject(j, "frame_format", c->classic ? "classic" : "CAN FD");
+    cJSON_AddNumberToObject(j, "nominal_bitrate_bps", c->nominal_bitrate_bps);
+    if (!c->classic) {
+        cJSON_AddNumberToObject(j, "data_bitrate_bps", c->data_bitrate_bps);
+    }
+    size_t n;
+    const can_message_t *cat = can_catalogue(&n);
+    cJSON *tx = cJSON_AddObjectToObject(j, "frames_sent");
+    cJSON *rx = cJSON_AddObjectToObject(j, "frames_received");
+    for (size_t i = 0u; i < n; i++) {
+        char key[48];
+        snprintf(key, sizeof key, "%s_0x%03x", cat[i].name, cat[i].base_id);
+        if (c->tx_frames[i] > 0u) {
+            cJSON_AddNumberToObject(tx, key, (double)c->tx_frames[i]);
+        }
+        if (c->rx_frames[i] > 0u) {
+            cJSON_AddNumberToObject(rx, key, (double)c->rx_frames[i]);
+        }
+    }
+    cJSON *rej = cJSON_AddObjectToObject(j, "rejected");
+    cJSON_AddNumberToObject(rej, "crc", (double)c->rx.rejected_crc);
+    cJSON_AddNumberToObject(rej, "sequence", (double)c->rx.rejected_sequence);
+    cJSON_AddNumberToObject(rej, "length", (double)c->rx.rejected_length);
+    cJSON_AddNumberToObject(rej, "unknown_id", (double)c->rx.unknown_id);
+    cJSON_AddNumberToObject(j, "transfer_gaps", (double)c->rx.transfer_gaps);
+    cJSON_AddNumberToObject(j, "enobufs_retries", (double)c->enobufs_retries);
+    cJSON_AddNumberToObject(j, "error_frames", (double)c->error_frames);
+    cJSON_AddNumberToObject(j, "rx_queue_drops", (double)c->rx_queue_drops);
+    double per_frame_s = s->frames > 0u ? c->bus_time_s / (double)s->frames : 0.0;
+    cJSON_AddNumberToObject(j, "bus_time_per_fsw_frame_us", per_frame_s * 1e6);
+    cJSON_AddNumberToObject(j, "bus_load_at_fsw_rate", per_frame_s * s->scenario->fsw.frame_hz);
+    cJSON *link = cJSON_AddObjectToObject(j, "link");
+    cJSON_AddStringToObject(link, "state", c->link_state);
+    if (c->link_bitrate_bps > 0u) {
+        cJSON_AddNumberToObject(link, "bitrate_bps", c->link_bitrate_bps);
+    } else {
+        cJSON_AddStringToObject(link, "bitrate_bps", "n/a");
+    }
+    if (c->have_berr) {
+        cJSON_AddNumberToObject(link, "tx_errors", c->tx_errors);
+        cJSON_AddNumberToObject(link, "rx_errors", c->rx_errors);
+    }
+}
+
 static void add_run(cJSON *root, const run_summary_t *s)
 {
     char crc[16];
@@ -126,6 +178,9 @@ static cJSON *build(const run_summary_t *s)
         add_orbit(root, s);
     }
     add_counters(root, s);
+    if (s->have_can) {
+        add_can(root, s);
+    }
     add_run(root, s);
     return root;
 }

@@ -9,6 +9,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "bus.h"
 #include "lockstep.h"
 #include "orbit.h"
 #include "run_output.h"
@@ -41,6 +42,8 @@ typedef struct {
     uint64_t envelope_violations;
     lockstep_counters_t counters;
     const timing_hist_t *frame_round_trip; /* wall time from Sensors(k) out to frame k complete */
+    bool have_can;                         /* a CAN run: frame and reject counters below */
+    bus_can_stats_t can;
     uint32_t frames;
     double lockstep_wall_s; /* wall time of the frame loop (frames per second = frames / this) */
     uint64_t plant_steps;

@@ -6,9 +6,9 @@ target_include_directories(edl_run_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edl_run_common PUBLIC edl_plant_app edl_fsw_app)
 
 add_executable(edl edl_main.c two_process_run.c)
-target_link_libraries(edl PRIVATE edl_run_common)
+target_link_libraries(edl PRIVATE edl_run_common edl_cli)
 
-if(EDL_WITH_DDS)
+if(EDL_WITH_DDS OR EDL_WITH_CAN)
   add_executable(edl-plant edl_plant_main.c)
   target_link_libraries(edl-plant PRIVATE edl_run_common edl_cli)
   # The FSW process links the partition, its app layer and the bus: no plant, no files.

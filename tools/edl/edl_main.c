@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "bus.h"
+#include "cli_bus.h"
 #include "inproc_run.h"
 #include "run_common.h"
 #include "two_process_run.h"
@@ -25,18 +26,22 @@
 
 static void usage(FILE *f)
 {
-    fputs("usage: edl run SCENARIO [--out DIR] [--transport dds|inproc] [--domain N] [--quiet]\n"
+    fputs("usage: edl run SCENARIO [--out DIR] [--transport dds|can|inproc] [--domain N]\n"
+          "                [--can-if IF] [--can-classic] [--can-log FILE] [--quiet]\n"
           "       edl validate SCENARIO\n"
           "       edl --help | --version\n\n"
           "  run       fly the scenario: plant and flight software in lockstep, outputs\n"
           "            trajectory.csv, fsw.csv, summary.json in DIR (default out/<scenario>)\n"
           "  validate  check a scenario file; report every error as file:line:column: key: "
           "message\n\n"
-          "  --out DIR         output folder (created; previous run files replaced)\n"
-          "  --transport NAME  dds: edl-plant and edl-fsw processes over Cyclone DDS (default)\n"
-          "                    inproc: plant and FSW partitions in this process\n"
-          "  --domain N        DDS domain id (default: $EDL_DDS_DOMAIN, else 0)\n"
-          "  --quiet           no progress line\n\n"
+          "  --out DIR              output folder (created; previous run files replaced)\n"
+          "  --transport NAME       dds: edl-plant and edl-fsw processes over Cyclone DDS "
+          "(default)\n"
+          "                         can: the same two processes over SocketCAN\n"
+          "                         inproc: plant and FSW partitions in this process\n",
+          f);
+    fputs(CLI_BUS_USAGE, f);
+    fputs("  --quiet                no progress line\n\n"
           "Environment: EDL_DATA_DIR  data folder (default: the source tree's data/)\n"
           "             CYCLONEDDS_URI  replaces the built-in loopback-only DDS configuration\n"
           "Exit status: 0 success, 1 run failed, 2 bad input\n",
@@ -74,29 +79,18 @@ static int run_inproc(plant_setup_t *ps, plant_run_options_t *opt)
 }
 
 typedef struct {
-    const char *out_dir, *transport, *domain_arg;
+    const char *out_dir;
+    cli_bus_t bus; /* transport "inproc" is handled here, the others by cli_bus */
     bool quiet;
 } run_cli_t;
 
-static int cmd_run(const char *path, const run_cli_t *cli)
+static int cmd_run(const char *path, run_cli_t *cli)
 {
     static scenario_t scn;
     static plant_setup_t ps;
-    bool dds = strcmp(cli->transport, "dds") == 0;
-#ifndef EDL_HAVE_DDS
-    if (dds) {
-        fputs("edl: --transport dds: this edl was built without Cyclone DDS (EDL_WITH_DDS)\n",
-              stderr);
-        return EXIT_BAD_INPUT;
-    }
-#endif
-    if (!dds && strcmp(cli->transport, "inproc") != 0) {
-        fprintf(stderr, "edl: --transport %s: unknown (available: dds, inproc)\n", cli->transport);
-        return EXIT_BAD_INPUT;
-    }
+    bool inproc = strcmp(cli->bus.transport, "inproc") == 0;
     char err[160];
-    uint32_t domain = 0u;
-    if (dds && bus_dds_choose_domain(cli->domain_arg, &domain, err, sizeof err) != 0) {
+    if (!inproc && cli_bus_finish(&cli->bus, err, sizeof err) != 0) {
         fprintf(stderr, "edl: %s\n", err);
         return EXIT_BAD_INPUT;
     }
@@ -111,12 +105,12 @@ static int cmd_run(const char *path, const run_cli_t *cli)
         snprintf(out_dir, sizeof out_dir, "%s", cli->out_dir);
     }
     bool progress = run_progress_wanted(cli->quiet);
-    if (dds) {
-        two_process_options_t two = {path, out_dir, domain, run_new_id(), progress};
+    if (!inproc) {
+        two_process_options_t two = {path, out_dir, &cli->bus, run_new_id(), progress};
         return two_process_run(&two);
     }
-    plant_run_options_t opt = {out_dir,  "inproc", run_new_id(), run_default_timing(),
-                               progress, NULL};
+    plant_run_options_t opt = {out_dir, "inproc", run_new_id(), run_default_timing(), progress,
+                               NULL};
     return run_inproc(&ps, &opt);
 }
 
@@ -125,13 +119,14 @@ int main(int argc, char **argv)
     static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
                                              {"version", no_argument, NULL, 'V'},
                                              {"out", required_argument, NULL, 'o'},
-                                             {"transport", required_argument, NULL, 't'},
-                                             {"domain", required_argument, NULL, 'd'},
                                              {"quiet", no_argument, NULL, 'q'},
+                                             CLI_BUS_LONGOPTS,
                                              {NULL, 0, NULL, 0}};
-    run_cli_t cli = {NULL, DEFAULT_TRANSPORT, NULL, false};
+    run_cli_t cli = {NULL, {0}, false};
+    cli_bus_defaults(&cli.bus, DEFAULT_TRANSPORT);
+    char err[160] = "";
     int c;
-    while ((c = getopt_long(argc, argv, "ho:t:qV", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "ho:qV", longopts, NULL)) != -1) {
         switch (c) {
         case 'h':
             usage(stdout);
@@ -142,18 +137,18 @@ int main(int argc, char **argv)
         case 'o':
             cli.out_dir = optarg;
             break;
-        case 't':
-            cli.transport = optarg;
-            break;
-        case 'd':
-            cli.domain_arg = optarg;
-            break;
         case 'q':
             cli.quiet = true;
             break;
         default:
-            usage(stderr);
-            return EXIT_BAD_INPUT;
+            if (cli_bus_option(&cli.bus, c, optarg, err, sizeof err) != 1) {
+                if (c != '?') {
+                    fprintf(stderr, "edl: %s\n", err);
+                }
+                usage(stderr);
+                return EXIT_BAD_INPUT;
+            }
+            break;
         }
     }
     if (argc - optind == 2 && strcmp(argv[optind], "run") == 0) {

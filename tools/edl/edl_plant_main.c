@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * edl-plant: the plant process. Loads and checks the scenario, builds the models and the FSW
- * configuration table, opens the bus (Cyclone DDS), waits for a flight-software process,
+ * configuration table, opens the bus (Cyclone DDS or SocketCAN), waits for a flight-software
+ * process,
  * then owns time in lockstep (DESIGN §3) and writes trajectory.csv, fsw.csv, summary.json.
  * SIGINT/SIGTERM end the run cleanly at the next frame (outputs complete, summary says why).
  * Exit status: 0 completed, 1 run failed, 2 bad input or usage.
@@ -15,6 +16,7 @@
 
 #include "bus.h"
 #include "cli_args.h"
+#include "cli_bus.h"
 #include "run_common.h"
 
 static volatile sig_atomic_t interrupted;
@@ -27,14 +29,16 @@ static void on_signal(int sig)
 
 static void usage(FILE *f)
 {
-    fputs("usage: edl-plant SCENARIO [--out DIR] [--transport dds] [--domain N] [--run-id N]\n"
-          "                 [--startup-timeout S] [--quiet | --progress]\n\n"
-          "  --out DIR            output folder (default out/<scenario>)\n"
-          "  --transport NAME     dds (the only bus of this process)\n"
-          "  --domain N           DDS domain id (default: $EDL_DDS_DOMAIN, else 0)\n"
-          "  --run-id N           this run's id (default: a fresh one)\n"
-          "  --startup-timeout S  wait this long for the FSW process (default 30)\n"
-          "  --quiet | --progress no progress line | a progress line even off a terminal\n\n"
+    fputs("usage: edl-plant SCENARIO [--out DIR] [--transport dds|can] [--domain N] [--can-if IF]\n"
+          "                 [--can-classic] [--can-log FILE] [--run-id N] [--startup-timeout S]\n"
+          "                 [--reply-timeout S] [--quiet | --progress]\n\n"
+          "  --out DIR              output folder (default out/<scenario>)\n",
+          f);
+    fputs(CLI_BUS_USAGE, f);
+    fputs("  --run-id N             this run's id (default: a fresh one)\n"
+          "  --startup-timeout S    wait this long for the FSW process (default 30)\n"
+          "  --reply-timeout S      per attempt, 3 attempts a frame (default 2)\n"
+          "  --quiet | --progress   no progress line | a progress line even off a terminal\n\n"
           "Environment: EDL_DATA_DIR data folder; CYCLONEDDS_URI replaces the built-in\n"
           "loopback-only DDS configuration\n"
           "Exit status: 0 success, 1 run failed, 2 bad input\n",
@@ -42,9 +46,10 @@ static void usage(FILE *f)
 }
 
 typedef struct {
-    const char *scenario, *out_dir, *domain_arg;
+    const char *scenario, *out_dir;
+    cli_bus_t bus;
     uint32_t run_id;
-    int64_t startup_timeout_ns;
+    lockstep_timing_t timing;
     bool quiet, progress;
 } plant_cli_t;
 
@@ -53,10 +58,10 @@ static int parse(int argc, char **argv, plant_cli_t *cli)
 {
     static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
                                              {"out", required_argument, NULL, 'o'},
-                                             {"transport", required_argument, NULL, 't'},
-                                             {"domain", required_argument, NULL, 'd'},
+                                             CLI_BUS_LONGOPTS,
                                              {"run-id", required_argument, NULL, 'r'},
                                              {"startup-timeout", required_argument, NULL, 's'},
+                                             {"reply-timeout", required_argument, NULL, 'R'},
                                              {"quiet", no_argument, NULL, 'q'},
                                              {"progress", no_argument, NULL, 'p'},
                                              {NULL, 0, NULL, 0}};
@@ -70,20 +75,15 @@ static int parse(int argc, char **argv, plant_cli_t *cli)
         case 'o':
             cli->out_dir = optarg;
             break;
-        case 't':
-            if (strcmp(optarg, "dds") != 0) {
-                snprintf(err, sizeof err, "--transport %s: edl-plant speaks dds", optarg);
-                rc = -1;
-            }
-            break;
-        case 'd':
-            cli->domain_arg = optarg;
-            break;
         case 'r':
             rc = cli_parse_u32("--run-id", optarg, &cli->run_id, err, sizeof err);
             break;
         case 's':
-            rc = cli_parse_seconds("--startup-timeout", optarg, &cli->startup_timeout_ns, err,
+            rc = cli_parse_seconds("--startup-timeout", optarg, &cli->timing.startup_timeout_ns,
+                                   err, sizeof err);
+            break;
+        case 'R':
+            rc = cli_parse_seconds("--reply-timeout", optarg, &cli->timing.reply_timeout_ns, err,
                                    sizeof err);
             break;
         case 'q':
@@ -92,12 +92,14 @@ static int parse(int argc, char **argv, plant_cli_t *cli)
         case 'p':
             cli->progress = true;
             break;
-        default:
-            rc = -1;
+        default: {
+            int b = cli_bus_option(&cli->bus, c, optarg, err, sizeof err);
+            rc = b == 1 ? 0 : -1;
             break;
         }
+        }
     }
-    if (rc == 0 && argc - optind == 1) {
+    if (rc == 0 && argc - optind == 1 && cli_bus_finish(&cli->bus, err, sizeof err) == 0) {
         cli->scenario = argv[optind];
         return 0;
     }
@@ -112,30 +114,24 @@ int main(int argc, char **argv)
 {
     static scenario_t scn;
     static plant_setup_t ps;
-    lockstep_timing_t timing = run_default_timing();
-    plant_cli_t cli = {NULL, NULL, NULL, 0u, timing.startup_timeout_ns, false, false};
+    plant_cli_t cli = {NULL, NULL, {0}, 0u, run_default_timing(), false, false};
+    cli_bus_defaults(&cli.bus, "dds");
     int rc = parse(argc, argv, &cli);
     if (rc != 0) {
         return rc == 1 ? 0 : EXIT_BAD_INPUT;
-    }
-    char err[256];
-    bus_dds_options_t bus_opt = {BUS_ROLE_PLANT, 0u};
-    if (bus_dds_choose_domain(cli.domain_arg, &bus_opt.domain_id, err, sizeof err) != 0) {
-        fprintf(stderr, "edl-plant: %s\n", err);
-        return EXIT_BAD_INPUT;
     }
     rc = run_load(cli.scenario, &scn, &ps);
     if (rc != 0) {
         return rc;
     }
-    char out_dir[600];
+    char out_dir[600], err[256];
     if (cli.out_dir == NULL) {
         run_default_out_dir(&scn, out_dir, sizeof out_dir);
     } else {
         snprintf(out_dir, sizeof out_dir, "%s", cli.out_dir);
     }
     bus_t *bus = NULL;
-    if (bus_dds_open(&bus_opt, &bus, err, sizeof err) != BUS_OK) {
+    if (cli_bus_open(&cli.bus, BUS_ROLE_PLANT, &bus, err, sizeof err) != 0) {
         fprintf(stderr, "edl-plant: %s\n", err);
         return EXIT_RUN_FAILED;
     }
@@ -144,11 +140,10 @@ int main(int argc, char **argv)
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    timing.startup_timeout_ns = cli.startup_timeout_ns;
     plant_run_options_t opt = {out_dir,
-                               "dds",
+                               cli.bus.transport,
                                cli.run_id != 0u ? cli.run_id : run_new_id(),
-                               timing,
+                               cli.timing,
                                cli.progress || run_progress_wanted(cli.quiet),
                                &interrupted};
     plant_result_t res;

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Two-process run (see two_process_run.h): starts edl-plant and edl-fsw from the folder of
+ * Two-process run (see two_process_run.h): starts edl-plant and edl-fsw (with the same bus
+ * options, the CAN log to the plant only) from the folder of
  * the running edl, forwards every line they print with a "[plant] " / "[fsw] " prefix
  * (stdout to stdout, stderr to stderr; a carriage-return progress line stays one line), waits
  * for both and reports each exit status. After the plant has exited the FSW gets a grace
@@ -219,20 +220,15 @@ int two_process_run(const two_process_options_t *opt)
     }
     snprintf(plant_path, sizeof plant_path, "%s/edl-plant", dir);
     snprintf(fsw_path, sizeof fsw_path, "%s/edl-fsw", dir);
-    char domain[16], run_id[16];
-    snprintf(domain, sizeof domain, "%u", opt->domain_id);
+    char run_id[16], plant_store[3][32], fsw_store[3][32];
     snprintf(run_id, sizeof run_id, "%u", opt->run_id);
-    char *plant_argv[] = {plant_path,
-                          (char *)opt->scenario,
-                          "--out",
-                          (char *)opt->out_dir,
-                          "--domain",
-                          domain,
-                          "--run-id",
-                          run_id,
-                          opt->progress ? "--progress" : "--quiet",
-                          NULL};
-    char *fsw_argv[] = {fsw_path, "--domain", domain, "--run-id", run_id, "--quiet", NULL};
+    char *plant_argv[24] = {plant_path, (char *)opt->scenario, "--out", (char *)opt->out_dir,
+                            "--run-id", run_id, opt->progress ? "--progress" : "--quiet"};
+    char *fsw_argv[24] = {fsw_path, "--run-id", run_id, "--quiet"};
+    int pn = cli_bus_args(opt->bus, true, plant_argv, 7, plant_store);
+    int fn = cli_bus_args(opt->bus, false, fsw_argv, 4, fsw_store);
+    plant_argv[pn] = NULL;
+    fsw_argv[fn] = NULL;
     child_t plant = {
         "plant", -1, false, 0, {-1, stdout, "[plant] ", "", 0u}, {-1, stderr, "[plant] ", "", 0u}};
     child_t fsw = {
@@ -258,8 +254,10 @@ int two_process_run(const two_process_options_t *opt)
     describe(&fsw, f_text, sizeof f_text);
     int p_code = exit_code_of(&plant), f_code = exit_code_of(&fsw);
     bool ok = p_code == 0 && f_code == 0;
-    fprintf(ok ? stdout : stderr, "edl: %s; %s (dds domain %u, run %u)\n", p_text, f_text,
-            opt->domain_id, opt->run_id);
+    char where[64];
+    cli_bus_describe(opt->bus, where, sizeof where);
+    fprintf(ok ? stdout : stderr, "edl: %s; %s (%s, run %u)\n", p_text, f_text, where,
+            opt->run_id);
     if (p_code == EXIT_BAD_INPUT) {
         return EXIT_BAD_INPUT;
     }

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * `edl run --transport dds`: plant and flight software as two processes (edl-plant and
- * edl-fsw, DESIGN §2) talking over Cyclone DDS in lockstep; edl supervises them.
+ * `edl run --transport dds|can`: plant and flight software as two processes (edl-plant and
+ * edl-fsw, DESIGN §2) talking over Cyclone DDS or SocketCAN in lockstep; edl supervises them.
  */
 #ifndef EDL_TWO_PROCESS_RUN_H
 #define EDL_TWO_PROCESS_RUN_H
@@ -9,10 +9,12 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "cli_bus.h"
+
 typedef struct {
     const char *scenario; /* already validated by the caller */
     const char *out_dir;
-    uint32_t domain_id;
+    const cli_bus_t *bus; /* checked (cli_bus_finish); a CAN log is written by the plant */
     uint32_t run_id; /* given to both processes, so parallel runs on one domain never pair up */
     bool progress;
 } two_process_options_t;

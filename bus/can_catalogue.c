@@ -1,0 +1,188 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * CAN frame catalogue and payload codec (see can_catalogue.h). Identifiers, by priority:
+ *   0x080 Stop          plant -> FSW      0x280 TableLoad      plant -> FSW
+ *   0x100 Commands      FSW -> plant      0x300 Hello          plant -> FSW
+ *   0x180 Sensors       plant -> FSW      0x380 Hello          FSW -> plant
+ *   0x200 TableAck      FSW -> plant      0x400 FswTelemetry   FSW -> plant
+ * Field lists mirror idl/edl.idl (checked by tests/integration/check_idl.py).
+ */
+#include "can_catalogue.h"
+
+#include <string.h>
+
+#include "byte_codec.h"
+
+#define F(type_, member, ft, n) {#member, offsetof(type_, member), ft, n}
+
+static const can_field_t STOP[] = {F(bus_stop_t, reason, CAN_F_U32, 1)};
+
+static const can_field_t COMMANDS[] = {
+    F(bus_commands_t, cmd.bank_rad, CAN_F_F64, 1),
+    F(bus_commands_t, cmd.bank_rate_radps, CAN_F_F64, 1),
+    F(bus_commands_t, cmd.alpha_rad, CAN_F_F64, 1),
+    F(bus_commands_t, cmd.sideslip_rad, CAN_F_F64, 1),
+    F(bus_commands_t, cmd.use_trim, CAN_F_U32, 1),
+    F(bus_commands_t, cmd.throttle, CAN_F_F64, 1),
+    F(bus_commands_t, cmd.engine_on, CAN_F_U32, 1),
+    F(bus_commands_t, cmd.staging_request, CAN_F_U32, 1),
+    F(bus_commands_t, cmd.phase, CAN_F_U32, 1),
+    F(bus_commands_t, cmd.health, CAN_F_U32, 1),
+    F(bus_commands_t, telemetry_follows, CAN_F_U32, 1),
+};
+
+static const can_field_t SENSORS[] = {
+    F(fsw_sensors_t, t_ns, CAN_F_I64, 1),
+    F(fsw_sensors_t, pos_pci_m, CAN_F_F64, 3),
+    F(fsw_sensors_t, vel_pci_mps, CAN_F_F64, 3),
+    F(fsw_sensors_t, pos_pcpf_m, CAN_F_F64, 3),
+    F(fsw_sensors_t, vel_pcpf_mps, CAN_F_F64, 3),
+    F(fsw_sensors_t, sensed_accel_pci_mps2, CAN_F_F64, 3),
+    F(fsw_sensors_t, mass_kg, CAN_F_F64, 1),
+    F(fsw_sensors_t, status_flags, CAN_F_U32, 1),
+};
+
+static const can_field_t TABLE_ACK[] = {
+    F(bus_table_ack_t, table_crc, CAN_F_U32, 1),
+    F(bus_table_ack_t, status, CAN_F_U32, 1),
+};
+
+static const can_field_t TABLE_LOAD[] = {
+    F(bus_table_load_t, table_len, CAN_F_U32, 1),
+    F(bus_table_load_t, table_crc, CAN_F_U32, 1),
+    F(bus_table_load_t, segment_index, CAN_F_U32, 1),
+    F(bus_table_load_t, segment_count, CAN_F_U32, 1),
+    F(bus_table_load_t, segment_len, CAN_F_U32, 1),
+    F(bus_table_load_t, bytes, CAN_F_U8, BUS_TABLE_SEGMENT_BYTES),
+};
+
+static const can_field_t HELLO[] = {
+    F(bus_hello_t, role, CAN_F_U32, 1),
+    F(bus_hello_t, protocol_version, CAN_F_U32, 1),
+    F(bus_hello_t, table_len, CAN_F_U32, 1),
+    F(bus_hello_t, table_crc, CAN_F_U32, 1),
+};
+
+static const can_field_t TELEMETRY[] = {
+    F(fsw_telemetry_t, frame, CAN_F_U32, 1),
+    F(fsw_telemetry_t, phase, CAN_F_U32, 1),
+    F(fsw_telemetry_t, guidance_bank_cmd_rad, CAN_F_F64, 1),
+    F(fsw_telemetry_t, ctrl_bnkcmd_rad, CAN_F_F64, 1),
+    F(fsw_telemetry_t, ctrl_bnkang_rad, CAN_F_F64, 1),
+    F(fsw_telemetry_t, ctrl_bnkdot_radps, CAN_F_F64, 1),
+    F(fsw_telemetry_t, nav_altitude_m, CAN_F_F64, 1),
+    F(fsw_telemetry_t, nav_velocity_mps, CAN_F_F64, 1),
+    F(fsw_telemetry_t, nav_sensed_accel_g, CAN_F_F64, 1),
+    F(fsw_telemetry_t, health, CAN_F_U32, 1),
+};
+
+#define N(a) (sizeof(a) / sizeof((a)[0]))
+
+static const can_message_t CATALOGUE[] = {
+    {BUS_MSG_STOP, BUS_ROLE_PLANT, "Stop", 0x080u, STOP, N(STOP)},
+    {BUS_MSG_COMMANDS, BUS_ROLE_FSW, "Commands", 0x100u, COMMANDS, N(COMMANDS)},
+    {BUS_MSG_SENSORS, BUS_ROLE_PLANT, "Sensors", 0x180u, SENSORS, N(SENSORS)},
+    {BUS_MSG_TABLE_ACK, BUS_ROLE_FSW, "TableAck", 0x200u, TABLE_ACK, N(TABLE_ACK)},
+    {BUS_MSG_TABLE_LOAD, BUS_ROLE_PLANT, "TableLoad", 0x280u, TABLE_LOAD, N(TABLE_LOAD)},
+    {BUS_MSG_HELLO, BUS_ROLE_PLANT, "Hello", 0x300u, HELLO, N(HELLO)},
+    {BUS_MSG_HELLO, BUS_ROLE_FSW, "Hello", 0x380u, HELLO, N(HELLO)},
+    {BUS_MSG_TELEMETRY, BUS_ROLE_FSW, "FswTelemetry", 0x400u, TELEMETRY, N(TELEMETRY)},
+};
+
+static size_t field_bytes(const can_field_t *f)
+{
+    size_t each = f->type == CAN_F_U8 ? 1u : f->type == CAN_F_U32 ? 4u : 8u;
+    return each * f->count;
+}
+
+size_t can_payload_bytes(const can_message_t *m)
+{
+    size_t bytes = sizeof(uint32_t) * 2u + sizeof(int64_t); /* header */
+    for (size_t k = 0u; k < m->n_fields; k++) {
+        bytes += field_bytes(&m->fields[k]);
+    }
+    return bytes;
+}
+
+const can_message_t *can_catalogue(size_t *n)
+{
+    *n = N(CATALOGUE);
+    return CATALOGUE;
+}
+
+const can_message_t *can_catalogue_find(bus_msg_type_t type, bus_role_t sender)
+{
+    size_t n;
+    const can_message_t *c = can_catalogue(&n);
+    for (size_t i = 0u; i < n; i++) {
+        if (c[i].type == type && c[i].sender == sender) {
+            return &c[i];
+        }
+    }
+    return NULL;
+}
+
+const can_message_t *can_catalogue_by_id(uint32_t can_id)
+{
+    size_t n;
+    const can_message_t *c = can_catalogue(&n);
+    for (size_t i = 0u; i < n; i++) {
+        if (can_id >= c[i].base_id && can_id < c[i].base_id + CAN_ID_STRIDE) {
+            return &c[i];
+        }
+    }
+    return NULL;
+}
+
+size_t can_payload_encode(const can_message_t *m, const bus_msg_t *msg, uint8_t *buf)
+{
+    byte_writer_t w = byte_writer(buf, can_payload_bytes(m));
+    byte_put_u32(&w, msg->header.run_id);
+    byte_put_u32(&w, msg->header.seq);
+    byte_put_i64(&w, msg->header.t_ns);
+    const uint8_t *body = (const uint8_t *)&msg->body;
+    for (size_t k = 0u; k < m->n_fields; k++) {
+        const can_field_t *f = &m->fields[k];
+        for (uint32_t j = 0u; j < f->count; j++) {
+            const uint8_t *p = body + f->offset;
+            if (f->type == CAN_F_U8) {
+                buf[w.pos++] = p[j];
+            } else if (f->type == CAN_F_U32) {
+                uint32_t v;
+                memcpy(&v, p + 4u * j, sizeof v);
+                byte_put_u32(&w, v);
+            } else {
+                uint64_t v; /* int64 and double alike: the 8 bytes, bit-exact */
+                memcpy(&v, p + 8u * j, sizeof v);
+                byte_put_u64(&w, v);
+            }
+        }
+    }
+    return w.pos;
+}
+
+void can_payload_decode(const can_message_t *m, const uint8_t *buf, bus_msg_t *msg)
+{
+    memset(msg, 0, sizeof *msg);
+    msg->type = m->type;
+    byte_reader_t r = byte_reader(buf, can_payload_bytes(m));
+    msg->header.run_id = byte_get_u32(&r);
+    msg->header.seq = byte_get_u32(&r);
+    msg->header.t_ns = byte_get_i64(&r);
+    uint8_t *body = (uint8_t *)&msg->body;
+    for (size_t k = 0u; k < m->n_fields; k++) {
+        const can_field_t *f = &m->fields[k];
+        for (uint32_t j = 0u; j < f->count; j++) {
+            uint8_t *p = body + f->offset;
+            if (f->type == CAN_F_U8) {
+                p[j] = buf[r.pos++];
+            } else if (f->type == CAN_F_U32) {
+                uint32_t v = byte_get_u32(&r);
+                memcpy(p + 4u * j, &v, sizeof v);
+            } else {
+                uint64_t v = byte_get_u64(&r);
+                memcpy(p + 8u * j, &v, sizeof v);
+            }
+        }
+    }
+}

@@ -1,0 +1,57 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * The CAN frame catalogue of the bus messages (DESIGN §4; idl/edl.idl). Each message and
+ * direction has a base CAN identifier (11-bit; lower = higher priority: Stop and Commands
+ * first); frame i of a transfer goes out on base + i. A message travels as one transfer:
+ * its payload (header {run_id, seq, t_ns} then the body fields in IDL order, little-endian,
+ * doubles bit-exact) followed by the CRC-32 of the payload. The field lists below name the
+ * IDL fields one for one; tests/integration/check_idl.py checks them against the IDL.
+ */
+#ifndef EDL_CAN_CATALOGUE_H
+#define EDL_CAN_CATALOGUE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "bus_msg.h"
+
+#define CAN_ID_STRIDE      0x80u /* identifiers per message: at most 128 frames a transfer */
+#define CAN_PAYLOAD_MAX    1024u /* bytes of the largest message payload (checked at start) */
+
+typedef enum { CAN_F_U8 = 1, CAN_F_U32 = 4, CAN_F_I64 = 8, CAN_F_F64 = 9 } can_field_type_t;
+
+typedef struct {
+    const char *name; /* the IDL field name ("cmd.bank_rad" for a nested struct) */
+    size_t offset;    /* in the C body struct */
+    can_field_type_t type;
+    uint32_t count; /* array length (1 for a scalar) */
+} can_field_t;
+
+typedef struct {
+    bus_msg_type_t type;
+    bus_role_t sender;
+    const char *name; /* IDL struct */
+    uint32_t base_id;
+    const can_field_t *fields;
+    size_t n_fields;
+} can_message_t;
+
+/* The catalogue, in priority (identifier) order; n set to its length. */
+const can_message_t *can_catalogue(size_t *n);
+
+/* The entry for a message type and sender, or NULL. */
+const can_message_t *can_catalogue_find(bus_msg_type_t type, bus_role_t sender);
+
+/* The entry whose identifier range holds can_id (frame index = can_id - base_id), or NULL. */
+const can_message_t *can_catalogue_by_id(uint32_t can_id);
+
+/* Bytes of the payload (header + fields, without the CRC). */
+size_t can_payload_bytes(const can_message_t *m);
+
+/* Payload of msg (header + body) into buf; returns the length (can_payload_bytes). */
+size_t can_payload_encode(const can_message_t *m, const bus_msg_t *msg, uint8_t *buf);
+
+/* bus_msg_t from a payload of exactly can_payload_bytes(m) bytes. */
+void can_payload_decode(const can_message_t *m, const uint8_t *buf, bus_msg_t *msg);
+
+#endif
