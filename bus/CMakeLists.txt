@@ -25,7 +25,7 @@ endif()
 
 if(EDL_WITH_CAN)
   pkg_check_modules(SOCKETCAN REQUIRED IMPORTED_TARGET libsocketcan)
-  target_sources(edl_bus PRIVATE bus_can.c)
+  target_sources(edl_bus PRIVATE bus_can.c can_socket.c)
   target_link_libraries(edl_bus PRIVATE PkgConfig::SOCKETCAN)
   target_compile_definitions(edl_bus PUBLIC EDL_HAVE_CAN=1)
 endif()

@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: Apache-2.0
-"""Checks that idl/edl.idl and the C message structs say the same thing.
+"""Checks that idl/edl.idl, the C message structs and the CAN frame catalogue say the same thing.
 
 The IDL is the single source of truth for the bus messages; the C side (bus/bus_msg.h,
 fsw/core/fsw_types.h) must mirror it field for field: every IDL message is `Header header`
 followed by the fields of its C body struct, in the same order, with the same types and array
 sizes; nested structs likewise; the IDL constants equal their C #defines. The DDS backend
 copies samples by layout, so a drift here would corrupt data silently: this test fails first.
+The CAN catalogue (bus/can_catalogue.c) lists each message's fields for its wire codec: they
+must be the IDL's fields (nested structs flattened as "cmd.bank_rad"), in order, with the
+same types and counts, and every IDL message must have a CAN identifier.
 
 usage: check_idl.py SOURCE_DIR
 """
@@ -78,6 +81,45 @@ def parse_c(paths):
     return defines, structs
 
 
+CAN_TYPES = {"CAN_F_U8": "uint8_t", "CAN_F_U32": "uint32_t", "CAN_F_I64": "int64_t",
+             "CAN_F_F64": "double"}
+
+
+def flatten(idl, name, prefix=""):
+    """IDL fields of struct `name` with nested structs expanded, as (ctype, dotted name, dim)."""
+    out = []
+    for ctype, fname, dim in idl[name]:
+        nested = next((k for k, (c, _) in MIRRORS.items() if c == ctype and k in idl), None)
+        if nested is not None and ctype != "bus_header_t":
+            out += flatten(idl, nested, prefix + fname + ".")
+        else:
+            out.append((ctype, prefix + fname, dim or 1))
+    return out
+
+
+def check_can(src, idl, defines, errors):
+    text = strip_comments(open(f"{src}/bus/can_catalogue.c").read())
+    lists = {}
+    for m in re.finditer(r"static const can_field_t (\w+)\[\] = \{(.*?)\};", text, flags=re.S):
+        lists[m.group(1)] = [(CAN_TYPES[t], name, defines.get(n, None) or int(n))
+                             for _, name, t, n in re.findall(
+                                 r"F\((\w+),\s*([\w.]+),\s*(\w+),\s*(\w+)\)", m.group(2))]
+    entries = re.findall(r'\{BUS_MSG_\w+,\s*BUS_ROLE_\w+,\s*"(\w+)",\s*0x[0-9a-fA-F]+u,\s*(\w+),',
+                         text)
+    if not entries:
+        errors.append("can_catalogue.c: no catalogue entries found")
+    for msg, fields in entries:
+        if msg not in idl:
+            errors.append(f"CAN catalogue has {msg}, which the IDL does not define")
+            continue
+        want = [f for f in flatten(idl, msg) if f[1] != "header"]
+        if lists.get(fields) != want:
+            errors.append(f"CAN fields {fields} of {msg}: {lists.get(fields)} but the IDL says {want}")
+    for name, (_, with_header) in MIRRORS.items():
+        if with_header and name not in {m for m, _ in entries}:
+            errors.append(f"IDL message {name} has no CAN identifier")
+
+
 def main():
     src = sys.argv[1]
     consts, idl = parse_idl(f"{src}/idl/edl.idl")
@@ -105,9 +147,10 @@ def main():
     for t in re.findall(r"(\w+)\s+\w+\s*;", union):
         if t not in mirrored:
             errors.append(f"bus_msg_t carries {t}, which has no IDL message")
+    check_can(src, idl, defines, errors)
     for e in errors:
         print("MISMATCH:", e)
-    print(f"{len(MIRRORS)} structs, {len(CONSTANTS)} constants checked: "
+    print(f"{len(MIRRORS)} structs, {len(CONSTANTS)} constants and the CAN catalogue checked: "
           f"{'ok' if not errors else f'{len(errors)} mismatches'}")
     return 1 if errors else 0
 

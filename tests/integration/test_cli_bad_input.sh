@@ -35,6 +35,29 @@ grep -qF "missing.yaml: cannot open" "$work/m.err"; check "missing file message"
 check "unknown command exit" $([ $rc -eq 2 ]; echo $?) "exit $rc"
 "$edl" run "$src/scenarios/mer_ballistic.yaml" --transport carrier-pigeon --out "$work/p" 2>"$work/p.err"; rc=$?
 check "unknown transport exit" $([ $rc -eq 2 ] && [ ! -e "$work/p" ]; echo $?) "exit $rc"
+# Bad bus options: refused with the option named, before any process starts or file is written.
+bindir=$(dirname "$edl")
+mer=$src/scenarios/mer_ballistic.yaml
+while IFS='|' read -r args expected; do
+  # shellcheck disable=SC2086
+  "$edl" run "$mer" $args --out "$work/o" >/dev/null 2>"$work/o.err"; rc=$?
+  check "edl run $args exit" $([ $rc -eq 2 ] && [ ! -e "$work/o" ]; echo $?) "exit $rc"
+  grep -qF -- "$expected" "$work/o.err"; check "edl run $args message" $? "$(cat "$work/o.err")"
+done <<'CASES'
+--domain 231|--domain: '231' is not a DDS domain id (0..230)
+--domain -1|--domain: '-1' is not a DDS domain id
+--transport can --domain 3|--domain is a DDS option
+--can-log x.log|--can-log and --can-classic need --transport can
+--transport can --can-bitrate fast|--can-bitrate: 'fast' is not a bit rate
+CASES
+EDL_DDS_DOMAIN=banana "$edl" run "$mer" --out "$work/o" 2>"$work/e.err"; rc=$?
+check "bad EDL_DDS_DOMAIN" $([ $rc -eq 2 ] && grep -qF "EDL_DDS_DOMAIN: 'banana'" "$work/e.err"; echo $?) "exit $rc: $(cat "$work/e.err")"
+if [ -x "$bindir/edl-fsw" ]; then
+  "$bindir/edl-fsw" --frame-timeout -3 2>"$work/f.err"; rc=$?
+  check "edl-fsw bad timeout" $([ $rc -eq 2 ] && grep -qF -- "--frame-timeout: '-3'" "$work/f.err"; echo $?) "exit $rc: $(cat "$work/f.err")"
+  "$bindir/edl-plant" "$work/missing.yaml" 2>"$work/pl.err"; rc=$?
+  check "edl-plant bad scenario" $([ $rc -eq 2 ] && grep -qF "missing.yaml: cannot open" "$work/pl.err"; echo $?) "exit $rc"
+fi
 "$edl" --help | grep -q "usage: edl run"; check "--help" $? "no usage text"
 "$edl" --version | grep -qE "^edl [0-9]+\.[0-9]+\.[0-9]+$"; check "--version" $? "bad version line"
 

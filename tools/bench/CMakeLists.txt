@@ -1,3 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 add_executable(edl-bench edl_bench.c)
 target_link_libraries(edl-bench PRIVATE edl_run_common)
+if(EDL_WITH_CAN)
+  # The raw SocketCAN round trip of a Sensors/Commands-sized exchange (run inside the vcan VM).
+  add_executable(edl-can-pingpong can_pingpong.c)
+  target_link_libraries(edl-can-pingpong PRIVATE edl_bus edl_rt)
+endif()

@@ -8,3 +8,5 @@ if(EDL_WITH_DDS)
   edl_unit_test(test_dds SOURCES test_dds.c LIBS edl_fsw_app edl_bus Threads::Threads)
   set_tests_properties(test_dds PROPERTIES TIMEOUT 120)
 endif()
+# The CAN catalogue and transfer codec, without sockets (runs on any host).
+edl_unit_test(test_can_codec SOURCES test_can_codec.c LIBS edl_bus)

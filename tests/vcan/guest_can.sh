@@ -1,0 +1,141 @@
+#!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
+# The CAN transport tests, run inside the vcan VM (tests/vcan/run_in_vm.sh) or natively on a
+# host with vcan0 and vcan1. POSIX sh (busybox ash). Checks, with outputs compared byte for byte
+# against the in-process run of the same scenario:
+#  1. CAN FD and 2. classic CAN runs (edl run --transport can) are bit-identical to inproc;
+#  3. frames injected on our identifiers with a bad CRC, a broken sequence and a wrong length
+#     are rejected and counted by both sides, and the result is unchanged;
+#  4. a killed FSW: the plant stops within its timeout naming the frame, outputs complete;
+#  5. the candump log of run 1, replayed with canplayer onto vcan1, decodes to the same
+#     messages as the log itself;
+#  6. benchmark: lockstep frames/s over vcan against the raw frame round trip of the same
+#     sizes, and the bus time per FSW frame at 1 Mbit/s (classic) and 1/5 Mbit/s (FD).
+# usage: guest_can.sh BIN_DIR SOURCE_DIR   (BIN_DIR holds edl, edl-plant, edl-fsw,
+#        edl-candecode and edl-can-pingpong)
+bin=$1
+src=$2
+work=/tmp/edl-can
+rm -rf "$work"
+mkdir -p "$work"
+passed=0
+failed=0
+check() {
+  if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok: $1"; else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
+}
+mer=$src/scenarios/mer_ballistic.yaml
+long=$src/tests/integration/fixtures/long_orbit.yaml
+light=$src/tools/bench/dds_light.yaml
+json_num() { # file key: the first number after "key":
+  tr -d '\t' <"$1" | grep -o "\"$2\":[-0-9.e+]*" | head -1 | cut -d: -f2
+}
+same_as() { # case refdir dir
+  for f in trajectory.csv fsw.csv; do
+    cmp -s "$2/$f" "$3/$f"; check "$1: $f bit-identical to inproc" $? "differs"
+  done
+}
+complete_csv() { # case file
+  [ "$(tail -c1 "$2" | od -An -c | tr -d ' ')" = '\n' ]; check "$1: $(basename "$2") ends a line" $? "cut mid-line"
+  awk -F, 'NR==1{n=NF} NF!=n{bad=1} END{exit bad}' "$2"; check "$1: $(basename "$2") rows" $? "ragged"
+}
+hex() { head -c "$1" /dev/urandom | od -An -tx1 | tr -d ' \n'; }
+zeros() { printf "%0$(($1 * 2))d" 0; }
+
+"$bin/edl" run "$mer" --transport inproc --out "$work/ref" --quiet >/dev/null 2>&1
+check "inproc reference" $? "failed"
+"$bin/edl" run "$light" --transport inproc --out "$work/ref_light" --quiet >/dev/null 2>&1
+
+# 1, 2: CAN FD and classic CAN.
+"$bin/edl" run "$mer" --transport can --can-if vcan0 --can-log "$work/fd.log" --out "$work/fd" --quiet >"$work/fd.out" 2>&1
+check "CAN FD run" $? "$(tail -3 "$work/fd.out")"
+same_as "CAN FD" "$work/ref" "$work/fd"
+grep -q '"frame_format":	"CAN FD"' "$work/fd/summary.json"; check "CAN FD summary" $? "no can section"
+"$bin/edl" run "$mer" --transport can --can-if vcan0 --can-classic --out "$work/classic" --quiet >"$work/classic.out" 2>&1
+check "classic CAN run" $? "$(tail -3 "$work/classic.out")"
+same_as "classic CAN" "$work/ref" "$work/classic"
+grep -q '"frame_format":	"classic"' "$work/classic/summary.json"; check "classic summary" $? "no can section"
+
+# 3: corrupted frames on our identifiers while a run goes on.
+"$bin/edl-fsw" --transport can --can-if vcan0 >"$work/inj.fsw" 2>&1 &
+fsw=$!
+"$bin/edl-plant" "$mer" --transport can --can-if vcan0 --reply-timeout 0.2 --out "$work/inj" --quiet >"$work/inj.plant" 2>&1 &
+plant=$!
+sleep 0.3
+i=0
+while [ $i -lt 12 ]; do
+  # to the FSW (Sensors 0x180..0x182: 64 + 64 + 48 bytes): a full transfer, wrong CRC
+  c=$(hex 1)
+  cansend vcan0 "180##1${c}$(hex 63)"; cansend vcan0 "181##1${c}$(hex 63)"; cansend vcan0 "182##1${c}$(hex 34)$(zeros 13)"
+  cansend vcan0 "181##1$(hex 64)"            # a middle frame alone: sequence
+  cansend vcan0 "180#0102030405060708"       # a classic frame on the FD link: length
+  # to the plant (Commands 0x100..0x101: 64 + 24 bytes): wrong CRC, wrong length
+  c=$(hex 1)
+  cansend vcan0 "100##1${c}$(hex 63)"; cansend vcan0 "101##1${c}$(hex 21)$(zeros 2)"
+  cansend vcan0 "101##1$(hex 8)"             # wrong length for the last frame
+  sleep 0.05
+  i=$((i + 1))
+done
+wait $plant; rc=$?; check "injection: plant completes" $rc "exit $rc: $(tail -3 "$work/inj.plant")"
+wait $fsw; rc=$?; check "injection: fsw completes" $rc "exit $rc: $(tail -3 "$work/inj.fsw")"
+same_as "injection" "$work/ref" "$work/inj"
+p_crc=$(json_num "$work/inj/summary.json" crc)
+p_len=$(json_num "$work/inj/summary.json" length)
+check "injection: plant counted CRC rejects" $([ "${p_crc:-0}" -gt 0 ]; echo $?) "crc=$p_crc"
+check "injection: plant counted length rejects" $([ "${p_len:-0}" -gt 0 ]; echo $?) "length=$p_len"
+f_line=$(grep "edl-fsw: can:" "$work/inj.fsw")
+f_crc=$(echo "$f_line" | sed -n 's/.*rejected \([0-9]*\) CRC.*/\1/p')
+f_seq=$(echo "$f_line" | sed -n 's/.* \([0-9]*\) sequence.*/\1/p')
+f_len=$(echo "$f_line" | sed -n 's/.* \([0-9]*\) length.*/\1/p')
+check "injection: fsw counted CRC, sequence and length rejects" \
+  $([ "${f_crc:-0}" -gt 0 ] && [ "${f_seq:-0}" -gt 0 ] && [ "${f_len:-0}" -gt 0 ]; echo $?) "$f_line"
+
+# 4: the FSW killed mid-run.
+"$bin/edl-plant" "$long" --transport can --can-if vcan0 --out "$work/kill" --quiet >"$work/kill.plant" 2>&1 &
+plant=$!
+"$bin/edl-fsw" --transport can --can-if vcan0 --quiet >/dev/null 2>&1 &
+fsw=$!
+sleep 2
+kill -9 $fsw
+t0=$(date +%s)
+wait $plant; rc=$?
+t1=$(date +%s)
+check "killed fsw: plant exit 1" $([ $rc -eq 1 ]; echo $?) "exit $rc"
+check "killed fsw: plant stopped within its timeout" $([ $((t1 - t0)) -le 8 ]; echo $?) "took $((t1 - t0)) s"
+grep -Eq "can: no Commands for frame [0-9]+ \(t = [0-9.]+ s\) after 3 attempts" "$work/kill.plant"
+check "killed fsw: message names transport, frame and time" $? "$(cat "$work/kill.plant")"
+grep -q '"stop_reason":	"fsw_timeout"' "$work/kill/summary.json"; check "killed fsw: summary" $? "no fsw_timeout"
+complete_csv "killed fsw" "$work/kill/trajectory.csv"
+complete_csv "killed fsw" "$work/kill/fsw.csv"
+
+# 5: the candump log replays and decodes to the same messages.
+"$bin/edl-candecode" --log "$work/fd.log" >"$work/decoded_log.txt" 2>"$work/decode_log.err"
+check "log decodes" $? "$(cat "$work/decode_log.err")"
+"$bin/edl-candecode" --if vcan1 --idle-timeout 3 >"$work/decoded_live.txt" 2>"$work/decode_live.err" &
+dec=$!
+sleep 0.3
+canplayer -I "$work/fd.log" vcan1=vcan0
+wait $dec
+n_log=$(wc -l <"$work/decoded_log.txt")
+check "log holds the run's messages" $([ "$n_log" -gt 20000 ]; echo $?) "$n_log messages"
+cmp -s "$work/decoded_log.txt" "$work/decoded_live.txt"
+check "canplayer replay decodes to the same messages" $? "$(wc -l <"$work/decoded_live.txt") live vs $n_log; $(cat "$work/decode_live.err")"
+grep -q "rejected 0 CRC, 0 sequence, 0 length, 0 unknown id" "$work/decode_log.err"
+check "log decodes with no rejects" $? "$(cat "$work/decode_log.err")"
+
+# 6: benchmark figures.
+for mode in fd classic; do
+  opt=""; [ $mode = classic ] && opt="--can-classic"
+  "$bin/edl" run "$light" --transport can --can-if vcan0 $opt --out "$work/bench_$mode" --quiet >/dev/null 2>&1
+  check "bench $mode run" $? "failed"
+  same_as "bench $mode" "$work/ref_light" "$work/bench_$mode"
+  fps=$(json_num "$work/bench_$mode/summary.json" frames_per_s)
+  p50=$(json_num "$work/bench_$mode/summary.json" p50)
+  bus_us=$(json_num "$work/bench_$mode/summary.json" bus_time_per_fsw_frame_us)
+  raw=$("$bin/edl-can-pingpong" vcan0 3000 $opt)
+  raw_rate=$(echo "$raw" | awk '{for (i = 1; i <= NF; i++) if ($i == "round") {print $(i-1); exit}}')
+  echo "bench: $mode lockstep $fps frames/s (round trip p50 $p50 us); $raw"
+  awk -v a="$fps" -v b="$raw_rate" -v m=$mode -v u="$bus_us" 'BEGIN{printf "bench: %s ratio %.0f %% of the raw round-trip rate; bus time %.1f us per FSW frame (%s)\n", m, 100*a/b, u, m=="fd" ? "1 Mbit/s arbitration, 5 Mbit/s data" : "1 Mbit/s"}'
+done
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
