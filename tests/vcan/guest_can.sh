@@ -11,10 +11,14 @@
 #     messages as the log itself;
 #  6. benchmark: lockstep frames/s over vcan against the raw frame round trip of the same
 #     sizes, and the bus time per FSW frame at 1 Mbit/s (classic) and 1/5 Mbit/s (FD).
-# usage: guest_can.sh BIN_DIR SOURCE_DIR   (BIN_DIR holds edl, edl-plant, edl-fsw,
-#        edl-candecode and edl-can-pingpong)
-bin=$1
-src=$2
+# Scenarios: tests/integration/fixtures/mer_short.yaml (2000 frames) and can_light.yaml, so the
+# emulated VM stays quick.
+# usage: guest_can.sh SOURCE_DIR EDL_BIN_DIR EDL_CANDECODE EDL_CAN_PINGPONG
+#        (EDL_BIN_DIR holds edl, edl-plant and edl-fsw)
+src=$1
+bin=$2
+candecode=$3
+pingpong=$4
 work=/tmp/edl-can
 rm -rf "$work"
 mkdir -p "$work"
@@ -23,9 +27,10 @@ failed=0
 check() {
   if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok: $1"; else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
 }
-mer=$src/scenarios/mer_ballistic.yaml
+mer=$src/tests/integration/fixtures/mer_short.yaml
 long=$src/tests/integration/fixtures/long_orbit.yaml
-light=$src/tools/bench/dds_light.yaml
+light=$src/tests/integration/fixtures/can_light.yaml
+section() { echo "--- $1 (guest time $(cut -d' ' -f1 /proc/uptime) s)"; }
 json_num() { # file key: the first number after "key":
   tr -d '\t' <"$1" | grep -o "\"$2\":[-0-9.e+]*" | head -1 | cut -d: -f2
 }
@@ -41,11 +46,13 @@ complete_csv() { # case file
 hex() { head -c "$1" /dev/urandom | od -An -tx1 | tr -d ' \n'; }
 zeros() { printf "%0$(($1 * 2))d" 0; }
 
+section references
 "$bin/edl" run "$mer" --transport inproc --out "$work/ref" --quiet >/dev/null 2>&1
 check "inproc reference" $? "failed"
 "$bin/edl" run "$light" --transport inproc --out "$work/ref_light" --quiet >/dev/null 2>&1
 
 # 1, 2: CAN FD and classic CAN.
+section "CAN FD and classic CAN"
 "$bin/edl" run "$mer" --transport can --can-if vcan0 --can-log "$work/fd.log" --out "$work/fd" --quiet >"$work/fd.out" 2>&1
 check "CAN FD run" $? "$(tail -3 "$work/fd.out")"
 same_as "CAN FD" "$work/ref" "$work/fd"
@@ -55,17 +62,23 @@ check "classic CAN run" $? "$(tail -3 "$work/classic.out")"
 same_as "classic CAN" "$work/ref" "$work/classic"
 grep -q '"frame_format":	"classic"' "$work/classic/summary.json"; check "classic summary" $? "no can section"
 
-# 3: corrupted frames on our identifiers while a run goes on.
+# 3: corrupted frames on our identifiers: whole transfers with a bad CRC before the run
+# starts (a transfer of separate cansend calls could not stay whole among the run's frames),
+# then single bad frames while it goes on.
+section "injected bad frames"
 "$bin/edl-fsw" --transport can --can-if vcan0 >"$work/inj.fsw" 2>&1 &
 fsw=$!
+sleep 0.3
+for i in 1 2 3; do
+  # to the FSW (Sensors 0x180..0x182: 64 + 64 + 48 bytes): a whole transfer, wrong CRC
+  c=$(hex 1)
+  cansend vcan0 "180##1${c}$(hex 63)"; cansend vcan0 "181##1${c}$(hex 63)"; cansend vcan0 "182##1${c}$(hex 34)$(zeros 13)"
+done
 "$bin/edl-plant" "$mer" --transport can --can-if vcan0 --reply-timeout 0.2 --out "$work/inj" --quiet >"$work/inj.plant" 2>&1 &
 plant=$!
 sleep 0.3
 i=0
-while [ $i -lt 12 ]; do
-  # to the FSW (Sensors 0x180..0x182: 64 + 64 + 48 bytes): a full transfer, wrong CRC
-  c=$(hex 1)
-  cansend vcan0 "180##1${c}$(hex 63)"; cansend vcan0 "181##1${c}$(hex 63)"; cansend vcan0 "182##1${c}$(hex 34)$(zeros 13)"
+while [ $i -lt 8 ]; do
   cansend vcan0 "181##1$(hex 64)"            # a middle frame alone: sequence
   cansend vcan0 "180#0102030405060708"       # a classic frame on the FD link: length
   # to the plant (Commands 0x100..0x101: 64 + 24 bytes): wrong CRC, wrong length
@@ -90,6 +103,7 @@ check "injection: fsw counted CRC, sequence and length rejects" \
   $([ "${f_crc:-0}" -gt 0 ] && [ "${f_seq:-0}" -gt 0 ] && [ "${f_len:-0}" -gt 0 ]; echo $?) "$f_line"
 
 # 4: the FSW killed mid-run.
+section "killed FSW"
 "$bin/edl-plant" "$long" --transport can --can-if vcan0 --out "$work/kill" --quiet >"$work/kill.plant" 2>&1 &
 plant=$!
 "$bin/edl-fsw" --transport can --can-if vcan0 --quiet >/dev/null 2>&1 &
@@ -108,34 +122,37 @@ complete_csv "killed fsw" "$work/kill/trajectory.csv"
 complete_csv "killed fsw" "$work/kill/fsw.csv"
 
 # 5: the candump log replays and decodes to the same messages.
-"$bin/edl-candecode" --log "$work/fd.log" >"$work/decoded_log.txt" 2>"$work/decode_log.err"
+section "candump log replay"
+"$candecode" --log "$work/fd.log" >"$work/decoded_log.txt" 2>"$work/decode_log.err"
 check "log decodes" $? "$(cat "$work/decode_log.err")"
-"$bin/edl-candecode" --if vcan1 --idle-timeout 3 >"$work/decoded_live.txt" 2>"$work/decode_live.err" &
+"$candecode" --if vcan1 --idle-timeout 3 >"$work/decoded_live.txt" 2>"$work/decode_live.err" &
 dec=$!
 sleep 0.3
 canplayer -I "$work/fd.log" vcan1=vcan0
 wait $dec
 n_log=$(wc -l <"$work/decoded_log.txt")
-check "log holds the run's messages" $([ "$n_log" -gt 20000 ]; echo $?) "$n_log messages"
+check "log holds the run's messages" $([ "$n_log" -gt 4000 ]; echo $?) "$n_log messages"
 cmp -s "$work/decoded_log.txt" "$work/decoded_live.txt"
 check "canplayer replay decodes to the same messages" $? "$(wc -l <"$work/decoded_live.txt") live vs $n_log; $(cat "$work/decode_live.err")"
 grep -q "rejected 0 CRC, 0 sequence, 0 length, 0 unknown id" "$work/decode_log.err"
 check "log decodes with no rejects" $? "$(cat "$work/decode_log.err")"
 
 # 6: benchmark figures.
+section "benchmark"
 for mode in fd classic; do
   opt=""; [ $mode = classic ] && opt="--can-classic"
-  "$bin/edl" run "$light" --transport can --can-if vcan0 $opt --out "$work/bench_$mode" --quiet >/dev/null 2>&1
-  check "bench $mode run" $? "failed"
+  "$bin/edl" run "$light" --transport can --can-if vcan0 $opt --out "$work/bench_$mode" --quiet >"$work/bench_$mode.out" 2>&1
+  check "bench $mode run" $? "$(tail -3 "$work/bench_$mode.out")"
   same_as "bench $mode" "$work/ref_light" "$work/bench_$mode"
   fps=$(json_num "$work/bench_$mode/summary.json" frames_per_s)
   p50=$(json_num "$work/bench_$mode/summary.json" p50)
   bus_us=$(json_num "$work/bench_$mode/summary.json" bus_time_per_fsw_frame_us)
-  raw=$("$bin/edl-can-pingpong" vcan0 3000 $opt)
-  raw_rate=$(echo "$raw" | awk '{for (i = 1; i <= NF; i++) if ($i == "round") {print $(i-1); exit}}')
+  raw=$("$pingpong" vcan0 1000 $opt)
+  raw_rate=$(echo "$raw" | awk '{for (i = 1; i <= NF; i++) if ($i == "trips/s") {print $(i-2); exit}}')
   echo "bench: $mode lockstep $fps frames/s (round trip p50 $p50 us); $raw"
   awk -v a="$fps" -v b="$raw_rate" -v m=$mode -v u="$bus_us" 'BEGIN{printf "bench: %s ratio %.0f %% of the raw round-trip rate; bus time %.1f us per FSW frame (%s)\n", m, 100*a/b, u, m=="fd" ? "1 Mbit/s arbitration, 5 Mbit/s data" : "1 Mbit/s"}'
 done
 
+section done
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

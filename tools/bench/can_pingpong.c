@@ -5,7 +5,7 @@
  * CAN FD or classic) and waits for the frames of a Commands-sized reply, which the echoer
  * writes as soon as it has read the last request frame; no reassembly, no CRC check, no
  * physics. Prints round trips per second and the round-trip p50/p99 (rt/timing_hist).
- * usage: edl-can-pingpong IF [ROUND_TRIPS (default 5000)] [--classic]
+ * usage: edl-can-pingpong IF [ROUND_TRIPS (default 5000)] [--can-classic]
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -78,9 +78,9 @@ int main(int argc, char **argv)
 {
     const char *ifname = argc > 1 ? argv[1] : NULL;
     long trips = argc > 2 && argv[2][0] != '-' ? atol(argv[2]) : 5000;
-    bool fd = !(argc > 2 && strcmp(argv[argc - 1], "--classic") == 0);
+    bool fd = !(argc > 2 && strcmp(argv[argc - 1], "--can-classic") == 0);
     if (ifname == NULL || trips < 1) {
-        fputs("usage: edl-can-pingpong IF [ROUND_TRIPS] [--classic]\n", stderr);
+        fputs("usage: edl-can-pingpong IF [ROUND_TRIPS] [--can-classic]\n", stderr);
         return 2;
     }
     can_wire_frame_t req[CAN_ID_STRIDE], rep[CAN_ID_STRIDE];
