@@ -3,7 +3,9 @@
  * Atmosphere model front end: configuration checks, dispatch on the model kind, and the two
  * analytic models. Exponential: rho = rho0 exp(-h/H), isothermal, P = rho R* T / M with
  * T = H g0 M / R* unless given (the isothermal hydrostatic solution, so dP/dh = -rho g0);
- * a = sqrt(gamma P / rho). US76 lives in atmos_us76.c, the Mars profile in atmos_mars.c.
+ * a = sqrt(gamma P / rho). US76 lives in atmos_us76.c, the tabulated bodies in
+ * atmos_profile.c, the GRAM-style variability (modes, perturbations, winds) in atmos_pert.c,
+ * the auxiliary profile in atmos_aux.c, the per-body variability curves in atmos_var.c.
  */
 #include "atmos.h"
 #include "atmos_internal.h"
@@ -66,17 +68,55 @@ static int init_kind(atmos_model_t *m, const char *data_dir, char *err, size_t e
     case ATMOS_EXPONENTIAL:
         return init_exponential(m, err, err_len);
     case ATMOS_EARTH_US76:
-        if (set_body_defaults(&m->cfg, ATMOS_US76_GAMMA, ATMOS_US76_M0_KGKMOL, err, err_len) != 0) {
+        if (set_body_defaults(&m->cfg, m->var->gamma, ATMOS_US76_M0_KGKMOL, err, err_len) != 0) {
             return -1;
         }
         return atmos_us76_init(m, data_dir, err, err_len);
     case ATMOS_MARS_MEAN:
-        if (set_body_defaults(&m->cfg, ATMOS_MARS_GAMMA, ATMOS_MARS_M_KGKMOL, err, err_len) != 0) {
+    case ATMOS_VENUS_MEAN:
+    case ATMOS_TITAN_MEAN:
+    case ATMOS_NEPTUNE_MEAN:
+    case ATMOS_URANUS_MEAN:
+    case ATMOS_JUPITER_MEAN:
+    case ATMOS_SATURN_MEAN:
+        /* The molecular weight is the profile's own (atmos_profile_init sets it). */
+        if (set_body_defaults(&m->cfg, m->var->gamma, 0.0, err, err_len) != 0) {
             return -1;
         }
-        return atmos_mars_init(m, data_dir, err, err_len);
+        return atmos_profile_init(m, data_dir, m->var->body, err, err_len);
     }
     return bad_config(err, err_len, "unknown model kind");
+}
+
+/* The GRAM-style options: ranges, and only where the body model has them. */
+static int check_variability(atmos_model_t *m, char *err, size_t err_len)
+{
+    atmos_config_t *c = &m->cfg;
+    if ((int)c->mode < (int)ATMOS_MODE_MEAN || (int)c->mode > (int)ATMOS_MODE_HIGH3) {
+        return bad_config(err, err_len, "mode must be 0..9 (IATMFL3)");
+    }
+    if (!(c->rpscale >= 0.0 && c->rpscale <= 2.0) || !(c->corlmin >= 0.0 && c->corlmin <= 1.0)) {
+        return bad_config(err, err_len, "rpscale must be in 0..2 and corlmin in 0..1");
+    }
+    if (!(c->fminmax >= -1.0 && c->fminmax <= 1.0)) {
+        return bad_config(err, err_len, "fminmax must be in -1..1");
+    }
+    const int gram = c->mode != ATMOS_MODE_MEAN || c->winds != ATMOS_WINDS_NONE ||
+                     c->fminmax != 0.0 || c->aux_profile[0] != '\0';
+    if (gram && m->var == NULL) {
+        return bad_config(err, err_len,
+                          "modes, winds, fminmax and the auxiliary profile need a body model "
+                          "(earth, mars, venus, titan, neptune, uranus, jupiter, saturn)");
+    }
+    if (c->fminmax != 0.0 && !m->var->has_fminmax) {
+        return bad_config(err, err_len, "fminmax exists only for titan and neptune");
+    }
+    if (c->aux_profile[0] != '\0' &&
+        !(c->aux_near_rad >= 0.0 && c->aux_far_rad >= c->aux_near_rad)) {
+        return bad_config(err, err_len, "auxiliary profile: need 0 <= near <= far");
+    }
+    m->needs_var = gram;
+    return 0;
 }
 
 int atmos_init(atmos_model_t *m, const atmos_config_t *cfg, const char *data_dir, char *err,
@@ -87,11 +127,15 @@ int atmos_init(atmos_model_t *m, const atmos_config_t *cfg, const char *data_dir
     }
     memset(m, 0, sizeof *m);
     err[0] = '\0';
-    if ((cfg->kind == ATMOS_EARTH_US76 || cfg->kind == ATMOS_MARS_MEAN) && data_dir == NULL) {
+    m->cfg = *cfg;
+    m->var = atmos_var_find(cfg->kind);
+    if (m->var != NULL && data_dir == NULL) {
+        memset(m, 0, sizeof *m);
         return bad_config(err, err_len, "data_dir is required for this model");
     }
-    m->cfg = *cfg;
-    if (init_kind(m, data_dir, err, err_len) != 0) {
+    if (init_kind(m, data_dir, err, err_len) != 0 || check_variability(m, err, err_len) != 0 ||
+        (m->cfg.aux_profile[0] != '\0' &&
+         atmos_aux_load(&m->aux, m->cfg.aux_profile, err, err_len) != 0)) {
         memset(m, 0, sizeof *m); /* a failed model evaluates as ATMOS_NONE, never half-loaded */
         return -1;
     }
@@ -111,15 +155,8 @@ static void exponential_eval(const atmos_model_t *m, double alt_m, atmos_point_t
     out->speed_of_sound_mps = sqrt(c->gamma * rt_over_m); /* = sqrt(gamma P / rho) */
 }
 
-void atmos_eval(const atmos_model_t *m, double alt_m, double lat_rad, double lon_rad,
-                atmos_point_t *out)
+static void mean_eval(const atmos_model_t *m, double alt_m, atmos_point_t *out)
 {
-    (void)lat_rad;
-    (void)lon_rad;
-    memset(out, 0, sizeof *out);
-    if (m == NULL || !isfinite(alt_m)) {
-        return;
-    }
     switch (m->cfg.kind) {
     case ATMOS_NONE:
         return;
@@ -130,7 +167,33 @@ void atmos_eval(const atmos_model_t *m, double alt_m, double lat_rad, double lon
         atmos_us76_eval(m, alt_m, out);
         return;
     case ATMOS_MARS_MEAN:
-        atmos_mars_eval(m, alt_m, out);
+    case ATMOS_VENUS_MEAN:
+    case ATMOS_TITAN_MEAN:
+    case ATMOS_NEPTUNE_MEAN:
+    case ATMOS_URANUS_MEAN:
+    case ATMOS_JUPITER_MEAN:
+    case ATMOS_SATURN_MEAN:
+        atmos_profile_eval(m, alt_m, out);
         return;
     }
+}
+
+void atmos_eval_perturbed(const atmos_model_t *m, const atmos_pert_t *pert, double alt_m,
+                          double lat_rad, double lon_rad, atmos_point_t *out)
+{
+    memset(out, 0, sizeof *out);
+    if (m == NULL || !isfinite(alt_m)) {
+        return;
+    }
+    mean_eval(m, alt_m, out);
+    out->density_mean_kgm3 = out->density_kgm3;
+    if (m->needs_var) {
+        atmos_gram_apply(m, pert, alt_m, lat_rad, lon_rad, out);
+    }
+}
+
+void atmos_eval(const atmos_model_t *m, double alt_m, double lat_rad, double lon_rad,
+                atmos_point_t *out)
+{
+    atmos_eval_perturbed(m, NULL, alt_m, lat_rad, lon_rad, out);
 }

@@ -13,7 +13,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define LINE_MAX_CHARS 1024
+#define LINE_MAX_CHARS       1024
+#define ATMOS_TABLE_MAX_COLS 8
 
 typedef struct {
     const char *path;
@@ -65,7 +66,8 @@ static int parse_row(const reader_t *r, const char *s, size_t n, double *v)
     return 0;
 }
 
-static int check_row(const reader_t *r, const double *v, size_t n, size_t row, double prev_alt)
+static int check_row(const reader_t *r, const double *v, size_t n, unsigned positive_mask,
+                     size_t row, double prev_alt)
 {
     char msg[96];
     for (size_t c = 0; c < n; c++) {
@@ -78,7 +80,7 @@ static int check_row(const reader_t *r, const double *v, size_t n, size_t row, d
         return fail(r, "altitude does not increase strictly");
     }
     for (size_t c = 1; c < n; c++) {
-        if (!(v[c] > 0.0)) {
+        if ((positive_mask & (1u << c)) != 0u && !(v[c] > 0.0)) {
             (void)snprintf(msg, sizeof msg, "column %zu must be > 0", c + 1);
             return fail(r, msg);
         }
@@ -87,10 +89,10 @@ static int check_row(const reader_t *r, const double *v, size_t n, size_t row, d
 }
 
 static int read_rows(reader_t *r, size_t n_cols, double *const cols[], const double scale[],
-                     size_t *n_rows)
+                     unsigned positive_mask, size_t *n_rows)
 {
     char buf[LINE_MAX_CHARS];
-    double v[8];
+    double v[ATMOS_TABLE_MAX_COLS];
     double prev_alt = 0.0;
     size_t row = 0;
     while (fgets(buf, sizeof buf, r->fp) != NULL) {
@@ -104,7 +106,8 @@ static int read_rows(reader_t *r, size_t n_cols, double *const cols[], const dou
         if (row >= ATMOS_MAX_ROWS) {
             return fail(r, "too many rows (limit ATMOS_MAX_ROWS)");
         }
-        if (parse_row(r, buf, n_cols, v) != 0 || check_row(r, v, n_cols, row, prev_alt) != 0) {
+        if (parse_row(r, buf, n_cols, v) != 0 ||
+            check_row(r, v, n_cols, positive_mask, row, prev_alt) != 0) {
             return -1;
         }
         prev_alt = v[0];
@@ -125,10 +128,10 @@ static int read_rows(reader_t *r, size_t n_cols, double *const cols[], const dou
 }
 
 int atmos_read_table(const char *path, size_t n_cols, double *const cols[], const double scale[],
-                     size_t *n_rows, char *err, size_t err_len)
+                     unsigned positive_mask, size_t *n_rows, char *err, size_t err_len)
 {
     reader_t r = {path, NULL, 0, err, err_len};
-    if (n_cols == 0 || n_cols > 8) {
+    if (n_cols == 0 || n_cols > ATMOS_TABLE_MAX_COLS) {
         return fail(&r, "internal error: bad column count");
     }
     r.fp = fopen(path, "r");
@@ -137,7 +140,7 @@ int atmos_read_table(const char *path, size_t n_cols, double *const cols[], cons
         (void)snprintf(msg, sizeof msg, "cannot open: %s", strerror(errno));
         return fail(&r, msg);
     }
-    int rc = read_rows(&r, n_cols, cols, scale, n_rows);
+    int rc = read_rows(&r, n_cols, cols, scale, positive_mask, n_rows);
     if (fclose(r.fp) != 0 && rc == 0) {
         r.line = 0;
         rc = fail(&r, "close failed");

@@ -1,10 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
-# Atmosphere model tests. test_atmos_mars compiles the Mars profile generator core
-# (tools/gen/mars_atmos_profile.c) to check data/atmos/mars_mean.txt byte for byte.
+# Atmosphere model tests. test_atmos_mars and test_atmos_bodies link the profile generator core
+# (tools/gen, edl_gen_atmos) to check each data/atmos/<body>_mean.txt byte for byte.
 edl_unit_test(test_atmos_us76 SOURCES test_atmos_us76.c LIBS edl_atmos)
 edl_unit_test(test_atmos_exponential SOURCES test_atmos_exponential.c LIBS edl_atmos)
-edl_unit_test(test_atmos_mars
-  SOURCES test_atmos_mars.c ${CMAKE_SOURCE_DIR}/tools/gen/mars_atmos_profile.c
-  LIBS edl_atmos)
-target_include_directories(test_atmos_mars PRIVATE ${CMAKE_SOURCE_DIR}/tools/gen)
+edl_unit_test(test_atmos_mars SOURCES test_atmos_mars.c LIBS edl_atmos edl_gen_atmos)
 edl_unit_test(test_atmos_errors SOURCES test_atmos_errors.c LIBS edl_atmos)
+edl_unit_test(test_atmos_bodies SOURCES test_atmos_bodies.c LIBS edl_atmos edl_gen_atmos)
+edl_unit_test(test_atmos_pert SOURCES test_atmos_pert.c LIBS edl_atmos)

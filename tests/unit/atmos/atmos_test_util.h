@@ -36,6 +36,9 @@ static inline atmos_model_t *atmos_test_model(const atmos_config_t *cfg)
     return m;
 }
 
+/* Universal gas constant of the models, J/(kmol K). */
+#define ATMOS_TEST_RSTAR 8314.46
+
 static inline double rel_err(double value, double expected)
 {
     return fabs(value / expected - 1.0);

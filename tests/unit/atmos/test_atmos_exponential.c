@@ -94,7 +94,7 @@ static void test_clamp_below_floor(void **state)
 static void test_none_and_nan(void **state)
 {
     (void)state;
-    static const atmos_point_t zero = {0.0, 0.0, 0.0, 0.0};
+    static const atmos_point_t zero = {0};
     const atmos_config_t none = {.kind = ATMOS_NONE};
     atmos_model_t *m = atmos_test_model(&none);
     atmos_point_t p;

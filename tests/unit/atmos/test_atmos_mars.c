@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * Mars mean profile: (a) data/atmos/mars_mean.txt is byte for byte what the generator core
- * (tools/gen/mars_atmos_profile.c, compiled into this test) writes; (b) the model reproduces
+ * (tools/gen/atmos_profile_gen.c, linked into this test) writes; (b) the model reproduces
  * the Mars-GRAM 18N Ls 5 checkpoints it was built from; (c) dP/dh = -rho g with
  * g = GM/(R+h)^2 between rows; plus the surface state and the behaviour outside the table.
  */
 #include "atmos_test_util.h"
-#include "mars_atmos_profile.h"
+#include "atmos_gen_test_util.h"
 
 #include <string.h>
 
@@ -23,32 +23,7 @@ static atmos_model_t *mars_model(void)
 static void test_file_matches_generator(void **state)
 {
     (void)state;
-    char path[1024];
-    (void)snprintf(path, sizeof path, "%s/atmos/mars_mean.txt", atmos_test_data_dir());
-    FILE *gen = tmpfile();
-    assert_non_null(gen);
-    assert_int_equal(mars_atmos_profile_write(gen, stderr), 0);
-    rewind(gen);
-    FILE *shipped = fopen(path, "rb");
-    assert_non_null(shipped);
-    long offset = 0;
-    long line = 1;
-    int a, b;
-    do {
-        a = fgetc(gen);
-        b = fgetc(shipped);
-        if (a != b) {
-            print_error("%s differs from the generator at byte %ld (line %ld): regenerate with "
-                        "edl-gen-mars-atmos > data/atmos/mars_mean.txt\n",
-                        path, offset, line);
-            fail();
-        }
-        line += (a == '\n');
-        offset++;
-    } while (a != EOF);
-    assert_true(line > 150);
-    assert_int_equal(fclose(shipped), 0);
-    assert_int_equal(fclose(gen), 0);
+    assert_file_matches_generator("mars");
 }
 
 /* (b) The checkpoints (Mars-GRAM mean, 18N, Ls 5). The profile is built to pass through them,
@@ -101,7 +76,8 @@ static void test_hydrostatic(void **state)
 }
 
 /* Surface: P0 = rho0 R* T0 / M = 1.47e-2 * 8314.46 * 214 / 43.34 = 603.50 Pa; speed of sound
- * sqrt(1.29 P / rho) = 230.1 m/s; both to their printed digits. gamma 1.29 is the default. */
+ * sqrt(1.29 P / rho) = 230.1 m/s; both to their printed digits. gamma 1.29 is the default;
+ * M is recovered from the first row (rho R* T / P) to the file's 7 digits. */
 static void test_surface_state(void **state)
 {
     (void)state;
@@ -110,7 +86,7 @@ static void test_surface_state(void **state)
     atmos_eval(m, 0.0, 0.0, 0.0, &p);
     assert_true(fabs(p.pressure_pa - 603.50) < 0.01);
     assert_true(fabs(p.speed_of_sound_mps - 230.1) < 0.05);
-    assert_true(m->cfg.gamma == 1.29 && m->cfg.mol_weight_kgkmol == 43.34);
+    assert_true(m->cfg.gamma == 1.29 && rel_err(m->cfg.mol_weight_kgkmol, 43.34) < 1e-6);
     free(m);
 }
 
