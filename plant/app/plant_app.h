@@ -24,6 +24,7 @@ typedef struct {
     scenario_t scenario;
     planet_t planet;
     atmos_model_t atmos;
+    atmos_pert_t atmos_pert; /* restarted from the seed by every plant_run */
     aero_model_t aero;
     dyn_env_t env;
     dyn_state_t initial;

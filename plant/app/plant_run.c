@@ -224,6 +224,9 @@ static int integrate_frame(run_t *r, uint32_t frame)
             fail(r, "bad_state", "the vehicle state became non-finite or left the geodesy domain");
             return -1;
         }
+        /* The perturbation follows the path: it moves once per step, to the step's start. */
+        atmos_pert_step(&r->ps->atmos_pert, &r->ps->atmos, aux.geodetic.alt_m, aux.geodetic.lat_rad,
+                        aux.geodetic.lon_rad, (double)dt * 1e-9);
         dyn_state_t after = r->state;
         r->state = before;
         if (at_step(r, &aux, sample && i == 0) != 0) {
@@ -325,6 +328,7 @@ void plant_run(plant_setup_t *ps, bus_t *bus, const plant_run_options_t *opt, pl
     r.ps = ps;
     r.opt = opt;
     r.state = ps->initial;
+    atmos_pert_init(&ps->atmos_pert, ps->scenario.atmosphere.seed); /* same seed, same air */
     r.wall_start_s = wall_now_s();
     r.summary.scenario = &ps->scenario;
     r.summary.transport = opt->transport_name;

@@ -30,8 +30,13 @@ static int setup_atmosphere(plant_setup_t *ps, const char *data_dir, char *err, 
     const scenario_t *s = &ps->scenario;
     atmos_config_t cfg;
     memset(&cfg, 0, sizeof cfg);
-    static const atmos_kind_t kinds[] = {ATMOS_NONE, ATMOS_EXPONENTIAL, ATMOS_EARTH_US76,
-                                         ATMOS_MARS_MEAN};
+    /* In scenario_atmos_t order. */
+    static const atmos_kind_t kinds[] = {ATMOS_NONE,         ATMOS_EXPONENTIAL, ATMOS_EARTH_US76,
+                                         ATMOS_MARS_MEAN,    ATMOS_VENUS_MEAN,  ATMOS_TITAN_MEAN,
+                                         ATMOS_NEPTUNE_MEAN, ATMOS_URANUS_MEAN, ATMOS_JUPITER_MEAN,
+                                         ATMOS_SATURN_MEAN};
+    static const atmos_winds_t winds[] = {ATMOS_WINDS_NONE, ATMOS_WINDS_MEAN,
+                                          ATMOS_WINDS_PERTURBED};
     cfg.kind = kinds[s->atmosphere.model];
     cfg.rho0_kgm3 = s->atmosphere.rho0_kgm3;
     cfg.scale_height_m = s->atmosphere.scale_height_m;
@@ -40,23 +45,22 @@ static int setup_atmosphere(plant_setup_t *ps, const char *data_dir, char *err, 
     cfg.gamma = ps->planet.gamma > 0.0 ? ps->planet.gamma : 1.4;
     cfg.mol_weight_kgkmol =
         ps->planet.mol_weight_kgkmol > 0.0 ? ps->planet.mol_weight_kgkmol : 28.9644;
-    if (cfg.kind != ATMOS_NONE && cfg.kind != ATMOS_EXPONENTIAL &&
-        !planet_has_atmosphere(&ps->planet)) {
-        snprintf(err, err_len, "%s: atmosphere.model: %s has no atmosphere", s->source_path,
-                 s->planet);
+    cfg.mode = (atmos_mode_t)s->atmosphere.mode;
+    cfg.rpscale = s->atmosphere.rpscale;
+    cfg.corlmin = s->atmosphere.corlmin;
+    cfg.winds = winds[s->atmosphere.winds];
+    cfg.fminmax = s->atmosphere.fminmax;
+    cfg.body_radius_m = ps->planet.eq_radius_m;
+    (void)snprintf(cfg.aux_profile, sizeof cfg.aux_profile, "%s", s->atmosphere.profile_file);
+    cfg.aux_near_rad = s->atmosphere.profile_near_rad;
+    cfg.aux_far_rad = s->atmosphere.profile_far_rad;
+    if (atmos_init(&ps->atmos, &cfg, data_dir, err, err_len) != 0) {
+        char why[400];
+        (void)snprintf(why, sizeof why, "%s", err);
+        (void)snprintf(err, err_len, "%s: atmosphere: %s", s->source_path, why);
         return -1;
     }
-    if (cfg.kind == ATMOS_EARTH_US76 && strcmp(s->planet, "earth") != 0) {
-        snprintf(err, err_len, "%s: atmosphere.model: earth (US76) needs planet: earth, not %s",
-                 s->source_path, s->planet);
-        return -1;
-    }
-    if (cfg.kind == ATMOS_MARS_MEAN && strcmp(s->planet, "mars") != 0) {
-        snprintf(err, err_len, "%s: atmosphere.model: mars needs planet: mars, not %s",
-                 s->source_path, s->planet);
-        return -1;
-    }
-    return atmos_init(&ps->atmos, &cfg, data_dir, err, err_len);
+    return 0;
 }
 
 static int setup_aero(plant_setup_t *ps, char *err, size_t err_len)
@@ -129,6 +133,7 @@ int plant_setup(plant_setup_t *ps, const scenario_t *scn, const char *data_dir, 
     e->omega_radps = scn->rotation ? ps->planet.omega_radps : 0.0;
     e->ellipsoid = planet_ellipsoid(&ps->planet);
     e->atmos = &ps->atmos;
+    e->atmos_pert = &ps->atmos_pert;
     e->aero = &ps->aero;
     e->ref_area_m2 = scn->vehicle.ref_area_m2;
     e->nose_radius_m = scn->vehicle.nose_radius_m;

@@ -33,7 +33,11 @@ static const char *const traj_names[TRAJ_COLUMNS] = {"time_s",
                                                      "temperature_k",
                                                      "speed_of_sound_mps",
                                                      "cd",
-                                                     "cl"};
+                                                     "cl",
+                                                     "density_ratio",
+                                                     "wind_east_mps",
+                                                     "wind_north_mps",
+                                                     "airspeed_mps"};
 
 const char *traj_column_name(int i)
 {
@@ -66,6 +70,12 @@ void traj_sample_fill(traj_sample_t *out, int64_t t_ns, const dyn_state_t *s, co
     v[TRAJ_SPEED_OF_SOUND_MPS] = aux->atmos.speed_of_sound_mps;
     v[TRAJ_CD] = aux->coeffs.cd;
     v[TRAJ_CL] = aux->coeffs.cl;
+    v[TRAJ_DENSITY_RATIO] = aux->atmos.density_mean_kgm3 > 0.0
+                                ? aux->atmos.density_kgm3 / aux->atmos.density_mean_kgm3
+                                : 0.0;
+    v[TRAJ_WIND_EAST_MPS] = aux->atmos.wind_east_mps;
+    v[TRAJ_WIND_NORTH_MPS] = aux->atmos.wind_north_mps;
+    v[TRAJ_AIRSPEED_MPS] = aux->airspeed_mps;
 }
 
 /* mkdir -p: creates each missing parent of path in turn. */

@@ -35,6 +35,10 @@ enum {
     TRAJ_SPEED_OF_SOUND_MPS,
     TRAJ_CD,
     TRAJ_CL,
+    TRAJ_DENSITY_RATIO,  /* DENSRAT: density / mean density (0 in vacuum) */
+    TRAJ_WIND_EAST_MPS,  /* WINDEW (0 unless atmosphere.winds is on) */
+    TRAJ_WIND_NORTH_MPS, /* WINDNS */
+    TRAJ_AIRSPEED_MPS,   /* speed relative to the air: Mach and q use it */
     TRAJ_COLUMNS
 };
 

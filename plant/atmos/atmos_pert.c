@@ -62,8 +62,8 @@ void atmos_pert_step(atmos_pert_t *p, const atmos_model_t *m, double alt_m, doub
                      double lon_rad, double dt_s)
 {
     const struct atmos_var_spec *v = m->var;
-    if (v == NULL || !isfinite(alt_m + lat_rad + lon_rad)) {
-        return;
+    if (v == NULL || !m->needs_var || !isfinite(alt_m + lat_rad + lon_rad)) {
+        return; /* nothing varies: the mean model needs no state */
     }
     if (p->started) {
         const double lz_m = atmos_curve_eval(&v->lz_km, alt_m) * 1e3;

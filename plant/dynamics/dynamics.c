@@ -1,10 +1,12 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * 3-DoF dynamics and RK4 (see dynamics.h). Aerodynamic force (report §5.1 conventions):
- *   D = q S C_D along -v_rel;  L = q S C_L along cos(bank) l0 + sin(bank) (v_rel^ x l0),
- * l0 = the unit vector normal to v_rel in the plane of r and v_rel (lift "up").
+ *   D = q S C_D along -v_air;  L = q S C_L along cos(bank) l0 + sin(bank) (v_air^ x l0),
+ * l0 = the unit vector normal to v_air in the plane of r and v_air (lift "up").
  * Sutton-Graves: q_dot = k sqrt(rho / r_n) V^3 (Sutton & Graves 1971, NASA TR R-376), k from
- * data/planets.txt.
+ * data/planets.txt. Winds (report NPC(6) = 4): v_air = v - w x r - W, W the atmosphere's east
+ * and north wind at the geodetic position, e = (-sin lon, cos lon, 0) and
+ * n = (-sin lat cos lon, -sin lat sin lon, cos lat) in planet-fixed axes.
  */
 #include "dynamics.h"
 
@@ -24,20 +26,21 @@ static vec3_t lift_direction(vec3_t r, vec3_t v_rel_unit, double bank_rad)
     return vec3_add(vec3_scale(up, cos(bank_rad)), vec3_scale(right, sin(bank_rad)));
 }
 
-/* Aerodynamic acceleration; with `full` also the derived outputs (g-load, heat rate). */
+/* Aerodynamic acceleration (air-relative velocity); with `full` also the derived outputs
+ * (g-load, heat rate). */
 static void aerodynamics(const dyn_env_t *env, const dyn_state_t *s, const dyn_controls_t *u,
                          dyn_aux_t *aux, bool full)
 {
-    double v_rel = aux->relative.speed_mps;
+    double v_air = aux->airspeed_mps;
     const atmos_point_t *a = &aux->atmos;
-    aux->mach = a->speed_of_sound_mps > 0.0 ? v_rel / a->speed_of_sound_mps : 0.0;
-    aux->dynamic_pressure_pa = 0.5 * a->density_kgm3 * v_rel * v_rel;
+    aux->mach = a->speed_of_sound_mps > 0.0 ? v_air / a->speed_of_sound_mps : 0.0;
+    aux->dynamic_pressure_pa = 0.5 * a->density_kgm3 * v_air * v_air;
     if (aux->dynamic_pressure_pa == 0.0) {
         aux->coeffs = (aero_coeffs_t){0.0, 0.0, 0.0, 0.0};
         aux->sensed_accel_mps2 = vec3_make(0.0, 0.0, 0.0);
     } else {
         aero_eval(env->aero, aux->mach, u->alpha_rad, &aux->coeffs);
-        vec3_t v_unit = vec3_unit(aux->v_rel_pci_mps);
+        vec3_t v_unit = vec3_unit(aux->v_air_pci_mps);
         double qs_over_m = aux->dynamic_pressure_pa * env->ref_area_m2 / s->mass_kg;
         vec3_t drag = vec3_scale(v_unit, -qs_over_m * aux->coeffs.cd);
         vec3_t lift =
@@ -47,8 +50,18 @@ static void aerodynamics(const dyn_env_t *env, const dyn_state_t *s, const dyn_c
     if (full) {
         aux->sensed_accel_g = vec3_norm(aux->sensed_accel_mps2) / DYN_G0_MPS2;
         aux->heat_rate_wm2 = env->planet->sutton_graves_k_si *
-                             sqrt(a->density_kgm3 / env->nose_radius_m) * v_rel * v_rel * v_rel;
+                             sqrt(a->density_kgm3 / env->nose_radius_m) * v_air * v_air * v_air;
     }
+}
+
+/* The wind (east, north at the geodetic point) as a PCI vector. */
+static vec3_t wind_pci(const geodetic_t *g, double east_mps, double north_mps, double rot_rad)
+{
+    const double sl = sin(g->lat_rad), cl = cos(g->lat_rad);
+    const double so = sin(g->lon_rad), co = cos(g->lon_rad);
+    vec3_t w = vec3_make(-east_mps * so - north_mps * sl * co, east_mps * co - north_mps * sl * so,
+                         north_mps * cl);
+    return frames_pcpf_to_pci(w, rot_rad);
 }
 
 /* Derivatives at (t, s). The intermediate RK4 stages need only the forces (full = false);
@@ -59,10 +72,13 @@ static int evaluate(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
     if (!isfinite(s->r_m.x + s->r_m.y + s->r_m.z + s->v_mps.x + s->v_mps.y + s->v_mps.z)) {
         return -1;
     }
-    aux->r_pcpf_m = frames_pci_to_pcpf(s->r_m, dyn_rotation_angle_rad(env, t_ns));
+    const double rot_rad = dyn_rotation_angle_rad(env, t_ns);
+    aux->r_pcpf_m = frames_pci_to_pcpf(s->r_m, rot_rad);
     if (geodesy_from_pcpf(&env->ellipsoid, aux->r_pcpf_m, &aux->geodetic) != 0) {
         return -1;
     }
+    atmos_eval_perturbed(env->atmos, env->atmos_pert, aux->geodetic.alt_m, aux->geodetic.lat_rad,
+                         aux->geodetic.lon_rad, &aux->atmos);
     aux->v_rel_pci_mps = frames_relative_velocity(s->r_m, s->v_mps, env->omega_radps);
     if (full) {
         aux->relative = frames_flight_angles(s->r_m, aux->v_rel_pci_mps);
@@ -70,8 +86,14 @@ static int evaluate(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
     } else {
         aux->relative.speed_mps = vec3_norm(aux->v_rel_pci_mps);
     }
-    atmos_eval(env->atmos, aux->geodetic.alt_m, aux->geodetic.lat_rad, aux->geodetic.lon_rad,
-               &aux->atmos);
+    aux->v_air_pci_mps = aux->v_rel_pci_mps;
+    aux->airspeed_mps = aux->relative.speed_mps;
+    if (aux->atmos.wind_east_mps != 0.0 || aux->atmos.wind_north_mps != 0.0) {
+        aux->v_air_pci_mps =
+            vec3_sub(aux->v_rel_pci_mps, wind_pci(&aux->geodetic, aux->atmos.wind_east_mps,
+                                                  aux->atmos.wind_north_mps, rot_rad));
+        aux->airspeed_mps = vec3_norm(aux->v_air_pci_mps);
+    }
     aerodynamics(env, s, u, aux, full);
     aux->gravity_mps2 = gravity_accel_pci(env->gravity, env->planet, s->r_m);
     d->dr_mps = s->v_mps;

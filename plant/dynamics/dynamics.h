@@ -2,8 +2,9 @@
  *
  * 3-DoF translational dynamics in planet-centred inertial (PCI) coordinates on a rotating
  * oblate planet (DESIGN §6): r' = v, v' = g(r) + a_aero, m' = 0 (no engines yet). The
- * atmosphere moves with the planet, so aerodynamics use v_rel = v - w x r. Lift is rotated
- * about v_rel by the bank angle (positive bank: lift to the right of the velocity).
+ * atmosphere moves with the planet and its winds, so aerodynamics use the air-relative
+ * v_air = v - w x r - wind. Lift is rotated
+ * about v_air by the bank angle (positive bank: lift to the right of the velocity).
  * Integration: classical fixed-step RK4 with an integer-nanosecond step (DESIGN §2).
  */
 #ifndef EDL_DYNAMICS_H
@@ -33,7 +34,8 @@ typedef struct {
     double omega_radps; /* planet rotation rate used by the plant (0 when off) */
     ellipsoid_t ellipsoid;
     const atmos_model_t *atmos;
-    aero_model_t *aero; /* mutable: counts envelope violations */
+    const atmos_pert_t *atmos_pert; /* perturbation state, advanced by the run loop; NULL = none */
+    aero_model_t *aero;             /* mutable: counts envelope violations */
     double ref_area_m2;
     double nose_radius_m;
 } dyn_env_t;
@@ -49,6 +51,8 @@ typedef struct {
     vec3_t r_pcpf_m;
     vec3_t v_rel_pci_mps;     /* planet-relative velocity, PCI components */
     flight_angles_t relative; /* planet-relative speed, FPA, azimuth */
+    vec3_t v_air_pci_mps;     /* velocity relative to the air (= v_rel - wind), PCI */
+    double airspeed_mps;      /* |v_air|: Mach, dynamic pressure, drag and heating use it */
     double inertial_speed_mps;
     atmos_point_t atmos;
     double mach;

@@ -27,9 +27,18 @@ typedef enum {
 typedef enum {
     SCN_ATMOS_NONE = 0,
     SCN_ATMOS_EXPONENTIAL,
-    SCN_ATMOS_EARTH, /* US Standard Atmosphere 1976 (mean) */
-    SCN_ATMOS_MARS   /* Mars mean profile from entry reconstructions */
+    SCN_ATMOS_EARTH, /* US Standard Atmosphere 1976 (mean) with Earth-GRAM-like variability */
+    SCN_ATMOS_MARS,  /* Mars mean profile from entry reconstructions */
+    SCN_ATMOS_VENUS, /* the tabulated GRAM-style bodies (data/atmos/<body>_mean.txt) */
+    SCN_ATMOS_TITAN,
+    SCN_ATMOS_NEPTUNE,
+    SCN_ATMOS_URANUS,
+    SCN_ATMOS_JUPITER,
+    SCN_ATMOS_SATURN
 } scenario_atmos_t;
+
+/* atmosphere.winds (the report's NPC(6) = 4 and IATMFL4). */
+typedef enum { SCN_WINDS_NONE = 0, SCN_WINDS_MEAN, SCN_WINDS_PERTURBED } scenario_winds_t;
 
 typedef enum {
     SCN_AERO_CONSTANT_CDCL = 0, /* aero: {model: constant, cd:, cl:} */
@@ -71,8 +80,14 @@ typedef struct {
         double scale_height_m; /* exponential only */
         double temperature_k;  /* exponential only, optional: isothermal T for Mach; 0 = derive from
                                   H */
-        uint32_t seed;         /* perturbation.seed (default 1); only mode mean exists yet */
+        int mode;              /* perturbation.mode, numbered as IATMFL3 0..9 (default 0) */
+        uint32_t seed;         /* perturbation.seed (IATMFL2, default 1) */
         double rpscale;        /* perturbation.rpscale (default 1, range 0..2) */
+        double corlmin;        /* perturbation.corlmin (default 0, range 0..1) */
+        scenario_winds_t winds;               /* winds: none | mean | perturbed (default none) */
+        double fminmax;                       /* fminmax, -1..1 (titan, neptune only; default 0) */
+        char profile_file[SCENARIO_PATH_MAX]; /* profile.file, resolved; "" = none */
+        double profile_near_rad, profile_far_rad; /* profile.near_deg, profile.far_deg */
     } atmosphere;
 
     struct {

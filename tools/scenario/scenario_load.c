@@ -56,80 +56,13 @@ static void load_identity(const scn_map_t *root, scenario_t *out)
     }
 }
 
-static void load_perturbation(const scn_map_t *atmos, scenario_t *out)
-{
-    static const char *const keys[] = {"mode", "seed", "rpscale", NULL};
-    static const char *const modes[] = {"mean", NULL};
-    /* The other IATMFL3 settings of the GRAM atmospheres (report, atmosphere inputs). */
-    static const char *const later[] = {
-        "perturbed",        "low1", "high1", "cospar", "low1_perturbed", "high1_perturbed",
-        "cospar_perturbed", "low3", "high3", NULL};
-    static const scn_range_t rpscale = {0.0, 2.0, false, false};
-    scn_map_t p;
-    if (scn_get_map(atmos, "perturbation", false, keys, &p) != SCN_OK) {
-        return;
-    }
-    int mode = 0;
-    (void)scn_get_enum(&p, "mode", false, modes, later,
-                       "(GRAM-style atmospheres arrive in a later release)", &mode);
-    (void)scn_get_uint32(&p, "seed", false, &out->atmosphere.seed);
-    (void)scn_get_number(&p, "rpscale", false, rpscale, &out->atmosphere.rpscale);
-}
-
-static void load_atmosphere(const scn_map_t *root, scenario_t *out)
-{
-    static const char *const keys[] = {"model",         "rho0_kgm3",    "scale_height_m",
-                                       "temperature_k", "perturbation", NULL};
-    static const char *const models[] = {"none", "exponential", "earth", "mars", NULL};
-    scn_map_t a;
-    if (scn_get_map(root, "atmosphere", true, keys, &a) != SCN_OK) {
-        return;
-    }
-    int model = 0;
-    if (scn_get_enum(&a, "model", true, models, NULL, NULL, &model) == SCN_OK) {
-        out->atmosphere.model = (scenario_atmos_t)model;
-        if (model == SCN_ATMOS_EXPONENTIAL) {
-            (void)scn_get_number(&a, "rho0_kgm3", true, POSITIVE, &out->atmosphere.rho0_kgm3);
-            (void)scn_get_number(&a, "scale_height_m", true, POSITIVE,
-                                 &out->atmosphere.scale_height_m);
-            (void)scn_get_number(&a, "temperature_k", false, POSITIVE,
-                                 &out->atmosphere.temperature_k);
-        } else {
-            scn_only_with(&a, "rho0_kgm3", "model: exponential");
-            scn_only_with(&a, "scale_height_m", "model: exponential");
-            scn_only_with(&a, "temperature_k", "model: exponential");
-        }
-    }
-    load_perturbation(&a, out);
-}
-
 /* A relative table path is taken from the scenario file's directory, not the working one. */
 static void load_aero_table(const scn_map_t *aero, scenario_t *out)
 {
-    char file[SCENARIO_PATH_MAX];
-    if (scn_get_text(aero, "file", true, file, sizeof file) != SCN_OK) {
-        return;
+    if (scn_get_file(aero, "file", true, out->source_path, out->vehicle.aero_file,
+                     sizeof out->vehicle.aero_file) == SCN_OK) {
+        out->vehicle.aero = SCN_AERO_TABLE;
     }
-    yaml_node_t *node = scn_map_value(aero, "file");
-    char path[SCN_KEYPATH_MAX];
-    scn_join(path, sizeof path, aero->path, "file");
-    const char *slash = strrchr(out->source_path, '/');
-    int dir_len = (file[0] == '/' || slash == NULL) ? 0 : (int)(slash - out->source_path) + 1;
-    char resolved[SCENARIO_PATH_MAX];
-    int n = snprintf(resolved, sizeof resolved, "%.*s%s", dir_len, out->source_path, file);
-    if (n < 0 || (size_t)n >= sizeof resolved) {
-        scn_error(aero->ctx, node, path, "resolved path is longer than %d characters",
-                  SCENARIO_PATH_MAX - 1);
-        return;
-    }
-    FILE *f = fopen(resolved, "rb");
-    if (f == NULL) {
-        scn_error(aero->ctx, node, path, "cannot open '%s': %s", resolved, strerror(errno));
-        return;
-    }
-    (void)fclose(f);
-    memcpy(out->vehicle.aero_file, resolved, (size_t)n + 1);
-    out->vehicle.aero = SCN_AERO_TABLE;
 }
 
 /* Constant coefficients come either as cd/cl (wind axes) or ca/cn (body axes), never mixed;
@@ -460,7 +393,7 @@ static void load_root(scn_ctx_t *c, yaml_node_t *root_node, scenario_t *out)
         return;
     }
     load_identity(&root, out);
-    load_atmosphere(&root, out);
+    scn_load_atmosphere(&root, out);
     load_vehicle(&root, out);
     load_initial(&root, out);
     load_fsw(&root, out);

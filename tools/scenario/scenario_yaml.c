@@ -431,3 +431,33 @@ scn_status_t scn_get_enum(const scn_map_t *m, const char *key, bool required,
     scn_error(m->ctx, node, path, "expected one of: %s", choices);
     return SCN_BAD;
 }
+
+scn_status_t scn_get_file(const scn_map_t *m, const char *key, bool required,
+                          const char *source_path, char *out, size_t out_len)
+{
+    char file[SCENARIO_PATH_MAX];
+    scn_status_t st = scn_get_text(m, key, required, file, sizeof file);
+    if (st != SCN_OK) {
+        return st;
+    }
+    yaml_node_t *node = scn_map_value(m, key);
+    char path[SCN_KEYPATH_MAX];
+    scn_join(path, sizeof path, m->path, key);
+    const char *slash = strrchr(source_path, '/');
+    int dir_len = (file[0] == '/' || slash == NULL) ? 0 : (int)(slash - source_path) + 1;
+    char resolved[SCENARIO_PATH_MAX];
+    int n = snprintf(resolved, sizeof resolved, "%.*s%s", dir_len, source_path, file);
+    if (n < 0 || (size_t)n >= sizeof resolved || (size_t)n >= out_len) {
+        scn_error(m->ctx, node, path, "resolved path is longer than %d characters",
+                  SCENARIO_PATH_MAX - 1);
+        return SCN_BAD;
+    }
+    FILE *f = fopen(resolved, "rb");
+    if (f == NULL) {
+        scn_error(m->ctx, node, path, "cannot open '%s': %s", resolved, strerror(errno));
+        return SCN_BAD;
+    }
+    (void)fclose(f);
+    memcpy(out, resolved, (size_t)n + 1);
+    return SCN_OK;
+}

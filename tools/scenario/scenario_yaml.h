@@ -83,4 +83,12 @@ scn_status_t scn_get_enum(const scn_map_t *m, const char *key, bool required,
                           const char *const *names, const char *const *later,
                           const char *later_note, int *out);
 
+/* A file name: relative names are taken from the directory of source_path (the scenario
+ * file); the file must open for reading. out receives the resolved path. */
+scn_status_t scn_get_file(const scn_map_t *m, const char *key, bool required,
+                          const char *source_path, char *out, size_t out_len);
+
+/* The atmosphere: mapping (scenario_atmos.c). */
+void scn_load_atmosphere(const scn_map_t *root, scenario_t *out);
+
 #endif

@@ -211,9 +211,13 @@ static const bad_case_t BAD_CASES[] = {
     {"exponential_key_on_mars.yaml",
      "6:3: atmosphere.rho0_kgm3: only valid with model: exponential", 1},
     {"exponential_missing.yaml", "5:3: atmosphere.scale_height_m: missing required key", 1},
-    {"mode_not_available.yaml",
-     "6:24: atmosphere.perturbation.mode: mode 'perturbed' is not available yet (GRAM-style "
-     "atmospheres arrive in a later release)",
+    {"atmos_model_planet.yaml",
+     "5:10: atmosphere.model: the titan model needs planet: titan (planet is mars)", 1},
+    {"atmos_fminmax_mars.yaml", "6:3: atmosphere.fminmax: only valid with model: titan or neptune",
+     1},
+    {"atmos_profile_missing.yaml",
+     "6:19: atmosphere.profile.file: cannot open '" BAD_DIR
+     "no_such_profile.txt': No such file or directory",
      1},
     {"controller_not_available.yaml",
      "23:22: fsw.controller.mode: mode 'bank_pc' is not available yet (available: perfect)", 1},

@@ -1,9 +1,9 @@
-# perturbed atmospheres (GRAM) are not available yet
+# an auxiliary profile file that does not exist
 scenario: bad_case
 planet: mars
 atmosphere:
   model: mars
-  perturbation: {mode: perturbed, seed: 3}
+  profile: {file: no_such_profile.txt, near_deg: 1, far_deg: 2}
 vehicle:
   mass_kg: 800
   ref_area_m2: 5.52
