@@ -197,3 +197,31 @@ void atmos_eval(const atmos_model_t *m, double alt_m, double lat_rad, double lon
 {
     atmos_eval_perturbed(m, NULL, alt_m, lat_rad, lon_rad, out);
 }
+
+void atmos_alt_range(const atmos_model_t *m, double *lo_m, double *hi_m)
+{
+    *lo_m = 0.0;
+    *hi_m = 0.0;
+    switch (m->cfg.kind) {
+    case ATMOS_NONE:
+        return;
+    case ATMOS_EXPONENTIAL:
+        *lo_m = ATMOS_MIN_ALT_M;
+        *hi_m = INFINITY;
+        return;
+    case ATMOS_EARTH_US76:
+        *lo_m = ATMOS_MIN_ALT_M;
+        *hi_m = m->table.alt_m[m->table.n_rows - 1];
+        return;
+    case ATMOS_MARS_MEAN:
+    case ATMOS_VENUS_MEAN:
+    case ATMOS_TITAN_MEAN:
+    case ATMOS_NEPTUNE_MEAN:
+    case ATMOS_URANUS_MEAN:
+    case ATMOS_JUPITER_MEAN:
+    case ATMOS_SATURN_MEAN:
+        *lo_m = m->table.alt_m[0];
+        *hi_m = m->table.alt_m[m->table.n_rows - 1];
+        return;
+    }
+}

@@ -167,6 +167,10 @@ void atmos_eval_perturbed(const atmos_model_t *m, const atmos_pert_t *pert, doub
 void atmos_envelope(const atmos_model_t *m, double alt_m, double lat_rad, double lon_rad,
                     atmos_envelope_t *out);
 
+/* The altitudes the model tabulates or defines: [lo_m, hi_m] (none: 0, 0; exponential:
+ * ATMOS_MIN_ALT_M to infinity). Outside, atmos_eval clamps below and returns vacuum above. */
+void atmos_alt_range(const atmos_model_t *m, double *lo_m, double *hi_m);
+
 /* Starts a perturbation state from seed (initial r values are the first N(0,1) draws). */
 void atmos_pert_init(atmos_pert_t *p, uint32_t seed);
 

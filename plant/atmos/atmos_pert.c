@@ -175,8 +175,14 @@ void atmos_envelope(const atmos_model_t *m, double alt_m, double lat_rad, double
     atmos_eval(m, alt_m - FD_STEP_M, lat_rad, lon_rad, &lo);
     atmos_eval(m, alt_m + FD_STEP_M, lat_rad, lon_rad, &hi);
     const double rho = p.density_mean_kgm3;
-    if (!(rho > 0.0) || !(lo.density_mean_kgm3 > 0.0) || !(hi.density_mean_kgm3 > 0.0)) {
+    if (!(rho > 0.0)) {
         return;
+    }
+    /* One-sided differences at the model top (vacuum just above it). */
+    double dz = 2.0 * FD_STEP_M;
+    if (!(hi.density_mean_kgm3 > 0.0)) {
+        hi = p;
+        dz = FD_STEP_M;
     }
     const struct atmos_var_spec *v = m->var;
     const double sigma = v != NULL ? atmos_curve_eval(&v->sigma_pct, alt_m) * 0.01 : 0.0;
@@ -187,9 +193,8 @@ void atmos_envelope(const atmos_model_t *m, double alt_m, double lat_rad, double
     out->density_high3_kgm3 = rho * (1.0 + 3.0 * sigma);
     /* Mean state: P and T are mean in every mode, rho_mean is the matching density. */
     out->mol_weight_kgkmol = rho * ATMOS_RSTAR_JKMOLK * p.temperature_k / p.pressure_pa;
-    out->pressure_scale_height_m = 2.0 * FD_STEP_M / log(lo.pressure_pa / hi.pressure_pa);
-    out->density_scale_height_m =
-        2.0 * FD_STEP_M / log(lo.density_mean_kgm3 / hi.density_mean_kgm3);
+    out->pressure_scale_height_m = dz / log(lo.pressure_pa / hi.pressure_pa);
+    out->density_scale_height_m = dz / log(lo.density_mean_kgm3 / hi.density_mean_kgm3);
     if (v != NULL) {
         out->lz_m = atmos_curve_eval(&v->lz_km, alt_m) * 1e3;
         out->lh_m = out->lz_m * v->lh_over_lz;
