@@ -78,7 +78,4 @@ void atmos_aux_blend(const atmos_model_t *m, double alt_m, double lat_rad, doubl
 void atmos_gram_apply(const atmos_model_t *m, const atmos_pert_t *pert, double alt_m,
                       double lat_rad, double lon_rad, atmos_point_t *out);
 
-/* Standard normal draw from a splitmix64 state (Box-Muller, one value per call). */
-double atmos_normal(uint64_t *state);
-
 #endif /* EDL_PLANT_ATMOS_INTERNAL_H */

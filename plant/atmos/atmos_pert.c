@@ -9,7 +9,7 @@
  *   rho = base + r (rho_hi1 - rho_mean) RPSCALE (r >= 0) or r (rho_mean - rho_lo1) RPSCALE
  *   (r < 0), clamped to 0.1..10 rho_mean; with the symmetric 1-sigma envelope of this model
  *   both branches are r sigma rho_mean RPSCALE.
- * Random numbers: splitmix64 (Steele, Lea and Flood 2014) and the Box-Muller transform.
+ * Random numbers: splitmix64 (Steele, Lea and Flood 2014) and Marsaglia's polar method.
  */
 #include "atmos_internal.h"
 
@@ -30,26 +30,46 @@ static uint64_t splitmix64(uint64_t *state)
     return z ^ (z >> 31);
 }
 
-/* Uniform on (0, 1): 53 random bits, never 0. */
-static double uniform_open(uint64_t *state)
+/* Uniform on (-1, 1): 53 random bits. */
+static double uniform_pm1(uint64_t *state)
 {
-    return ((double)(splitmix64(state) >> 11) + 0.5) * 0x1.0p-53;
+    return ((double)(splitmix64(state) >> 11) + 0.5) * 0x1.0p-52 - 1.0;
 }
 
-double atmos_normal(uint64_t *state)
+/* Marsaglia polar method: two independent N(0,1) values per accepted pair (no trig). */
+static void normal_pair(uint64_t *state, double *a, double *b)
 {
-    const double u1 = uniform_open(state);
-    const double u2 = uniform_open(state);
-    return sqrt(-2.0 * log(u1)) * cos(2.0 * PI_D * u2);
+    double u, v, q;
+    do {
+        u = uniform_pm1(state);
+        v = uniform_pm1(state);
+        q = u * u + v * v;
+    } while (q >= 1.0 || q == 0.0);
+    const double f = sqrt(-2.0 * log(q) / q);
+    *a = u * f;
+    *b = v * f;
+}
+
+static double normal_one(uint64_t *state)
+{
+    double a, b;
+    normal_pair(state, &a, &b);
+    return a;
+}
+
+/* The three innovations of one update: one pair for density and east wind, one value of a
+ * second pair for the north wind. */
+static void normal_triple(uint64_t *state, double *x, double *y, double *z)
+{
+    normal_pair(state, x, y);
+    *z = normal_one(state);
 }
 
 void atmos_pert_init(atmos_pert_t *p, uint32_t seed)
 {
     memset(p, 0, sizeof *p);
     p->rng = 0x5EEDA7305ull ^ ((uint64_t)seed << 32) ^ (uint64_t)seed;
-    p->r_rho = atmos_normal(&p->rng);
-    p->r_u = atmos_normal(&p->rng);
-    p->r_v = atmos_normal(&p->rng);
+    normal_triple(&p->rng, &p->r_rho, &p->r_u, &p->r_v);
 }
 
 static double wind_speed_mean(const struct atmos_var_spec *v, double alt_m)
@@ -69,7 +89,8 @@ void atmos_pert_step(atmos_pert_t *p, const atmos_model_t *m, double alt_m, doub
         const double lz_m = atmos_curve_eval(&v->lz_km, alt_m) * 1e3;
         const double lh_m = lz_m * v->lh_over_lz;
         const double r_m = m->cfg.body_radius_m;
-        const double dlon = remainder(lon_rad - p->lon_rad, 2.0 * PI_D);
+        double dlon = lon_rad - p->lon_rad;
+        dlon = dlon > PI_D ? dlon - 2.0 * PI_D : (dlon < -PI_D ? dlon + 2.0 * PI_D : dlon);
         p->s += (fabs(r_m * (lat_rad - p->lat_rad)) + fabs(r_m * cos(lat_rad) * dlon) +
                  wind_speed_mean(v, alt_m) * fabs(dt_s)) /
                     lh_m +
@@ -77,9 +98,11 @@ void atmos_pert_step(atmos_pert_t *p, const atmos_model_t *m, double alt_m, doub
         if (p->s >= m->cfg.corlmin) {
             const double a = exp(-p->s);
             const double b = sqrt(1.0 - a * a);
-            p->r_rho = a * p->r_rho + b * atmos_normal(&p->rng);
-            p->r_u = a * p->r_u + b * atmos_normal(&p->rng);
-            p->r_v = a * p->r_v + b * atmos_normal(&p->rng);
+            double n_rho, n_u, n_v;
+            normal_triple(&p->rng, &n_rho, &n_u, &n_v);
+            p->r_rho = a * p->r_rho + b * n_rho;
+            p->r_u = a * p->r_u + b * n_u;
+            p->r_v = a * p->r_v + b * n_v;
             p->s = 0.0;
         }
     }
