@@ -20,6 +20,9 @@
  * returned (clamp). Between it and each model's 0 m the model's lowest layer is continued
  * hydrostatically (see atmos_eval). */
 #define ATMOS_MIN_ALT_M (-10000.0)
+/* US76 86-1000 km: at most this many table segments, each split in ATMOS_US76_SUB parts. */
+#define ATMOS_US76_MAX_SEG 32
+#define ATMOS_US76_SUB     16
 
 typedef enum {
     ATMOS_NONE = 0,
@@ -129,10 +132,14 @@ typedef struct {
 } atmos_table_t;
 
 typedef struct {
-    atmos_config_t cfg;               /* as given, with gamma and mol weight defaults filled in */
-    double exp_temperature_k;         /* exponential: the isothermal temperature used */
-    double us76_base_pressure_pa[8];  /* US76: pressure at each 0-86 km layer base */
-    atmos_table_t table;              /* US76: 86-1000 km rows; profiles: the whole profile */
+    atmos_config_t cfg;              /* as given, with gamma and mol weight defaults filled in */
+    double exp_temperature_k;        /* exponential: the isothermal temperature used */
+    double us76_base_pressure_pa[8]; /* US76: pressure at each 0-86 km layer base */
+    atmos_table_t table;             /* US76: 86-1000 km rows; profiles: the whole profile */
+    /* US76 above 86 km: the in-segment hydrostatic integral and its integrand at
+     * ATMOS_US76_SUB + 1 equally spaced points of each segment (cubic Hermite between them). */
+    double us76_sub_integral[ATMOS_US76_MAX_SEG][ATMOS_US76_SUB + 1];
+    double us76_sub_integrand_pm[ATMOS_US76_MAX_SEG][ATMOS_US76_SUB + 1];
     const struct atmos_var_spec *var; /* the body's variability and winds (atmos_var.c) */
     int needs_var;                    /* mode, winds, FMINMAX or aux profile in use */
     atmos_aux_t aux;                  /* auxiliary profile (aux.n_rows 0 = none) */
