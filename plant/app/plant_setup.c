@@ -56,7 +56,9 @@ static int setup_atmosphere(plant_setup_t *ps, const char *data_dir, char *err, 
     cfg.aux_far_rad = s->atmosphere.profile_far_rad;
     if (atmos_init(&ps->atmos, &cfg, data_dir, err, err_len) != 0) {
         char why[400];
-        (void)snprintf(why, sizeof why, "%s", err);
+        const char *own = "atmos: "; /* configuration messages: named by the scenario key */
+        (void)snprintf(why, sizeof why, "%s",
+                       strncmp(err, own, strlen(own)) == 0 ? err + strlen(own) : err);
         (void)snprintf(err, err_len, "%s: atmosphere: %s", s->source_path, why);
         return -1;
     }

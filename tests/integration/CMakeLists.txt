@@ -11,7 +11,7 @@ set_tests_properties(integration_cli_bad_input integration_scenarios PROPERTIES
 add_test(NAME integration_fsw_symbols
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_fsw_symbols.sh $<TARGET_FILE:edl_fsw> $<TARGET_FILE:edl_fswlib>)
 add_test(NAME integration_atmos_cli
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_atmos_cli.sh $<TARGET_FILE:edl>
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_atmos_cli.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_atmos_cli PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)

@@ -3,10 +3,14 @@
 # `edl atmos` through the real CLI: every body prints a CSV profile with the documented header,
 # one row per altitude, positive density/pressure/temperature/speed of sound, mean density
 # falling with height, envelopes ordered; the same seed gives the same perturbed profile and
-# another seed another; bad input exits 2 with a message and prints no CSV.
-# usage: test_atmos_cli.sh EDL_BINARY
+# another seed another; bad input exits 2 with a message and prints no CSV. Then the plant
+# wiring: a mean-atmosphere run has density_ratio 1 and no wind in trajectory.csv, the
+# perturbed one (scenarios/mer_dispersed.yaml) varies both and its airspeed differs from the
+# planet-relative speed.
+# usage: test_atmos_cli.sh EDL_BINARY SOURCE_DIR
 set -u
 edl=$1
+src=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0
@@ -68,6 +72,23 @@ bad_case "bad mode" "--mode wild: bad value" atmos mars --alt-km 0:10:1 --mode w
 bad_case "fminmax on mars" "fminmax exists only for titan and neptune" atmos mars --alt-km 0:10:1 --fminmax 0.5
 bad_case "rpscale range" "rpscale must be in 0..2" atmos titan --alt-km 0:10:1 --rpscale 3
 bad_case "missing range" "--alt-km FROM:TO:STEP is required" atmos mars
+
+# Plant wiring through edl run.
+for name in mer_ballistic mer_dispersed; do
+  "$edl" run "$src/scenarios/$name.yaml" --out "$work/$name" --quiet >/dev/null 2>&1
+  check "$name run" $? "exit status"
+done
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  { if ($c["density_ratio"] != 1 || $c["wind_east_mps"] != 0 || $c["wind_north_mps"] != 0 ||
+        $c["airspeed_mps"] != $c["velocity_mps"]) bad++ }
+  END { exit bad > 0 }' "$work/mer_ballistic/trajectory.csv"
+check "mean run: ratio 1, no wind" $? "columns vary"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  { r = $c["density_ratio"]; if (r < 0.999 || r > 1.001) nr++
+    if ($c["wind_east_mps"] != 0 && $c["wind_north_mps"] != 0) nw++
+    if ($c["airspeed_mps"] != $c["velocity_mps"]) na++; n++ }
+  END { exit !(nr > n / 2 && nw == n && na == n) }' "$work/mer_dispersed/trajectory.csv"
+check "perturbed run: ratio, winds, airspeed" $? "columns do not vary"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -14,7 +14,7 @@ failed=0
 check() {
   if [ "$2" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
 }
-required="time_s altitude_m latitude_deg longitude_deg velocity_mps fpa_deg azimuth_deg mach dynamic_pressure_pa sensed_accel_g density_kgm3 bank_deg alpha_deg mass_kg heat_rate_wm2"
+required="time_s altitude_m latitude_deg longitude_deg velocity_mps fpa_deg azimuth_deg mach dynamic_pressure_pa sensed_accel_g density_kgm3 bank_deg alpha_deg mass_kg heat_rate_wm2 density_ratio wind_east_mps wind_north_mps airspeed_mps"
 
 for scn in "$src"/scenarios/*.yaml; do
   name=$(basename "$scn" .yaml)

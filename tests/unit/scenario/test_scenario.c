@@ -72,6 +72,29 @@ static uint32_t file_crc(const char *path)
     return crc32_compute(buf, n);
 }
 
+/* Every atmosphere key of the GRAM-style models, typed and converted. */
+static void test_good_gram(void **state)
+{
+    (void)state;
+    scenario_t *s = load_ok(GOOD_DIR "gram.yaml");
+    assert_int_equal(s->atmosphere.model, SCN_ATMOS_TITAN);
+    assert_int_equal(s->atmosphere.mode, 6); /* IATMFL3 6 = 1-sigma high + perturbations */
+    assert_int_equal(s->atmosphere.seed, 4242);
+    assert_true(s->atmosphere.rpscale == 1.5 && s->atmosphere.corlmin == 0.25);
+    assert_int_equal(s->atmosphere.winds, SCN_WINDS_PERTURBED);
+    assert_true(s->atmosphere.fminmax == -0.5);
+    assert_string_equal(s->atmosphere.profile_file, GOOD_DIR "../../atmos/fixtures/aux/site.txt");
+    assert_rad(s->atmosphere.profile_near_rad, 1.5 * PI / 180.0);
+    assert_rad(s->atmosphere.profile_far_rad, 4.0 * PI / 180.0);
+    free(s);
+    /* Defaults: mean, seed 1, RPSCALE 1, CORLMIN 0, no winds, no profile. */
+    s = load_ok(GOOD_DIR "minimal.yaml");
+    assert_true(s->atmosphere.mode == 0 && s->atmosphere.seed == 1u &&
+                s->atmosphere.rpscale == 1.0 && s->atmosphere.corlmin == 0.0);
+    assert_true(s->atmosphere.winds == SCN_WINDS_NONE && s->atmosphere.profile_file[0] == '\0');
+    free(s);
+}
+
 static void test_good_full_identity(void **state)
 {
     (void)state;
@@ -338,6 +361,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_crc32_check_value),
+        cmocka_unit_test(test_good_gram),
         cmocka_unit_test(test_good_full_identity),
         cmocka_unit_test(test_good_full_flight),
         cmocka_unit_test(test_good_minimal_defaults),
