@@ -58,6 +58,9 @@ typedef enum { ATMOS_WINDS_NONE = 0, ATMOS_WINDS_MEAN, ATMOS_WINDS_PERTURBED } a
 
 #define ATMOS_AUX_PATH_MAX 512
 
+/* Species of the composition output (atmos_envelope_t.mole_pct): H2 He CH4 N2 O2 Ar CO2. */
+#define ATMOS_N_SPECIES 7
+
 typedef struct {
     atmos_kind_t kind;
     double rho0_kgm3;            /* exponential: density at 0 m */
@@ -108,6 +111,9 @@ typedef struct {
     double density_scale_height_m;  /* ZHRHO = -dz / dln rho */
     double lz_m, lh_m;              /* perturbation correlation scales */
     double sigma_wind_east_mps, sigma_wind_north_mps;
+    double mole_pct[ATMOS_N_SPECIES]; /* composition by volume, H2 He CH4 N2 O2 Ar CO2 (report's
+                                         H2MOLE, HEMOLE, CH4MOLE, N2MOLE, O2MOLE, ARMOLE,
+                                         CO2MOLE); homosphere values, 0 = not present */
 } atmos_envelope_t;
 
 typedef struct {

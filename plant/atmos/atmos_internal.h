@@ -61,6 +61,7 @@ struct atmos_var_spec {
     atmos_curve_t sigma_east_mps;                /* 1-sigma east wind */
     double sigma_north_over_east;                /* 1-sigma north wind / east */
     int has_fminmax;                             /* FMINMAX applies (Titan, Neptune) */
+    double mole_pct[ATMOS_N_SPECIES];            /* homosphere composition, % by volume */
 };
 
 double atmos_curve_eval(const atmos_curve_t *c, double alt_m);

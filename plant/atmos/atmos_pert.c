@@ -223,5 +223,6 @@ void atmos_envelope(const atmos_model_t *m, double alt_m, double lat_rad, double
         out->lh_m = out->lz_m * v->lh_over_lz;
         out->sigma_wind_east_mps = atmos_curve_eval(&v->sigma_east_mps, alt_m);
         out->sigma_wind_north_mps = out->sigma_wind_east_mps * v->sigma_north_over_east;
+        memcpy(out->mole_pct, v->mole_pct, sizeof out->mole_pct);
     }
 }

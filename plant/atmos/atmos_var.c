@@ -21,6 +21,10 @@
  *   1-sigma winds - Venus sigma_u = 1 + 7h/30 m/s (0-30 km), 8 (30-45), 25 above 160 km,
  *     sigma_v = sigma_u / 2; Titan sigma_u = 7 + 0.14h m/s, <= 45, sigma_v = sigma_u / 2
  *     (assumed ratio); Earth, Mars, Neptune, Uranus coarse assumed values; Jupiter, Saturn 0.
+ *   Composition (% by volume, order H2 He CH4 N2 O2 Ar CO2; homosphere, held at all heights) -
+ *     NASA NSSDCA planetary fact sheets (Williams); Jupiter He from the Galileo probe (von Zahn
+ *     et al. 1998, JGR 103:22815); Titan CH4 near the surface from Huygens GCMS (Niemann et al.
+ *     2005, Nature 438:779). Rounded; minor species omitted, so the sums are just below 100.
  */
 #include "atmos_internal.h"
 
@@ -37,6 +41,7 @@
 static const struct atmos_var_spec k_specs[] = {
     {.kind = ATMOS_EARTH_US76,
      .body = "earth",
+     .mole_pct = {0.0, 0.0, 0.0, 78.08, 20.95, 0.93, 0.04},
      .gamma = 1.4,
      .sigma_pct = C({0.0, 2.4}, {10.0, 1.0}, {30.0, 1.0}, {40.0, 3.0}, {80.0, 6.0}, {100.0, 15.0},
                     {120.0, 8.0}, {150.0, 7.0}),
@@ -48,6 +53,7 @@ static const struct atmos_var_spec k_specs[] = {
      .sigma_north_over_east = 1.0},
     {.kind = ATMOS_MARS_MEAN,
      .body = "mars",
+     .mole_pct = {0.0, 0.0, 0.0, 2.6, 0.16, 1.9, 95.3},
      .gamma = 1.29,
      .sigma_pct = C({0.0, 2.0}, {20.0, 3.0}, {40.0, 5.0}, {60.0, 10.0}, {80.0, 17.0}, {100.0, 30.0},
                     {120.0, 40.0}, {130.0, 45.0}),
@@ -59,6 +65,7 @@ static const struct atmos_var_spec k_specs[] = {
      .sigma_north_over_east = 1.0},
     {.kind = ATMOS_VENUS_MEAN,
      .body = "venus",
+     .mole_pct = {0.0, 0.0, 0.0, 3.5, 0.0, 0.007, 96.5},
      .gamma = 1.45,
      .sigma_pct = C({50.0, 2.0}, {150.0, 15.0}),
      .lz_km = C({0.0, 32.0}, {65.0, 10.0}, {150.0, 10.0}, {250.0, 70.0}),
@@ -70,6 +77,7 @@ static const struct atmos_var_spec k_specs[] = {
      .sigma_north_over_east = 0.5},
     {.kind = ATMOS_TITAN_MEAN,
      .body = "titan",
+     .mole_pct = {0.0, 0.0, 1.5, 98.4, 0.0, 0.0, 0.0},
      .gamma = 1.47,
      .sigma_pct = C({0.0, 3.0}, {60.0, 15.0}, {150.0, 10.0}),
      .lz_km = C({0.0, 40.0}, {350.0, 110.0}, {700.0, 110.0}, {1300.0, 230.0}),
@@ -81,6 +89,7 @@ static const struct atmos_var_spec k_specs[] = {
      .has_fminmax = 1},
     {.kind = ATMOS_NEPTUNE_MEAN,
      .body = "neptune",
+     .mole_pct = {79.5, 19.0, 1.5, 0.0, 0.0, 0.0, 0.0}, /* NSSDCA 80 +- 3.2 H2, renormalised */
      .gamma = 1.45,
      .sigma_pct = C({0.0, 2.0}, {80.0, 15.0}, {300.0, 10.0}, {500.0, 10.0}, {550.0, 13.5}),
      .lz_km = C({0.0, 34.0}, {500.0, 200.0}),
@@ -92,6 +101,7 @@ static const struct atmos_var_spec k_specs[] = {
      .has_fminmax = 1},
     {.kind = ATMOS_URANUS_MEAN,
      .body = "uranus",
+     .mole_pct = {82.5, 15.2, 2.3, 0.0, 0.0, 0.0, 0.0},
      .gamma = 1.45,
      .sigma_pct = C({0.0, 2.0}, {80.0, 15.0}, {300.0, 10.0}, {500.0, 10.0}, {550.0, 13.5}),
      .lz_km = C({0.0, 34.0}, {500.0, 200.0}),
@@ -102,6 +112,7 @@ static const struct atmos_var_spec k_specs[] = {
      .sigma_north_over_east = 0.5},
     {.kind = ATMOS_JUPITER_MEAN,
      .body = "jupiter",
+     .mole_pct = {86.2, 13.6, 0.18, 0.0, 0.0, 0.0, 0.0},
      .gamma = 1.4348,
      .sigma_pct = C({0.0, 0.0}),
      .lz_km = C({0.0, 10.0}),
@@ -112,6 +123,7 @@ static const struct atmos_var_spec k_specs[] = {
      .sigma_north_over_east = 0.0},
     {.kind = ATMOS_SATURN_MEAN,
      .body = "saturn",
+     .mole_pct = {96.3, 3.25, 0.45, 0.0, 0.0, 0.0, 0.0},
      .gamma = 1.45,
      .sigma_pct = C({0.0, 0.0}),
      .lz_km = C({0.0, 10.0}),

@@ -18,7 +18,7 @@ failed=0
 check() {
   if [ "$2" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
 }
-header="altitude_m,density_kgm3,pressure_pa,temperature_k,speed_of_sound_mps,density_mean_kgm3,density_low3_kgm3,density_low1_kgm3,density_high1_kgm3,density_high3_kgm3,density_ratio,wind_east_mps,wind_north_mps,mol_weight_kgkmol,pressure_scale_height_m,density_scale_height_m,sigma_density_frac"
+header="altitude_m,density_kgm3,pressure_pa,temperature_k,speed_of_sound_mps,density_mean_kgm3,density_low3_kgm3,density_low1_kgm3,density_high1_kgm3,density_high3_kgm3,density_ratio,wind_east_mps,wind_north_mps,mol_weight_kgkmol,pressure_scale_height_m,density_scale_height_m,sigma_density_frac,h2_mole_pct,he_mole_pct,ch4_mole_pct,n2_mole_pct,o2_mole_pct,ar_mole_pct,co2_mole_pct"
 
 # body and a range inside its model
 for spec in earth:0:120:5 mars:0:120:5 venus:0:150:5 titan:0:1000:50 neptune:-50:1000:25 \

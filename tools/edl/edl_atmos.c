@@ -114,7 +114,8 @@ static void print_header(void)
     puts("altitude_m,density_kgm3,pressure_pa,temperature_k,speed_of_sound_mps,"
          "density_mean_kgm3,density_low3_kgm3,density_low1_kgm3,density_high1_kgm3,"
          "density_high3_kgm3,density_ratio,wind_east_mps,wind_north_mps,mol_weight_kgkmol,"
-         "pressure_scale_height_m,density_scale_height_m,sigma_density_frac");
+         "pressure_scale_height_m,density_scale_height_m,sigma_density_frac,h2_mole_pct,"
+         "he_mole_pct,ch4_mole_pct,n2_mole_pct,o2_mole_pct,ar_mole_pct,co2_mole_pct");
 }
 
 static void print_profile(const atmos_model_t *m, const profile_args_t *a)
@@ -133,13 +134,17 @@ static void print_profile(const atmos_model_t *m, const profile_args_t *a)
         atmos_eval_perturbed(m, &pert, h, lat, lon, &p);
         atmos_envelope(m, h, lat, lon, &e);
         printf("%.6g,%.6e,%.6e,%.3f,%.3f,%.6e,%.6e,%.6e,%.6e,%.6e,%.6f,%.3f,%.3f,%.5g,%.6g,%.6g,"
-               "%.5f\n",
+               "%.5f",
                h, p.density_kgm3, p.pressure_pa, p.temperature_k, p.speed_of_sound_mps,
                p.density_mean_kgm3, e.density_low3_kgm3, e.density_low1_kgm3, e.density_high1_kgm3,
                e.density_high3_kgm3,
                p.density_mean_kgm3 > 0.0 ? p.density_kgm3 / p.density_mean_kgm3 : 0.0,
                p.wind_east_mps, p.wind_north_mps, e.mol_weight_kgkmol, e.pressure_scale_height_m,
                e.density_scale_height_m, e.sigma_frac);
+        for (int k = 0; k < ATMOS_N_SPECIES; k++) {
+            printf(",%.4g", e.mole_pct[k]);
+        }
+        putchar('\n');
     }
 }
 

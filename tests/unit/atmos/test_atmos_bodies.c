@@ -10,7 +10,8 @@
  *   (d) speed of sound sqrt(gamma P / rho) with the report's gamma values;
  *   (e) envelope ordering 3s-low < 1s-low < mean < 1s-high < 3s-high, 3s-low >= 10 % mean, and
  *       the 1-sigma curves against the published formulas;
- *   (f) behaviour outside each table (documented clamp below, vacuum above).
+ *   (f) behaviour outside each table (documented clamp below, vacuum above);
+ *   and the composition of every body against its molecular weight.
  */
 #include "atmos_gen_test_util.h"
 
@@ -226,6 +227,40 @@ static void test_sigma_curves(void **state)
     free(n);
 }
 
+/* Composition: the percentages of every body sum to 97-100 % (minor species left out), and
+ * for the terrestrial bodies and Titan the mean molecular weight they imply matches the
+ * model's M within 0.5 % (a cross-check of two independent sources). Molar masses (IUPAC):
+ * H2 2.016, He 4.003, CH4 16.043, N2 28.013, O2 31.999, Ar 39.948, CO2 44.010. */
+static void test_composition(void **state)
+{
+    (void)state;
+    static const double k_molar[ATMOS_N_SPECIES] = {2.016,  4.003,  16.043, 28.013,
+                                                    31.999, 39.948, 44.010};
+    static const struct {
+        atmos_kind_t kind;
+        int check_m;
+    } k_all[] = {{ATMOS_EARTH_US76, 1},   {ATMOS_MARS_MEAN, 1},    {ATMOS_VENUS_MEAN, 1},
+                 {ATMOS_TITAN_MEAN, 1},   {ATMOS_NEPTUNE_MEAN, 0}, {ATMOS_URANUS_MEAN, 0},
+                 {ATMOS_JUPITER_MEAN, 0}, {ATMOS_SATURN_MEAN, 0}};
+    for (size_t b = 0; b < sizeof k_all / sizeof k_all[0]; b++) {
+        atmos_model_t *m = body_model(k_all[b].kind);
+        atmos_envelope_t e;
+        atmos_envelope(m, 1000.0, 0, 0, &e);
+        double sum = 0.0, m_mix = 0.0;
+        for (int k = 0; k < ATMOS_N_SPECIES; k++) {
+            sum += e.mole_pct[k];
+            m_mix += e.mole_pct[k] * 0.01 * k_molar[k];
+        }
+        print_message("kind %d: composition %.2f %%, M from it %.3f, model M %.3f\n",
+                      (int)k_all[b].kind, sum, m_mix / (sum * 0.01), e.mol_weight_kgkmol);
+        assert_true(sum > 97.0 && sum <= 100.01);
+        if (k_all[b].check_m) {
+            assert_true(rel_err(m_mix / (sum * 0.01), e.mol_weight_kgkmol) < 5e-3);
+        }
+        free(m);
+    }
+}
+
 /* (f) Below the bottom row: the bottom row (clamp); above the top: vacuum, top T held. */
 static void test_outside_tables(void **state)
 {
@@ -252,6 +287,7 @@ int main(void)
         cmocka_unit_test(test_speed_of_sound),
         cmocka_unit_test(test_envelope_ordering),
         cmocka_unit_test(test_sigma_curves),
+        cmocka_unit_test(test_composition),
         cmocka_unit_test(test_outside_tables),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
