@@ -158,13 +158,15 @@ typedef struct {
 int atmos_init(atmos_model_t *m, const atmos_config_t *cfg, const char *data_dir, char *err,
                size_t err_len);
 
-/* alt_m is geometric altitude above the reference ellipsoid; lat/lon are unused for now (kept
- * for GRAM-style models). ATMOS_NONE returns all zeros (speed of sound 0: the caller treats
- * Mach as 0). Above the model top (US76 1000 km, Mars the table top, 150 km) density and
- * pressure are 0, temperature and speed of sound keep their values at the top. Below 0 m the
- * model's lowest layer is continued hydrostatically down to ATMOS_MIN_ALT_M, and clamped to
- * the values there below it. Speed of sound is sqrt(gamma P / rho) with the config's gamma.
- * A NaN altitude, or a model whose atmos_init failed, gives all zeros as ATMOS_NONE does. */
+/* alt_m is geometric altitude above the reference ellipsoid; lat/lon (geodetic) matter only
+ * for the auxiliary profile (the mean profiles have no horizontal dependence). ATMOS_NONE
+ * returns all zeros (speed of sound 0: the caller treats Mach as 0). Above the model top
+ * (US76 1000 km, the tables' top rows) density and pressure are 0, temperature and speed of
+ * sound keep their values at the top. Below: US76 and exponential continue their lowest layer
+ * down to ATMOS_MIN_ALT_M and clamp there, the tables clamp to their bottom row. Speed of
+ * sound is sqrt(gamma P / rho) with the config's gamma. The mode's density without
+ * perturbation (r = 0) and mean winds, if on. A NaN altitude, or a model whose atmos_init
+ * failed, gives all zeros as ATMOS_NONE does. */
 void atmos_eval(const atmos_model_t *m, double alt_m, double lat_rad, double lon_rad,
                 atmos_point_t *out);
 
