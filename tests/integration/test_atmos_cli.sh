@@ -73,6 +73,21 @@ bad_case "fminmax on mars" "fminmax exists only for titan and neptune" atmos mar
 bad_case "rpscale range" "rpscale must be in 0..2" atmos titan --alt-km 0:10:1 --rpscale 3
 bad_case "missing range" "--alt-km FROM:TO:STEP is required" atmos mars
 
+# A scenario whose auxiliary profile is malformed: exit 2, file:line message, nothing written.
+sed -e "s|^  model: mars\$|  model: mars\n  profile: {file: $src/tests/unit/atmos/fixtures/aux/bad_row.txt, near_deg: 1, far_deg: 2}|" \
+  "$src/scenarios/mer_ballistic.yaml" >"$work/bad_profile.yaml"
+for cmd in validate run; do
+  if [ "$cmd" = validate ]; then
+    "$edl" validate "$work/bad_profile.yaml" >/dev/null 2>"$work/bp.err"; rc=$?
+  else
+    "$edl" run "$work/bad_profile.yaml" --out "$work/bad_profile_out" >/dev/null 2>"$work/bp.err"; rc=$?
+  fi
+  check "bad profile $cmd exit" $([ $rc -eq 2 ]; echo $?) "exit $rc"
+  grep -qF "atmosphere: $src/tests/unit/atmos/fixtures/aux/bad_row.txt:3: expected 8 numbers" "$work/bp.err"
+  check "bad profile $cmd message" $? "$(cat "$work/bp.err")"
+done
+[ ! -e "$work/bad_profile_out" ]; check "bad profile wrote nothing" $? "output folder exists"
+
 # Plant wiring through edl run.
 for name in mer_ballistic mer_dispersed; do
   "$edl" run "$src/scenarios/$name.yaml" --out "$work/$name" --quiet >/dev/null 2>&1
