@@ -27,15 +27,16 @@ int atmos_aux_load(atmos_aux_t *aux, const char *path, char *err, size_t err_len
                                     aux->temperature_k, aux->ln_pressure,   aux->ln_density,
                                     aux->wind_east_mps, aux->wind_north_mps};
     const double scale[AUX_COLS] = {1.0, DEG_TO_RAD, DEG_TO_RAD, 1.0, 1.0, 1.0, 1.0, 1.0};
-    if (atmos_read_table(path, AUX_COLS, cols, scale, AUX_POSITIVE, &aux->n_rows, err, err_len) !=
-        0) {
+    long line[ATMOS_MAX_ROWS];
+    if (atmos_read_table(path, AUX_COLS, cols, scale, AUX_POSITIVE, &aux->n_rows, line, err,
+                         err_len) != 0) {
         aux->n_rows = 0;
         return -1;
     }
     for (size_t i = 0; i < aux->n_rows; i++) {
         if (fabs(aux->lat_rad[i]) > 90.0 * DEG_TO_RAD) {
-            (void)snprintf(err, err_len, "%s: data row %zu: latitude_deg outside -90..90", path,
-                           i + 1);
+            (void)snprintf(err, err_len, "%s:%ld: column 2 (latitude_deg) outside -90..90", path,
+                           line[i]);
             aux->n_rows = 0;
             return -1;
         }

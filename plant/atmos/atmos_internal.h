@@ -23,7 +23,8 @@
  * receives column c scaled by scale[c]. Returns 0, or -1 with "path:line: message" in err. */
 #define ATMOS_ALL_POSITIVE 0xFFu
 int atmos_read_table(const char *path, size_t n_cols, double *const cols[], const double scale[],
-                     unsigned positive_mask, size_t *n_rows, char *err, size_t err_len);
+                     unsigned positive_mask, size_t *n_rows, long *row_line, char *err,
+                     size_t err_len);
 
 /* Index i of the table segment [alt_m[i], alt_m[i+1]] holding alt_m (clamped to the ends). */
 size_t atmos_table_segment(const atmos_table_t *t, double alt_m);

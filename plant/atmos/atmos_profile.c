@@ -23,7 +23,8 @@ int atmos_profile_init(atmos_model_t *m, const char *data_dir, const char *name,
     if (atmos_data_path(path, sizeof path, data_dir, file, err, err_len) != 0) {
         return -1;
     }
-    if (atmos_read_table(path, 4, cols, scale, ATMOS_ALL_POSITIVE, &t->n_rows, err, err_len) != 0) {
+    if (atmos_read_table(path, 4, cols, scale, ATMOS_ALL_POSITIVE, &t->n_rows, NULL, err,
+                         err_len) != 0) {
         return -1;
     }
     /* Constant M of the generated profile, recovered from the ideal-gas law at the first row. */

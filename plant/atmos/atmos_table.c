@@ -89,7 +89,7 @@ static int check_row(const reader_t *r, const double *v, size_t n, unsigned posi
 }
 
 static int read_rows(reader_t *r, size_t n_cols, double *const cols[], const double scale[],
-                     unsigned positive_mask, size_t *n_rows)
+                     unsigned positive_mask, size_t *n_rows, long *row_line)
 {
     char buf[LINE_MAX_CHARS];
     double v[ATMOS_TABLE_MAX_COLS];
@@ -111,6 +111,9 @@ static int read_rows(reader_t *r, size_t n_cols, double *const cols[], const dou
             return -1;
         }
         prev_alt = v[0];
+        if (row_line != NULL) {
+            row_line[row] = r->line;
+        }
         for (size_t c = 0; c < n_cols; c++) {
             cols[c][row] = v[c] * scale[c];
         }
@@ -128,7 +131,8 @@ static int read_rows(reader_t *r, size_t n_cols, double *const cols[], const dou
 }
 
 int atmos_read_table(const char *path, size_t n_cols, double *const cols[], const double scale[],
-                     unsigned positive_mask, size_t *n_rows, char *err, size_t err_len)
+                     unsigned positive_mask, size_t *n_rows, long *row_line, char *err,
+                     size_t err_len)
 {
     reader_t r = {path, NULL, 0, err, err_len};
     if (n_cols == 0 || n_cols > ATMOS_TABLE_MAX_COLS) {
@@ -140,7 +144,7 @@ int atmos_read_table(const char *path, size_t n_cols, double *const cols[], cons
         (void)snprintf(msg, sizeof msg, "cannot open: %s", strerror(errno));
         return fail(&r, msg);
     }
-    int rc = read_rows(&r, n_cols, cols, scale, positive_mask, n_rows);
+    int rc = read_rows(&r, n_cols, cols, scale, positive_mask, n_rows, row_line);
     if (fclose(r.fp) != 0 && rc == 0) {
         r.line = 0;
         rc = fail(&r, "close failed");

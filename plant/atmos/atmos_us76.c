@@ -176,7 +176,8 @@ int atmos_us76_init(atmos_model_t *m, const char *data_dir, char *err, size_t er
                     &m->us76_base_pressure_pa[i + 1]);
     }
     if (atmos_data_path(path, sizeof path, data_dir, "atmos/us76_upper.txt", err, err_len) != 0 ||
-        atmos_read_table(path, 3, cols, scale, ATMOS_ALL_POSITIVE, &t->n_rows, err, err_len) != 0) {
+        atmos_read_table(path, 3, cols, scale, ATMOS_ALL_POSITIVE, &t->n_rows, NULL, err,
+                         err_len) != 0) {
         return -1;
     }
     return prepare_upper_table(m, path, err, err_len);

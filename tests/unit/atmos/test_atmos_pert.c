@@ -101,30 +101,46 @@ static void test_sigma_statistics(void **state)
     }
 }
 
-/* Normalised perturbation after climbing d = x L_z in 100 steps (Earth: L_z = 10 km at all
- * heights): corr(r0, r) = exp(-x) within 0.05 (standard error ~0.016 for 4000 seeds). */
+/* Correlation of the normalised density perturbation after a path of x L in 100 steps,
+ * over 4000 seeds. */
+static double correlation_after(const atmos_model_t *m, double x, int horizontal)
+{
+    const double lz_m = 10e3;         /* Earth: L_z = 10 km at all heights */
+    const double lh_m = 100.0 * lz_m; /* L_h = 100 L_z */
+    double sxy = 0.0, sxx = 0.0, syy = 0.0;
+    for (uint32_t s = 1; s <= N_SEEDS; s++) {
+        atmos_pert_t p;
+        atmos_pert_init(&p, s);
+        const double r0 = p.r_rho;
+        for (int i = 0; i <= 100; i++) {
+            const double d = i * x / 100.0;
+            if (horizontal) {
+                atmos_pert_step(&p, m, 30e3, d * lh_m / 6371e3, 0.0, 0.0);
+            } else {
+                atmos_pert_step(&p, m, 20e3 + d * lz_m, 0, 0, 0.0);
+            }
+        }
+        sxy += r0 * p.r_rho;
+        sxx += r0 * r0;
+        syy += p.r_rho * p.r_rho;
+    }
+    return sxy / sqrt(sxx * syy);
+}
+
+/* Climbing x L_z or flying north x L_h: corr(r0, r) = exp(-x) within 0.05 (standard error
+ * ~0.016 for 4000 seeds). */
 static void test_correlation_vs_distance(void **state)
 {
     (void)state;
     atmos_model_t *m = model(ATMOS_EARTH_US76, ATMOS_MODE_PERTURBED, 1.0, ATMOS_WINDS_NONE);
     static const double k_x[] = {0.25, 1.0, 2.0};
-    for (size_t k = 0; k < 3; k++) {
-        double sxy = 0.0, sxx = 0.0, syy = 0.0;
-        for (uint32_t s = 1; s <= N_SEEDS; s++) {
-            atmos_pert_t p;
-            atmos_pert_init(&p, s);
-            const double r0 = p.r_rho;
-            for (int i = 0; i <= 100; i++) {
-                atmos_pert_step(&p, m, 20e3 + i * k_x[k] * 10e3 / 100.0, 0, 0, 0.0);
-            }
-            sxy += r0 * p.r_rho;
-            sxx += r0 * r0;
-            syy += p.r_rho * p.r_rho;
+    for (int horizontal = 0; horizontal <= 1; horizontal++) {
+        for (size_t k = 0; k < 3; k++) {
+            const double corr = correlation_after(m, k_x[k], horizontal);
+            print_message("%s %.2f L: correlation %.4f, exp(-s) %.4f\n",
+                          horizontal ? "north" : "up   ", k_x[k], corr, exp(-k_x[k]));
+            assert_true(fabs(corr - exp(-k_x[k])) < 0.05);
         }
-        const double corr = sxy / sqrt(sxx * syy);
-        print_message("distance %.2f L_z: correlation %.4f, exp(-s) %.4f\n", k_x[k], corr,
-                      exp(-k_x[k]));
-        assert_true(fabs(corr - exp(-k_x[k])) < 0.05);
     }
     free(m);
 }
@@ -319,6 +335,10 @@ static void test_aux_profile_errors(void **state)
     assert_int_equal(atmos_init(m, &cfg, atmos_test_data_dir(), err, sizeof err), -1);
     assert_non_null(strstr(err, "bad_row.txt:3: expected 8 numbers, column 8 is missing"));
     assert_int_equal(m->cfg.kind, ATMOS_NONE);
+    (void)snprintf(cfg.aux_profile, sizeof cfg.aux_profile, "%s",
+                   EDL_SOURCE_DIR "/tests/unit/atmos/fixtures/aux/bad_latitude.txt");
+    assert_int_equal(atmos_init(m, &cfg, atmos_test_data_dir(), err, sizeof err), -1);
+    assert_non_null(strstr(err, "bad_latitude.txt:4: column 2 (latitude_deg) outside -90..90"));
     /* Modes need a body model: not the exponential one. */
     atmos_config_t e = {.kind = ATMOS_EXPONENTIAL,
                         .rho0_kgm3 = 1.0,
