@@ -249,12 +249,31 @@ static void test_winds(void **state)
     free(off);
     free(mean);
     free(pert);
-    /* Saturn's 400 m/s equatorial wind exceeds the speed of sound high up: limited to it. */
+    /* Saturn's 400 m/s equatorial wind stays below the speed of sound and is not touched. */
     atmos_model_t *sat = model(ATMOS_SATURN_MEAN, ATMOS_MODE_MEAN, 1.0, ATMOS_WINDS_MEAN);
     atmos_eval(sat, 100e3, 0, 0, &p);
-    assert_true(p.wind_east_mps > 0.0 &&
-                fabs(p.wind_east_mps - fmin(400.0, p.speed_of_sound_mps)) < 1e-9);
+    assert_true(p.wind_east_mps == 400.0 && p.speed_of_sound_mps > 400.0);
     free(sat);
+}
+
+/* A profile jet of 600 m/s east, 300 m/s north on Mars (a ~ 230 m/s): limited to the speed of
+ * sound along the same direction. */
+static void test_wind_limit(void **state)
+{
+    (void)state;
+    atmos_config_t cfg = {.kind = ATMOS_MARS_MEAN,
+                          .winds = ATMOS_WINDS_MEAN,
+                          .aux_near_rad = 0.1,
+                          .aux_far_rad = 0.2};
+    (void)snprintf(cfg.aux_profile, sizeof cfg.aux_profile, "%s",
+                   EDL_SOURCE_DIR "/tests/unit/atmos/fixtures/aux/jet.txt");
+    atmos_model_t *m = atmos_test_model(&cfg);
+    atmos_point_t p;
+    atmos_eval(m, 5e3, 10.0 * PI_D / 180.0, 20.0 * PI_D / 180.0, &p);
+    assert_true(p.speed_of_sound_mps > 200.0 && p.speed_of_sound_mps < 300.0);
+    assert_true(rel_err(hypot(p.wind_east_mps, p.wind_north_mps), p.speed_of_sound_mps) < 1e-12);
+    assert_true(rel_err(p.wind_east_mps / p.wind_north_mps, 2.0) < 1e-12);
+    free(m);
 }
 
 /* FMINMAX +-1 moves the Titan mean onto its 3-sigma envelopes, T unchanged. */
@@ -363,6 +382,7 @@ int main(void)
         cmocka_unit_test(test_corlmin),
         cmocka_unit_test(test_density_clamp),
         cmocka_unit_test(test_winds),
+        cmocka_unit_test(test_wind_limit),
         cmocka_unit_test(test_fminmax),
         cmocka_unit_test(test_aux_profile),
         cmocka_unit_test(test_aux_profile_errors),
