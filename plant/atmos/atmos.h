@@ -14,7 +14,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* Rows a tabulated model can hold (us76_upper.txt has 27, mars_mean.txt 161). */
+/* Rows a tabulated model can hold (us76_upper.txt has 27, the <body>_mean.txt files 161-262,
+ * an auxiliary profile up to this many). */
 #define ATMOS_MAX_ROWS 512
 /* Lowest altitude any model extrapolates to; below it the values at this altitude are
  * returned (clamp). Between it and each model's 0 m the model's lowest layer is continued
@@ -69,11 +70,11 @@ typedef struct {
                                     T = H g0 M / R* */
     double surface_gravity_mps2; /* exponential: g0 used to derive T from H */
     double gamma;                /* ratio of specific heats of the body (Earth 1.4, Mars 1.29 ...);
-                                    0 = the body default (US76 1.4, Mars 1.29) */
+                                    0 = the body default (the report's value, atmos_var.c) */
     double mol_weight_kgkmol;    /* mean molecular weight of the body's atmosphere; exponential:
-                                    required; US76 and Mars: fixed by the model (28.9644, 43.34)
-                                    and written into atmos_model_t.cfg; the tabulated
-                                    bodies: rho R* T / P of the table's first row */
+                                    required; the body models fix it and write it into
+                                    atmos_model_t.cfg: US76 28.9644 (M0), the tabulated
+                                    bodies rho R* T / P of the table's first row */
     atmos_mode_t mode;           /* IATMFL3 */
     double rpscale;              /* RPSCALE, 0..2: scale of the random density perturbation */
     double corlmin;              /* CORLMIN, 0..1: update the perturbation only once the relative
@@ -129,7 +130,7 @@ typedef struct {
 typedef struct {
     size_t n_rows;
     double alt_m[ATMOS_MAX_ROWS];
-    double temperature_k[ATMOS_MAX_ROWS]; /* Mars: from the file */
+    double temperature_k[ATMOS_MAX_ROWS]; /* tabulated bodies: from the file */
     double pressure_pa[ATMOS_MAX_ROWS];
     double density_kgm3[ATMOS_MAX_ROWS];
     double mol_weight_kgkmol[ATMOS_MAX_ROWS]; /* US76 > 86 km: M = rho R* T / P at the row */
@@ -152,9 +153,10 @@ typedef struct {
 } atmos_model_t;
 
 /* Loads any data file the model needs from data_dir (data_dir/atmos/us76_upper.txt,
- * data_dir/atmos/mars_mean.txt). Returns 0 on success; -1 with a message in err: for a data
- * file "path:line: what is wrong" (line 0 when the file cannot be opened or is too short),
- * for a bad configuration "atmos: what is wrong". On failure *m is zeroed (ATMOS_NONE). */
+ * data_dir/atmos/<body>_mean.txt) and the auxiliary profile cfg->aux_profile. Returns 0 on success;
+ * -1 with a message in err: for a data file "path:line: what is wrong" (line 0 when the file cannot
+ * be opened or is too short), for a bad configuration "atmos: what is wrong". On failure *m is
+ * zeroed (ATMOS_NONE). */
 int atmos_init(atmos_model_t *m, const atmos_config_t *cfg, const char *data_dir, char *err,
                size_t err_len);
 

@@ -2,7 +2,8 @@
  *
  * Private interface between the atmosphere model files (not part of atmos.h): the data-file
  * reader, the per-model init/eval functions and the table interpolation helper. Constants
- * and equations are cited where they are used (atmos_us76.c, atmos_mars.c).
+ * and equations are cited where they are used (atmos_us76.c, atmos_profile.c, atmos_var.c,
+ * atmos_pert.c, atmos_aux.c).
  */
 #ifndef EDL_PLANT_ATMOS_INTERNAL_H
 #define EDL_PLANT_ATMOS_INTERNAL_H
