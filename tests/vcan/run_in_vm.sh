@@ -305,7 +305,7 @@ halt_vm
 EOF
 chmod 755 "$root/init"
 
-(cd "$root" && find . -mindepth 1 | LC_ALL=C sort | cpio -o -H newc --quiet -R 0:0) | gzip -1 > "$work/initrd.gz"
+(cd "$root" && find . -mindepth 1 | LC_ALL=C sort | cpio -o -H newc --quiet -R 0:0) | ${EDL_VCAN_COMPRESS:-gzip -1} > "$work/initrd.gz"
 initrd_mb=$(awk -v b="$(stat -c %s "$work/initrd.gz")" 'BEGIN { printf "%.1f", b / 1048576 }')
 root_mb=$(du -sm "$root" | cut -f1)
 t_built=$(now)

@@ -6,3 +6,6 @@ if(EDL_WITH_CAN)
   add_executable(edl-can-pingpong can_pingpong.c)
   target_link_libraries(edl-can-pingpong PRIVATE edl_bus edl_rt)
 endif()
+# edl-atmos-bench: ns per atmosphere evaluation per body (mean, perturbed, perturbation step).
+add_executable(edl-atmos-bench atmos_bench.c)
+target_link_libraries(edl-atmos-bench PRIVATE edl_atmos)

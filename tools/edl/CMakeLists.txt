@@ -5,7 +5,7 @@ add_library(edl_run_common STATIC run_common.c inproc_run.c)
 target_include_directories(edl_run_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edl_run_common PUBLIC edl_plant_app edl_fsw_app)
 
-add_executable(edl edl_main.c two_process_run.c)
+add_executable(edl edl_main.c edl_atmos.c two_process_run.c)
 target_link_libraries(edl PRIVATE edl_run_common edl_cli)
 
 if(EDL_WITH_DDS OR EDL_WITH_CAN)

@@ -14,6 +14,7 @@
 
 #include "bus.h"
 #include "cli_bus.h"
+#include "edl_atmos.h"
 #include "inproc_run.h"
 #include "run_common.h"
 #include "two_process_run.h"
@@ -29,6 +30,7 @@ static void usage(FILE *f)
     fputs("usage: edl run SCENARIO [--out DIR] [--transport dds|can|inproc] [--domain N]\n"
           "                [--can-if IF] [--can-classic] [--can-log FILE] [--quiet]\n"
           "       edl validate SCENARIO\n"
+          "       edl atmos BODY --alt-km FROM:TO:STEP [options] (edl atmos --help)\n"
           "       edl --help | --version\n\n"
           "  run       fly the scenario: plant and flight software in lockstep, outputs\n"
           "            trajectory.csv, fsw.csv, summary.json in DIR (default out/<scenario>)\n"
@@ -126,6 +128,9 @@ int main(int argc, char **argv)
     cli_bus_defaults(&cli.bus, DEFAULT_TRANSPORT);
     char err[160] = "";
     int c;
+    if (argc >= 2 && strcmp(argv[1], "atmos") == 0) {
+        return edl_atmos_main(argc - 1, argv + 1, run_data_dir());
+    }
     while ((c = getopt_long(argc, argv, "ho:qV", longopts, NULL)) != -1) {
         switch (c) {
         case 'h':
