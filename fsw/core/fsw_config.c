@@ -14,6 +14,90 @@
 #define CONFIG_HEADER_BYTES 12u
 #define CONFIG_CRC_BYTES    4u
 
+static void encode_theoretical(byte_writer_t *c, const fsw_config_t *cfg)
+{
+    byte_put_f64(c, cfg->th_bank_init_rad);
+    byte_put_f64(c, cfg->th_decel_target_mps2);
+    byte_put_f64(c, cfg->th_capture_decel_mps2);
+    byte_put_f64(c, cfg->th_omega_n_radps);
+    byte_put_f64(c, cfg->th_zeta);
+    byte_put_f64(c, cfg->th_scale_height_m);
+    byte_put_f64(c, cfg->th_lift_drag);
+    byte_put_f64(c, cfg->th_vel_liftup_mps);
+    byte_put_f64(c, cfg->th_vel_ha_mps);
+    byte_put_f64(c, cfg->th_bank_gain_ha);
+    byte_put_f64(c, cfg->th_bank_limit_ha_rad);
+    byte_put_f64(c, cfg->th_target_lat_rad);
+    byte_put_f64(c, cfg->th_target_lon_rad);
+    byte_put_f64(c, cfg->th_crrng_offset_m);
+    byte_put_f64(c, cfg->th_delaz_deadband_rad);
+    byte_put_u32(c, cfg->th_guid_pick_bnkdir);
+    byte_put_u32(c, (uint32_t)cfg->th_bnkdir);
+    byte_put_u32(c, cfg->th_ha_init);
+    byte_put_u32(c, cfg->th_lock_azim_pd);
+    byte_put_u32(c, cfg->th_set_delaz_past_targ);
+}
+
+static void decode_theoretical(byte_reader_t *c, fsw_config_t *cfg)
+{
+    cfg->th_bank_init_rad = byte_get_f64(c);
+    cfg->th_decel_target_mps2 = byte_get_f64(c);
+    cfg->th_capture_decel_mps2 = byte_get_f64(c);
+    cfg->th_omega_n_radps = byte_get_f64(c);
+    cfg->th_zeta = byte_get_f64(c);
+    cfg->th_scale_height_m = byte_get_f64(c);
+    cfg->th_lift_drag = byte_get_f64(c);
+    cfg->th_vel_liftup_mps = byte_get_f64(c);
+    cfg->th_vel_ha_mps = byte_get_f64(c);
+    cfg->th_bank_gain_ha = byte_get_f64(c);
+    cfg->th_bank_limit_ha_rad = byte_get_f64(c);
+    cfg->th_target_lat_rad = byte_get_f64(c);
+    cfg->th_target_lon_rad = byte_get_f64(c);
+    cfg->th_crrng_offset_m = byte_get_f64(c);
+    cfg->th_delaz_deadband_rad = byte_get_f64(c);
+    cfg->th_guid_pick_bnkdir = byte_get_u32(c);
+    cfg->th_bnkdir = (int32_t)byte_get_u32(c);
+    cfg->th_ha_init = byte_get_u32(c);
+    cfg->th_lock_azim_pd = byte_get_u32(c);
+    cfg->th_set_delaz_past_targ = byte_get_u32(c);
+}
+
+static void encode_gravity_turn(byte_writer_t *c, const fsw_config_t *cfg)
+{
+    byte_put_f64(c, cfg->gt_g_mps2);
+    byte_put_f64(c, cfg->gt_htarg_m);
+    byte_put_f64(c, cfg->gt_vtarg_mps);
+    byte_put_f64(c, cfg->gt_isp_s);
+    byte_put_f64(c, cfg->gt_min_thrust_n);
+    byte_put_f64(c, cfg->gt_max_thrust_n);
+    byte_put_f64(c, cfg->gt_profile_c0);
+    byte_put_f64(c, cfg->gt_profile_c1);
+    byte_put_f64(c, cfg->gt_arm_velocity_mps);
+    byte_put_u32(c, cfg->terminal_mode);
+    byte_put_u32(c, cfg->gt_mode);
+    byte_put_u32(c, cfg->gt_thrust_profile);
+    byte_put_u32(c, cfg->gt_thrust_type);
+    byte_put_u32(c, cfg->gt_staging_mask);
+}
+
+static void decode_gravity_turn(byte_reader_t *c, fsw_config_t *cfg)
+{
+    cfg->gt_g_mps2 = byte_get_f64(c);
+    cfg->gt_htarg_m = byte_get_f64(c);
+    cfg->gt_vtarg_mps = byte_get_f64(c);
+    cfg->gt_isp_s = byte_get_f64(c);
+    cfg->gt_min_thrust_n = byte_get_f64(c);
+    cfg->gt_max_thrust_n = byte_get_f64(c);
+    cfg->gt_profile_c0 = byte_get_f64(c);
+    cfg->gt_profile_c1 = byte_get_f64(c);
+    cfg->gt_arm_velocity_mps = byte_get_f64(c);
+    cfg->terminal_mode = byte_get_u32(c);
+    cfg->gt_mode = byte_get_u32(c);
+    cfg->gt_thrust_profile = byte_get_u32(c);
+    cfg->gt_thrust_type = byte_get_u32(c);
+    cfg->gt_staging_mask = byte_get_u32(c);
+}
+
 static void encode_body(byte_writer_t *c, const fsw_config_t *cfg)
 {
     byte_put_i64(c, cfg->frame_period_ns);
@@ -27,6 +111,13 @@ static void encode_body(byte_writer_t *c, const fsw_config_t *cfg)
     byte_put_f64(c, cfg->polar_radius_m);
     byte_put_f64(c, cfg->omega_radps);
     byte_put_f64(c, cfg->g0_mps2);
+    byte_put_i64(c, cfg->ctrl_dt_ns);
+    byte_put_f64(c, cfg->ctrl_maxaccel_radps2);
+    byte_put_f64(c, cfg->ctrl_maxrate_radps);
+    byte_put_u32(c, cfg->ctrl_osmode);
+    byte_put_u32(c, (uint32_t)cfg->ctrl_idir);
+    encode_theoretical(c, cfg);
+    encode_gravity_turn(c, cfg);
 }
 
 static void decode_body(byte_reader_t *c, fsw_config_t *cfg)
@@ -42,6 +133,13 @@ static void decode_body(byte_reader_t *c, fsw_config_t *cfg)
     cfg->polar_radius_m = byte_get_f64(c);
     cfg->omega_radps = byte_get_f64(c);
     cfg->g0_mps2 = byte_get_f64(c);
+    cfg->ctrl_dt_ns = byte_get_i64(c);
+    cfg->ctrl_maxaccel_radps2 = byte_get_f64(c);
+    cfg->ctrl_maxrate_radps = byte_get_f64(c);
+    cfg->ctrl_osmode = byte_get_u32(c);
+    cfg->ctrl_idir = (int32_t)byte_get_u32(c);
+    decode_theoretical(c, cfg);
+    decode_gravity_turn(c, cfg);
 }
 
 size_t fsw_config_encode(const fsw_config_t *cfg, uint8_t *image, size_t cap)
@@ -101,13 +199,67 @@ static int finite_in(double v, double lo, double hi)
     return isfinite(v) && v >= lo && v <= hi;
 }
 
+/* Pseudo-controller limits (report Table 5.4.1.1): CTRL_DT divides the base frame. */
+static int controller_valid(const fsw_config_t *cfg)
+{
+    if (cfg->controller_mode == (uint32_t)FSW_CONTROLLER_PERFECT) {
+        return 1;
+    }
+    return cfg->controller_mode == (uint32_t)FSW_CONTROLLER_PSEUDO && cfg->ctrl_dt_ns > 0 &&
+           cfg->ctrl_dt_ns <= cfg->frame_period_ns && cfg->frame_period_ns % cfg->ctrl_dt_ns == 0 &&
+           cfg->frame_period_ns / cfg->ctrl_dt_ns <= FSW_CTRL_SUBSTEPS_MAX &&
+           finite_in(cfg->ctrl_maxaccel_radps2, 1e-6, 1e6) &&
+           finite_in(cfg->ctrl_maxrate_radps, 1e-6, 1e6) &&
+           cfg->ctrl_osmode <= (uint32_t)FSW_CTRL_OS_NO_WRONG_WAY && cfg->ctrl_idir >= -2 &&
+           cfg->ctrl_idir <= 2;
+}
+
+static int theoretical_valid(const fsw_config_t *cfg)
+{
+    const double pi = 3.14159265358979323846;
+    if (cfg->guidance_mode != (uint32_t)FSW_GUIDANCE_THEORETICAL) {
+        return 1;
+    }
+    return finite_in(cfg->th_bank_init_rad, -pi, pi) &&
+           finite_in(cfg->th_decel_target_mps2, 0.01, 1000.0) &&
+           finite_in(cfg->th_capture_decel_mps2, 0.0, 1000.0) &&
+           finite_in(cfg->th_omega_n_radps, 1e-4, 10.0) && finite_in(cfg->th_zeta, 0.0, 10.0) &&
+           finite_in(cfg->th_scale_height_m, 10.0, 1e6) &&
+           finite_in(cfg->th_lift_drag, 0.01, 5.0) && finite_in(cfg->th_vel_liftup_mps, 0.0, 1e5) &&
+           finite_in(cfg->th_vel_ha_mps, 0.0, 1e5) && finite_in(cfg->th_bank_gain_ha, 0.0, 1e3) &&
+           finite_in(cfg->th_bank_limit_ha_rad, 0.0, pi) &&
+           finite_in(cfg->th_target_lat_rad, -pi / 2, pi / 2) &&
+           finite_in(cfg->th_target_lon_rad, -2 * pi, 2 * pi) &&
+           finite_in(cfg->th_crrng_offset_m, -1e7, 1e7) &&
+           finite_in(cfg->th_delaz_deadband_rad, 0.0, pi) && cfg->th_guid_pick_bnkdir <= 1u &&
+           (cfg->th_bnkdir == 1 || cfg->th_bnkdir == -1) && cfg->th_ha_init <= 1u &&
+           cfg->th_lock_azim_pd <= 1u && cfg->th_set_delaz_past_targ <= 1u;
+}
+
+static int gravity_turn_valid(const fsw_config_t *cfg)
+{
+    if (cfg->terminal_mode == (uint32_t)FSW_TERMINAL_NONE) {
+        return 1;
+    }
+    return cfg->terminal_mode == (uint32_t)FSW_TERMINAL_GRAVITY_TURN &&
+           cfg->gt_mode <= (uint32_t)FSW_GT_HOLD &&
+           cfg->gt_thrust_profile <= (uint32_t)FSW_GT_PROFILE_LINEAR &&
+           cfg->gt_thrust_type <= (uint32_t)FSW_GT_TYPE_THRUST_TO_WEIGHT &&
+           finite_in(cfg->gt_g_mps2, 0.01, 100.0) && finite_in(cfg->gt_htarg_m, -1e4, 1e6) &&
+           finite_in(cfg->gt_vtarg_mps, 0.0, 1e4) && finite_in(cfg->gt_isp_s, 1.0, 1e5) &&
+           finite_in(cfg->gt_max_thrust_n, 1.0, 1e9) &&
+           finite_in(cfg->gt_min_thrust_n, 0.0, cfg->gt_max_thrust_n) &&
+           finite_in(cfg->gt_profile_c0, 0.0, 1e3) && finite_in(cfg->gt_profile_c1, -1e3, 1e3) &&
+           finite_in(cfg->gt_arm_velocity_mps, 0.0, 1e5);
+}
+
 fsw_config_status_t fsw_config_validate(const fsw_config_t *cfg)
 {
     const double pi = 3.14159265358979323846;
-    int ok = cfg->frame_period_ns > 0 && cfg->frame_period_ns <= 1000000000 &&
+    int ok = controller_valid(cfg) && theoretical_valid(cfg) && gravity_turn_valid(cfg) &&
+             cfg->frame_period_ns > 0 && cfg->frame_period_ns <= 1000000000 &&
              cfg->telemetry_divisor >= 1u && cfg->guidance_divisor >= 1u &&
-             cfg->guidance_mode <= (uint32_t)FSW_GUIDANCE_CONSTANT_BANK &&
-             cfg->controller_mode == (uint32_t)FSW_CONTROLLER_PERFECT &&
+             cfg->guidance_mode <= (uint32_t)FSW_GUIDANCE_THEORETICAL &&
              finite_in(cfg->bank_cmd_rad, -pi, pi) &&
              finite_in(cfg->alpha_cmd_rad, -pi / 2, pi / 2) &&
              finite_in(cfg->eq_radius_m, 1.0e3, 1.0e9) &&

@@ -13,11 +13,33 @@
 #include <stdint.h>
 
 #define FSW_CONFIG_MAGIC     0x434C4445u /* bytes "EDLC" in little-endian order */
-#define FSW_CONFIG_VERSION   1u
-#define FSW_CONFIG_IMAGE_MAX 512u /* bytes; the encoded image is smaller, checked at encode */
+#define FSW_CONFIG_VERSION   2u
+#define FSW_CONFIG_IMAGE_MAX 1024u
+#define FSW_CTRL_SUBSTEPS_MAX                                                                      \
+    1000u /* controller steps per base frame (loop bound) */ /* bytes; the encoded image is        \
+                                                                smaller, checked at encode */
 
-typedef enum { FSW_GUIDANCE_NONE = 0, FSW_GUIDANCE_CONSTANT_BANK = 1 } fsw_guidance_mode_t;
-typedef enum { FSW_CONTROLLER_PERFECT = 0 } fsw_controller_mode_t;
+typedef enum {
+    FSW_GUIDANCE_NONE = 0,
+    FSW_GUIDANCE_CONSTANT_BANK = 1,
+    FSW_GUIDANCE_THEORETICAL = 2 /* report §5.2.3 */
+} fsw_guidance_mode_t;
+typedef enum {
+    FSW_CONTROLLER_PERFECT = 0,
+    FSW_CONTROLLER_PSEUDO = 1 /* bank pseudo-controller, report §5.4.1 */
+} fsw_controller_mode_t;
+/* CTRL_OSMODE 0/1/2 (the report's -1 "perfect" is FSW_CONTROLLER_PERFECT). */
+typedef enum {
+    FSW_CTRL_OS_NORMAL = 0,
+    FSW_CTRL_OS_NO_OVERSHOOT = 1,
+    FSW_CTRL_OS_NO_WRONG_WAY = 2
+} fsw_ctrl_osmode_t;
+/* Terminal (powered-descent) guidance the sequencer hands over to. */
+typedef enum { FSW_TERMINAL_NONE = 0, FSW_TERMINAL_GRAVITY_TURN = 1 } fsw_terminal_mode_t;
+/* GT_MODE, GT_THRUST_PROFILE, GT_THRUST_TYPE (report Table 5.2.3.3). */
+typedef enum { FSW_GT_PREDICT = 0, FSW_GT_EXECUTE = 1, FSW_GT_HOLD = 2 } fsw_gt_mode_t;
+typedef enum { FSW_GT_PROFILE_CONSTANT = 0, FSW_GT_PROFILE_LINEAR = 1 } fsw_gt_profile_t;
+typedef enum { FSW_GT_TYPE_THRUST_TO_MASS = 0, FSW_GT_TYPE_THRUST_TO_WEIGHT = 1 } fsw_gt_type_t;
 
 typedef struct {
     int64_t frame_period_ns;    /* base frame */
@@ -31,6 +53,51 @@ typedef struct {
     double polar_radius_m;
     double omega_radps; /* planet rotation rate used by navigation (0 when off) */
     double g0_mps2;     /* standard gravity for g-load telemetry */
+
+    /* Bank pseudo-controller (report Table 5.4.1.1). */
+    int64_t ctrl_dt_ns; /* CTRL_DT: step of the controller's own states; divides the frame */
+    double ctrl_maxaccel_radps2; /* CTRL_MAXACCEL */
+    double ctrl_maxrate_radps;   /* CTRL_MAXRATE */
+    uint32_t ctrl_osmode;        /* CTRL_OSMODE, fsw_ctrl_osmode_t */
+    int32_t ctrl_idir; /* CTRL_IDIR_FLAG: -2 under, -1 left, 0 shortest, 1 right, 2 over */
+
+    /* Theoretical entry guidance (report Table 5.2.3.1 and guidance notes §3). */
+    double th_bank_init_rad;         /* TH_BANK_INIT: flown until the deceleration is captured */
+    double th_decel_target_mps2;     /* D*: constant-deceleration target */
+    double th_capture_decel_mps2;    /* drag at which the D* feedback starts */
+    double th_omega_n_radps;         /* designed natural frequency of the drag loop */
+    double th_zeta;                  /* designed damping ratio */
+    double th_scale_height_m;        /* density scale height used by the gains and h_dot* */
+    double th_lift_drag;             /* vehicle L/D known to guidance */
+    double th_vel_liftup_mps;        /* full lift up below this speed */
+    double th_vel_ha_mps;            /* TH_VEL_HA: heading alignment below this speed */
+    double th_bank_gain_ha;          /* TH_BANK_GAIN_HA [rad bank / rad azimuth error] */
+    double th_bank_limit_ha_rad;     /* TH_BANK_LIMIT_HA */
+    double th_target_lat_rad;        /* landing target, geodetic latitude */
+    double th_target_lon_rad;        /* landing target, longitude */
+    double th_crrng_offset_m;        /* TH_GUID_CRRNG_OFFSET: divert, + to the right of the track */
+    double th_delaz_deadband_rad;    /* bank reversal when |TH_GUID_DELAZ| exceeds this */
+    uint32_t th_guid_pick_bnkdir;    /* TH_GUID_PICK_BNKDIR */
+    int32_t th_bnkdir;               /* TH_BNKDIR: 1 right, -1 left */
+    uint32_t th_ha_init;             /* TH_HA_INIT: heading alignment from the start */
+    uint32_t th_lock_azim_pd;        /* TH_LOCK_AZIM_PD: wings level at powered descent */
+    uint32_t th_set_delaz_past_targ; /* TH_SET_DELAZ_PAST_TARG */
+
+    /* Terminal descent: gravity turn (report Table 5.2.3.3, guidance notes §4). */
+    uint32_t terminal_mode;     /* fsw_terminal_mode_t */
+    uint32_t gt_mode;           /* GT_MODE at start (0 predict; 1/2 start powered) */
+    uint32_t gt_thrust_profile; /* GT_THRUST_PROFILE */
+    uint32_t gt_thrust_type;    /* GT_THRUST_TYPE */
+    double gt_g_mps2;           /* GT_G */
+    double gt_htarg_m;          /* GT_HTARG */
+    double gt_vtarg_mps;        /* GT_VTARG */
+    double gt_isp_s;            /* GT_ISP */
+    double gt_min_thrust_n;     /* GT_MIN_THRUST */
+    double gt_max_thrust_n;     /* thrust at ETA = 1 (all engines) */
+    double gt_profile_c0;       /* nominal profile: T/m [m/s^2] or T/W [-] at ignition */
+    double gt_profile_c1;       /* linear profile slope [per s] */
+    double gt_arm_velocity_mps; /* the predictor runs below this speed */
+    uint32_t gt_staging_mask;   /* staging requests raised at ignition */
 } fsw_config_t;
 
 typedef enum {

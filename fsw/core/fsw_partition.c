@@ -20,9 +20,9 @@ fsw_status_t fsw_init(fsw_partition_t *p, const fsw_config_t *table)
     p->nav_cfg.ellipsoid.eq_radius_m = table->eq_radius_m;
     p->nav_cfg.ellipsoid.polar_radius_m = table->polar_radius_m;
     p->nav_cfg.g0_mps2 = table->g0_mps2;
+    bank_controller_config_t ctrl = bank_controller_config(table);
     if (guidance_init(&p->guidance, table) != GUIDANCE_OK ||
-        bank_controller_init(&p->controller, (fsw_controller_mode_t)table->controller_mode,
-                             table->frame_period_ns) != 0) {
+        bank_controller_init(&p->controller, &ctrl) != 0) {
         return FSW_E_CONFIG;
     }
     p->configured = true;

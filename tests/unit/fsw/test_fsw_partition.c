@@ -236,7 +236,9 @@ static void test_perfect_controller_wraps(void **state)
     (void)state;
     const double dt_s = 0.1;
     bank_controller_state_t bc;
-    assert_int_equal(bank_controller_init(&bc, FSW_CONTROLLER_PERFECT, PERIOD_NS), 0);
+    fsw_config_t t = table();
+    bank_controller_config_t cc = bank_controller_config(&t);
+    assert_int_equal(bank_controller_init(&bc, &cc), 0);
     bank_controller_step(&bc, 170.0 * DEG2RAD);
     assert_true(bc.bank_rate_radps == 0.0); /* no previous frame: no rate */
     assert_true(bc.bank_rad == 170.0 * DEG2RAD);
@@ -252,8 +254,11 @@ static void test_perfect_controller_wraps(void **state)
     assert_true(fabs(bc.bank_rate_radps + 50.0 * DEG2RAD / dt_s) < 1e-9);
     bank_controller_step(&bc, -30.0 * DEG2RAD);
     assert_true(bc.bank_rate_radps == 0.0);
-    assert_int_equal(bank_controller_init(&bc, FSW_CONTROLLER_PERFECT, 0), -1);
-    assert_int_equal(bank_controller_init(&bc, (fsw_controller_mode_t)7, PERIOD_NS), -1);
+    cc.frame_s = 0.0;
+    assert_int_equal(bank_controller_init(&bc, &cc), -1);
+    cc = bank_controller_config(&t);
+    cc.mode = (fsw_controller_mode_t)7;
+    assert_int_equal(bank_controller_init(&bc, &cc), -1);
 }
 
 int main(void)
