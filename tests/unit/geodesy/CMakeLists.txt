@@ -8,3 +8,4 @@ edl_unit_test(test_initial_state
   SOURCES test_initial_state.c ${CMAKE_SOURCE_DIR}/plant/dynamics/initial_state.c
   LIBS edl_fswlib)
 target_include_directories(test_initial_state PRIVATE ${CMAKE_SOURCE_DIR}/plant/dynamics)
+edl_unit_test(test_range SOURCES test_range.c LIBS edl_fswlib)
