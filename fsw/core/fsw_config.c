@@ -31,6 +31,7 @@ static void encode_theoretical(byte_writer_t *c, const fsw_config_t *cfg)
     byte_put_f64(c, cfg->th_target_lon_rad);
     byte_put_f64(c, cfg->th_crrng_offset_m);
     byte_put_f64(c, cfg->th_delaz_deadband_rad);
+    byte_put_f64(c, cfg->th_gm_m3s2);
     byte_put_u32(c, cfg->th_guid_pick_bnkdir);
     byte_put_u32(c, (uint32_t)cfg->th_bnkdir);
     byte_put_u32(c, cfg->th_ha_init);
@@ -55,6 +56,7 @@ static void decode_theoretical(byte_reader_t *c, fsw_config_t *cfg)
     cfg->th_target_lon_rad = byte_get_f64(c);
     cfg->th_crrng_offset_m = byte_get_f64(c);
     cfg->th_delaz_deadband_rad = byte_get_f64(c);
+    cfg->th_gm_m3s2 = byte_get_f64(c);
     cfg->th_guid_pick_bnkdir = byte_get_u32(c);
     cfg->th_bnkdir = (int32_t)byte_get_u32(c);
     cfg->th_ha_init = byte_get_u32(c);
@@ -231,7 +233,8 @@ static int theoretical_valid(const fsw_config_t *cfg)
            finite_in(cfg->th_target_lat_rad, -pi / 2, pi / 2) &&
            finite_in(cfg->th_target_lon_rad, -2 * pi, 2 * pi) &&
            finite_in(cfg->th_crrng_offset_m, -1e7, 1e7) &&
-           finite_in(cfg->th_delaz_deadband_rad, 0.0, pi) && cfg->th_guid_pick_bnkdir <= 1u &&
+           finite_in(cfg->th_delaz_deadband_rad, 0.0, pi) &&
+           finite_in(cfg->th_gm_m3s2, 1e3, 1e20) && cfg->th_guid_pick_bnkdir <= 1u &&
            (cfg->th_bnkdir == 1 || cfg->th_bnkdir == -1) && cfg->th_ha_init <= 1u &&
            cfg->th_lock_azim_pd <= 1u && cfg->th_set_delaz_past_targ <= 1u;
 }

@@ -77,6 +77,7 @@ typedef struct {
     double th_target_lon_rad;        /* landing target, longitude */
     double th_crrng_offset_m;        /* TH_GUID_CRRNG_OFFSET: divert, + to the right of the track */
     double th_delaz_deadband_rad;    /* bank reversal when |TH_GUID_DELAZ| exceeds this */
+    double th_gm_m3s2;               /* planet GM for the gravity term of the drag law */
     uint32_t th_guid_pick_bnkdir;    /* TH_GUID_PICK_BNKDIR */
     int32_t th_bnkdir;               /* TH_BNKDIR: 1 right, -1 left */
     uint32_t th_ha_init;             /* TH_HA_INIT: heading alignment from the start */

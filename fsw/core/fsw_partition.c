@@ -25,8 +25,18 @@ fsw_status_t fsw_init(fsw_partition_t *p, const fsw_config_t *table)
         bank_controller_init(&p->controller, &ctrl) != 0) {
         return FSW_E_CONFIG;
     }
+    if (table->terminal_mode == (uint32_t)FSW_TERMINAL_GRAVITY_TURN &&
+        gravity_turn_init(&p->gravity_turn, table) != 0) {
+        return FSW_E_CONFIG;
+    }
+    sequencer_init(&p->sequencer, table);
     p->configured = true;
     return FSW_OK;
+}
+
+static bool engines_commanded(const fsw_partition_t *p)
+{
+    return p->gt_out.engine_on && p->sequencer.phase != FSW_PHASE_TOUCHDOWN;
 }
 
 static void fill_commands(const fsw_partition_t *p, fsw_commands_t *out)
@@ -36,15 +46,59 @@ static void fill_commands(const fsw_partition_t *p, fsw_commands_t *out)
     out->bank_rate_radps = p->controller.bank_rate_radps;
     out->alpha_rad = p->guidance_out.alpha_cmd_rad;
     out->use_trim = p->guidance_out.use_trim;
-    out->phase = (uint32_t)FSW_PHASE_ENTRY;
+    if (engines_commanded(p)) {
+        out->engine_on = 1u;
+        out->throttle = p->gt_out.eta;
+        memcpy(out->thrust_dir_pcpf, p->gt_out.thrust_dir_pcpf, sizeof out->thrust_dir_pcpf);
+    }
+    out->staging_request = p->staging_request;
+    out->phase = (uint32_t)p->sequencer.phase;
     out->health = p->health;
 }
 
-static void fill_telemetry(const fsw_partition_t *p, fsw_telemetry_t *tlm)
+static void fill_theoretical(const fsw_partition_t *p, fsw_telemetry_t *tlm)
+{
+    const theoretical_output_t *th = &p->guidance_out.th;
+    tlm->th_total_range_m = p->th_range.total_range_m;
+    tlm->th_crossrange_m = p->th_range.crossrange_m;
+    tlm->th_downrang_m = p->th_range.downrange_m;
+    tlm->th_targ_az_rad = p->th_range.targ_az_rad;
+    tlm->th_delaz_rad = p->th_range.delaz_rad;
+    tlm->th_guid_total_range_m = th->guid.total_range_m;
+    tlm->th_guid_crossrange_m = th->guid.crossrange_m;
+    tlm->th_guid_downrang_m = th->guid.downrange_m;
+    tlm->th_guid_targ_az_rad = th->guid.targ_az_rad;
+    tlm->th_guid_delaz_rad = th->guid.delaz_rad;
+    tlm->th_bnkcmd_rad = th->bank_cmd_rad;
+    tlm->th_lat_guid_init_rad = p->guidance.theoretical.init.lat_rad;
+    tlm->th_lon_guid_init_rad = p->guidance.theoretical.init.lon_rad;
+    tlm->th_drag_mps2 = th->drag_mps2;
+    tlm->th_drag_ref_mps2 = th->drag_ref_mps2;
+    tlm->th_reversals = th->reversals;
+}
+
+static void fill_gravity_turn(const fsw_partition_t *p, const fsw_sensors_t *in,
+                              fsw_telemetry_t *tlm)
+{
+    const gravity_turn_output_t *gt = &p->gt_out;
+    tlm->gt_mode = (uint32_t)gt->mode;
+    tlm->eta = engines_commanded(p) ? gt->eta : 0.0;
+    tlm->gt_accel_cmd_mps2 = gt->accel_cmd_mps2;
+    tlm->gt_thrust_cmd_n = gt->thrust_cmd_n;
+    tlm->gt_alt_loss_m = gt->alt_loss_m;
+    tlm->gt_time_to_go_s = gt->time_to_go_s;
+    tlm->gt_prop_pred_kg = gt->prop_pred_kg;
+    tlm->gt_altitude_m = p->nav.geodetic.alt_m;
+    tlm->gt_velr_mps = p->nav.velocity_mps;
+    tlm->gt_mass_kg = p->nav.mass_kg;
+    memcpy(tlm->gt_asmx_mps2, in->sensed_accel_pci_mps2, sizeof tlm->gt_asmx_mps2);
+}
+
+static void fill_telemetry(const fsw_partition_t *p, const fsw_sensors_t *in, fsw_telemetry_t *tlm)
 {
     memset(tlm, 0, sizeof *tlm);
     tlm->frame = p->frame;
-    tlm->phase = (uint32_t)FSW_PHASE_ENTRY;
+    tlm->phase = (uint32_t)p->sequencer.phase;
     tlm->guidance_bank_cmd_rad = p->guidance_out.bank_cmd_rad;
     tlm->ctrl_bnkcmd_rad = p->controller.bank_cmd_rad;
     tlm->ctrl_bnkang_rad = p->controller.bank_rad;
@@ -53,6 +107,28 @@ static void fill_telemetry(const fsw_partition_t *p, fsw_telemetry_t *tlm)
     tlm->nav_velocity_mps = p->nav.velocity_mps;
     tlm->nav_sensed_accel_g = p->nav.sensed_accel_g;
     tlm->health = p->health;
+    if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_THEORETICAL) {
+        fill_theoretical(p, tlm);
+    }
+    if (p->cfg.terminal_mode == (uint32_t)FSW_TERMINAL_GRAVITY_TURN) {
+        fill_gravity_turn(p, in, tlm);
+    }
+}
+
+/* One guidance cycle: terminal guidance, then the sequencer, then entry guidance. */
+static bool guidance_cycle(fsw_partition_t *p)
+{
+    double cycle_s = (double)p->cfg.frame_period_ns * 1.0e-9 * (double)p->cfg.guidance_divisor;
+    if (p->cfg.terminal_mode == (uint32_t)FSW_TERMINAL_GRAVITY_TURN) {
+        gravity_turn_step(&p->gravity_turn, &p->nav, cycle_s, &p->gt_out);
+        if (p->gt_out.mode != FSW_GT_PREDICT) {
+            p->staging_request |= p->cfg.gt_staging_mask;
+        }
+    }
+    sequencer_input_t seq = {p->nav.velocity_mps, p->nav.geodetic.alt_m, p->nav.sensed_accel_mps2,
+                             (uint32_t)p->gt_out.mode};
+    fsw_phase_t phase = sequencer_step(&p->sequencer, &seq);
+    return guidance_step(&p->guidance, &p->nav, phase, &p->guidance_out) == GUIDANCE_OK;
 }
 
 fsw_status_t fsw_step(fsw_partition_t *p, const fsw_sensors_t *in, fsw_commands_t *out,
@@ -67,16 +143,22 @@ fsw_status_t fsw_step(fsw_partition_t *p, const fsw_sensors_t *in, fsw_commands_
         p->health |= FSW_HEALTH_BAD_INPUT;
         p->bad_input_frames++;
     } else {
-        if (p->frame % p->cfg.guidance_divisor == 0u &&
-            guidance_step(&p->guidance, &p->nav, &p->guidance_out) != GUIDANCE_OK) {
+        if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_THEORETICAL) {
+            p->th_range = theoretical_range(&p->guidance.theoretical, &p->nav);
+        }
+        if (p->frame % p->cfg.guidance_divisor == 0u && !guidance_cycle(p)) {
             p->health |= FSW_HEALTH_BAD_INPUT;
+        }
+        if (p->frame == 0u && p->cfg.controller_mode == (uint32_t)FSW_CONTROLLER_PSEUDO) {
+            /* the vehicle is flown to the first command before the run starts */
+            bank_controller_reset(&p->controller, p->guidance_out.bank_cmd_rad);
         }
         bank_controller_step(&p->controller, p->guidance_out.bank_cmd_rad);
     }
     fill_commands(p, out);
     *tlm_due = (p->frame % p->cfg.telemetry_divisor) == 0u;
     if (*tlm_due) {
-        fill_telemetry(p, tlm);
+        fill_telemetry(p, in, tlm);
     }
     p->frame++;
     return FSW_OK;

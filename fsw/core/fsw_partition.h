@@ -1,9 +1,10 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * The FSW partition (DESIGN §5): all flight-software state in one struct, configured once
- * from the validated table and stepped once per base frame. Rate groups: navigation and the
- * bank controller every frame, guidance every guidance_divisor frames, telemetry every
- * telemetry_divisor frames. No OS, no heap, no I/O: the app layer (fsw/app) owns the bus.
+ * from the validated table and stepped once per base frame. Rate groups: navigation, the
+ * TH_* ranges and the bank controller every frame; terminal guidance, the sequencer and entry
+ * guidance every guidance_divisor frames; telemetry every telemetry_divisor frames. No OS,
+ * no heap, no I/O: the app layer (fsw/app) owns the bus.
  */
 #ifndef EDL_FSW_PARTITION_H
 #define EDL_FSW_PARTITION_H
@@ -13,7 +14,9 @@
 
 #include "bank_controller.h"
 #include "fsw_config.h"
+#include "fsw_sequencer.h"
 #include "fsw_types.h"
+#include "gravity_turn.h"
 #include "guidance.h"
 #include "nav.h"
 
@@ -26,8 +29,13 @@ typedef struct {
     guidance_state_t guidance;
     guidance_output_t guidance_out;
     bank_controller_state_t controller;
-    uint32_t health;           /* FSW_HEALTH_* latched for the last frame */
-    uint32_t bad_input_frames; /* frames whose Sensors were rejected */
+    sequencer_state_t sequencer;
+    gravity_turn_state_t gravity_turn;
+    gravity_turn_output_t gt_out;
+    theoretical_range_t th_range; /* TH_* of this frame (theoretical mode) */
+    uint32_t staging_request;     /* latched staging requests */
+    uint32_t health;              /* FSW_HEALTH_* latched for the last frame */
+    uint32_t bad_input_frames;    /* frames whose Sensors were rejected */
 } fsw_partition_t;
 
 typedef enum {

@@ -24,23 +24,35 @@ typedef struct {
     uint32_t status_flags;           /* FSW_SENSORS_* */
 } fsw_sensors_t;
 
-/* Guidance phases reported in Commands and telemetry. */
-typedef enum { FSW_PHASE_INIT = 0, FSW_PHASE_ENTRY = 1 } fsw_phase_t;
+/* Guidance phases reported in Commands and telemetry (fsw/core/fsw_sequencer). Guidance
+ * modes other than theoretical stay in ENTRY. */
+typedef enum {
+    FSW_PHASE_INIT = 0,
+    FSW_PHASE_ENTRY = 1,           /* initial bank, before the deceleration is captured */
+    FSW_PHASE_DECEL_HOLD = 2,      /* constant-deceleration feedback */
+    FSW_PHASE_LIFT_UP = 3,         /* full lift up */
+    FSW_PHASE_HEADING_ALIGN = 4,   /* bank from the azimuth error, limited */
+    FSW_PHASE_POWERED_DESCENT = 5, /* gravity turn, execute mode */
+    FSW_PHASE_TERMINAL_HOLD = 6,   /* gravity turn, constant-velocity hold */
+    FSW_PHASE_TOUCHDOWN = 7        /* on the ground: engines off */
+} fsw_phase_t;
+#define FSW_PHASE_COUNT 8
 
 /* Health word bits. */
 #define FSW_HEALTH_BAD_INPUT 0x1u /* a Sensors field was NaN or out of range: commands held */
 
 typedef struct {
-    double bank_rad;          /* bank angle command (positive: lift to the right of velocity) */
-    double bank_rate_radps;   /* bank rate */
-    double alpha_rad;         /* angle of attack command */
-    double sideslip_rad;      /* sideslip command */
-    uint32_t use_trim;        /* 1: plant uses trim alpha instead of alpha_rad */
-    double throttle;          /* 0..1 */
-    uint32_t engine_on;       /* 0/1 */
-    uint32_t staging_request; /* bit mask of staging events requested */
-    uint32_t phase;           /* fsw_phase_t */
-    uint32_t health;          /* FSW_HEALTH_* */
+    double bank_rad;           /* bank angle command (positive: lift to the right of velocity) */
+    double bank_rate_radps;    /* bank rate */
+    double alpha_rad;          /* angle of attack command */
+    double sideslip_rad;       /* sideslip command */
+    uint32_t use_trim;         /* 1: plant uses trim alpha instead of alpha_rad */
+    double throttle;           /* 0..1 */
+    uint32_t engine_on;        /* 0/1 */
+    uint32_t staging_request;  /* bit mask of staging events requested */
+    double thrust_dir_pcpf[3]; /* unit thrust direction, planet-fixed axes (engine_on) */
+    uint32_t phase;            /* fsw_phase_t */
+    uint32_t health;           /* FSW_HEALTH_* */
 } fsw_commands_t;
 
 typedef struct {
@@ -54,6 +66,35 @@ typedef struct {
     double nav_velocity_mps;      /* planet-relative speed */
     double nav_sensed_accel_g;    /* |sensed acceleration| / g0 */
     uint32_t health;              /* FSW_HEALTH_* */
+    /* Theoretical guidance (report Table 5.2.3.2). */
+    double th_total_range_m;      /* TH_TOTAL_RANGE (every frame) */
+    double th_crossrange_m;       /* TH_CROSSRANGE */
+    double th_downrang_m;         /* TH_DOWNRANG */
+    double th_targ_az_rad;        /* TH_TARG_AZ */
+    double th_delaz_rad;          /* TH_DELAZ */
+    double th_guid_total_range_m; /* TH_GUID_TOTAL_RANGE (guidance cycles only) */
+    double th_guid_crossrange_m;  /* TH_GUID_CROSSRANGE */
+    double th_guid_downrang_m;    /* TH_GUID_DOWNRANG */
+    double th_guid_targ_az_rad;   /* TH_GUID_TARG_AZ */
+    double th_guid_delaz_rad;     /* TH_GUID_DELAZ */
+    double th_bnkcmd_rad;         /* TH_BNKCMD */
+    double th_lat_guid_init_rad;  /* TH_LAT_GUID_INIT */
+    double th_lon_guid_init_rad;  /* TH_LON_GUID_INIT */
+    double th_drag_mps2;          /* drag used by the constant-deceleration law */
+    double th_drag_ref_mps2;      /* its target D* */
+    uint32_t th_reversals;        /* bank reversals commanded */
+    /* Gravity turn (report Table 5.2.3.4). */
+    uint32_t gt_mode;         /* GT_MODE */
+    double eta;               /* ETA: throttle */
+    double gt_accel_cmd_mps2; /* GT_ACCEL_CMD */
+    double gt_thrust_cmd_n;   /* GT_THRUST_CMD */
+    double gt_alt_loss_m;     /* GT_ALT_LOSS: predicted for the nominal profile */
+    double gt_time_to_go_s;   /* predicted burn time for the nominal profile */
+    double gt_prop_pred_kg;   /* predicted propellant for it (GT_ISP) */
+    double gt_altitude_m;     /* GT_ALTITUDE */
+    double gt_velr_mps;       /* GT_VELR */
+    double gt_mass_kg;        /* GT_MASS */
+    double gt_asmx_mps2[3];   /* GT_ASMX1..3: sensed acceleration used (PCI) */
 } fsw_telemetry_t;
 
 #endif

@@ -19,11 +19,13 @@ guidance_status_t guidance_init(guidance_state_t *st, const fsw_config_t *cfg)
         constant_bank_config_t cb = {cfg->bank_cmd_rad, cfg->alpha_cmd_rad};
         return constant_bank_init(&st->constant_bank, &cb) == 0 ? GUIDANCE_OK : GUIDANCE_E_CONFIG;
     }
+    case FSW_GUIDANCE_THEORETICAL:
+        return theoretical_init(&st->theoretical, cfg) == 0 ? GUIDANCE_OK : GUIDANCE_E_CONFIG;
     }
     return GUIDANCE_E_MODE;
 }
 
-guidance_status_t guidance_step(guidance_state_t *st, const nav_state_t *nav,
+guidance_status_t guidance_step(guidance_state_t *st, const nav_state_t *nav, fsw_phase_t phase,
                                 guidance_output_t *out)
 {
     if (st == NULL || nav == NULL || out == NULL) {
@@ -37,6 +39,12 @@ guidance_status_t guidance_step(guidance_state_t *st, const nav_state_t *nav,
         return GUIDANCE_OK;
     case FSW_GUIDANCE_CONSTANT_BANK:
         constant_bank_step(&st->constant_bank, &out->bank_cmd_rad, &out->alpha_cmd_rad);
+        return GUIDANCE_OK;
+    case FSW_GUIDANCE_THEORETICAL:
+        theoretical_step(&st->theoretical, nav, phase, &out->th);
+        out->bank_cmd_rad = out->th.bank_cmd_rad;
+        out->alpha_cmd_rad = 0.0;
+        out->use_trim = 1u;
         return GUIDANCE_OK;
     }
     return GUIDANCE_E_MODE;

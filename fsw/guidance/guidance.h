@@ -2,31 +2,36 @@
  *
  * Entry guidance dispatcher: one state struct holding every guidance module's state and an
  * enum selecting the active one (no function pointers inside the partition, STYLE P10-9).
- * Modes so far: none (wings level, zero alpha) and constant_bank (report §5.2: the
- * open-loop reference every guidance is compared against).
+ * Modes: none (wings level, zero alpha), constant_bank (report §5.2: the open-loop reference
+ * every guidance is compared against) and theoretical (report §5.2.3), which follows the
+ * sequencer's phase.
  */
 #ifndef EDL_GUIDANCE_H
 #define EDL_GUIDANCE_H
 
 #include "constant_bank.h"
 #include "fsw_config.h"
+#include "fsw_types.h"
 #include "nav.h"
+#include "theoretical.h"
 
 typedef struct {
-    double bank_cmd_rad;  /* bank angle asked of the controller */
-    double alpha_cmd_rad; /* angle of attack command */
-    uint32_t use_trim;    /* 1: let the plant fly its trim alpha */
+    double bank_cmd_rad;     /* bank angle asked of the controller */
+    double alpha_cmd_rad;    /* angle of attack command */
+    uint32_t use_trim;       /* 1: let the plant fly its trim alpha */
+    theoretical_output_t th; /* theoretical mode internals (zero otherwise) */
 } guidance_output_t;
 
 typedef struct {
     fsw_guidance_mode_t mode;
     constant_bank_state_t constant_bank;
+    theoretical_state_t theoretical;
 } guidance_state_t;
 
 typedef enum { GUIDANCE_OK = 0, GUIDANCE_E_MODE, GUIDANCE_E_CONFIG } guidance_status_t;
 
 guidance_status_t guidance_init(guidance_state_t *st, const fsw_config_t *cfg);
-guidance_status_t guidance_step(guidance_state_t *st, const nav_state_t *nav,
+guidance_status_t guidance_step(guidance_state_t *st, const nav_state_t *nav, fsw_phase_t phase,
                                 guidance_output_t *out);
 
 #endif

@@ -8,6 +8,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "frames.h"
+
 static vec3_t vec3_from_array(const double a[3])
 {
     return vec3_make(a[0], a[1], a[2]);
@@ -37,8 +39,14 @@ nav_status_t nav_step(const nav_config_t *cfg, const fsw_sensors_t *in, nav_stat
     if (geodesy_from_pcpf(&cfg->ellipsoid, s.pos_pcpf_m, &s.geodetic) != 0) {
         return NAV_E_GEODESY;
     }
-    s.velocity_mps = vec3_norm(s.vel_pcpf_mps);
-    s.sensed_accel_g = vec3_norm(vec3_from_array(in->sensed_accel_pci_mps2)) / cfg->g0_mps2;
+    flight_angles_t rel = frames_flight_angles(s.pos_pcpf_m, s.vel_pcpf_mps);
+    s.velocity_mps = rel.speed_mps;
+    s.fpa_rad = rel.fpa_rad;
+    s.azimuth_rad = rel.azimuth_rad;
+    s.altitude_rate_mps = rel.speed_mps * sin(rel.fpa_rad);
+    s.radius_m = vec3_norm(s.pos_pcpf_m);
+    s.sensed_accel_mps2 = vec3_norm(vec3_from_array(in->sensed_accel_pci_mps2));
+    s.sensed_accel_g = s.sensed_accel_mps2 / cfg->g0_mps2;
     s.mass_kg = in->mass_kg;
     *out = s;
     return NAV_OK;

@@ -20,8 +20,10 @@
 
 #define PI 3.14159265358979323846
 
-/* 12 header bytes + i64 + 3 u32 + 2 f64 + u32 + 4 f64 (= 72 body bytes) + 4 CRC bytes. */
-#define IMAGE_BYTES 88u
+/* 12 header bytes + body + 4 CRC bytes. Body: core i64 + 3 u32 + 2 f64 + u32 + 4 f64 (72);
+ * pseudo-controller i64 + 2 f64 + 2 u32 (32); theoretical 16 f64 + 5 u32 (148); gravity
+ * turn 9 f64 + 5 u32 (92). */
+#define IMAGE_BYTES 360u
 
 static fsw_config_t mars_config(void)
 {
