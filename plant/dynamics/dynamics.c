@@ -4,7 +4,8 @@
  *   D = q S C_D along -v_rel;  L = q S C_L along cos(bank) l0 + sin(bank) (v_rel^ x l0),
  * l0 = the unit vector normal to v_rel in the plane of r and v_rel (lift "up").
  * Sutton-Graves: q_dot = k sqrt(rho / r_n) V^3 (Sutton & Graves 1971, NASA TR R-376), k from
- * data/planets.txt.
+ * data/planets.txt. Engines: T along the commanded planet-fixed direction rotated to PCI at
+ * each stage time, m' = -T / (g0 Isp) with g0 = 9.80665 m/s^2 (the Isp definition).
  */
 #include "dynamics.h"
 
@@ -45,9 +46,32 @@ static void aerodynamics(const dyn_env_t *env, const dyn_state_t *s, const dyn_c
         aux->sensed_accel_mps2 = vec3_add(drag, lift);
     }
     if (full) {
-        aux->sensed_accel_g = vec3_norm(aux->sensed_accel_mps2) / DYN_G0_MPS2;
         aux->heat_rate_wm2 = env->planet->sutton_graves_k_si *
                              sqrt(a->density_kgm3 / env->nose_radius_m) * v_rel * v_rel * v_rel;
+    }
+}
+
+double dyn_thrust_n(const dyn_engines_t *e, const dyn_controls_t *u)
+{
+    if (!u->engine_on || e->thrust_max_n <= 0.0) {
+        return 0.0;
+    }
+    return e->thrust_max_n * fmax(e->throttle_min, fmin(e->throttle_max, u->throttle));
+}
+
+/* Thrust acceleration (PCI) and mass flow at t. */
+static void propulsion(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
+                       const dyn_controls_t *u, dyn_deriv_t *d, dyn_aux_t *aux)
+{
+    double thrust = dyn_thrust_n(&env->engines, u);
+    aux->thrust_n = thrust;
+    d->dm_kgps = 0.0;
+    if (thrust > 0.0) {
+        vec3_t dir =
+            frames_pcpf_to_pci(vec3_unit(u->thrust_dir_pcpf), dyn_rotation_angle_rad(env, t_ns));
+        aux->sensed_accel_mps2 =
+            vec3_add(aux->sensed_accel_mps2, vec3_scale(dir, thrust / s->mass_kg));
+        d->dm_kgps = -thrust / (DYN_G0_MPS2 * env->engines.isp_s);
     }
 }
 
@@ -73,10 +97,13 @@ static int evaluate(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
     atmos_eval(env->atmos, aux->geodetic.alt_m, aux->geodetic.lat_rad, aux->geodetic.lon_rad,
                &aux->atmos);
     aerodynamics(env, s, u, aux, full);
+    propulsion(env, t_ns, s, u, d, aux);
+    if (full) {
+        aux->sensed_accel_g = vec3_norm(aux->sensed_accel_mps2) / DYN_G0_MPS2;
+    }
     aux->gravity_mps2 = gravity_accel_pci(env->gravity, env->planet, s->r_m);
     d->dr_mps = s->v_mps;
     d->dv_mps2 = vec3_add(aux->gravity_mps2, aux->sensed_accel_mps2);
-    d->dm_kgps = 0.0;
     return 0;
 }
 

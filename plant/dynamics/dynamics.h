@@ -1,7 +1,9 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * 3-DoF translational dynamics in planet-centred inertial (PCI) coordinates on a rotating
- * oblate planet (DESIGN §6): r' = v, v' = g(r) + a_aero, m' = 0 (no engines yet). The
+ * oblate planet (DESIGN §6): r' = v, v' = g(r) + a_aero + T/m, m' = -T/(g0 Isp) (engines:
+ * thrust T = throttle * thrust_max along the commanded direction, throttle clamped to the
+ * engines' range while they are on). The
  * atmosphere moves with the planet, so aerodynamics use v_rel = v - w x r. Lift is rotated
  * about v_rel by the bank angle (positive bank: lift to the right of the velocity).
  * Integration: classical fixed-step RK4 with an integer-nanosecond step (DESIGN §2).
@@ -9,6 +11,7 @@
 #ifndef EDL_DYNAMICS_H
 #define EDL_DYNAMICS_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "aero.h"
@@ -27,6 +30,13 @@ typedef struct {
     double mass_kg;
 } dyn_state_t;
 
+/* The engine cluster (all engines together; thrust_max_n = 0: no propulsion). */
+typedef struct {
+    double thrust_max_n; /* at throttle 1 */
+    double isp_s;
+    double throttle_min, throttle_max; /* range while on */
+} dyn_engines_t;
+
 typedef struct {
     const planet_t *planet;
     gravity_model_t gravity;
@@ -36,11 +46,15 @@ typedef struct {
     aero_model_t *aero; /* mutable: counts envelope violations */
     double ref_area_m2;
     double nose_radius_m;
+    dyn_engines_t engines;
 } dyn_env_t;
 
 typedef struct {
     double bank_rad; /* held over the frame (zero-order hold of Commands) */
     double alpha_rad;
+    bool engine_on;
+    double throttle;        /* as commanded; clamped to the engines' range when on */
+    vec3_t thrust_dir_pcpf; /* unit vector, planet-fixed axes */
 } dyn_controls_t;
 
 /* Everything derived at one state: what the outputs, stop conditions and Sensors need. */
@@ -58,6 +72,7 @@ typedef struct {
     vec3_t gravity_mps2;
     double sensed_accel_g;
     double heat_rate_wm2; /* Sutton-Graves stagnation-point convective heat rate */
+    double thrust_n;      /* engine thrust applied */
 } dyn_aux_t;
 
 typedef struct {
@@ -75,6 +90,9 @@ int dyn_eval(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s, const dyn
  * state (the first RK4 stage), so callers get them without an extra evaluation. */
 int dyn_rk4_step(const dyn_env_t *env, int64_t t_ns, int64_t dt_ns, const dyn_controls_t *u,
                  dyn_state_t *s, dyn_aux_t *aux_start);
+
+/* Thrust the engines give for these controls (0 when off or without engines). */
+double dyn_thrust_n(const dyn_engines_t *e, const dyn_controls_t *u);
 
 /* Rotation angle of the planet-fixed frame at t (PCI and PCPF coincide at t = 0). */
 double dyn_rotation_angle_rad(const dyn_env_t *env, int64_t t_ns);

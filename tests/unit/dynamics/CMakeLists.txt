@@ -5,3 +5,4 @@ edl_unit_test(test_kepler SOURCES test_kepler.c dyn_test_util.c LIBS edl_dynamic
 edl_unit_test(test_j2_precession SOURCES test_j2_precession.c dyn_test_util.c LIBS edl_dynamics)
 edl_unit_test(test_allen_eggers SOURCES test_allen_eggers.c dyn_test_util.c LIBS edl_dynamics)
 edl_unit_test(test_aero_direction SOURCES test_aero_direction.c dyn_test_util.c LIBS edl_dynamics)
+edl_unit_test(test_propulsion SOURCES test_propulsion.c dyn_test_util.c LIBS edl_dynamics)
