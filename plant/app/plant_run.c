@@ -35,6 +35,8 @@ typedef struct {
     bool event_armed[SCENARIO_EVENTS_MAX];
     double last_bank_sign;
     double wall_start_s, last_progress_s;
+    uint32_t staging_request; /* latest Commands.staging_request */
+    double pending_drop_kg;   /* mass of staging events fired in this step */
 } run_t;
 
 static double wall_now_s(void)
@@ -94,10 +96,13 @@ static const char *stop_condition(run_t *r, const dyn_aux_t *aux)
 
 /* Value an event trigger compares, and whether it fires "below" (1) or "at/above" (0). */
 static double trigger_value(const scenario_event_t *e, const dyn_aux_t *aux, int64_t t_ns,
-                            int *below)
+                            uint32_t staging_request, int *below)
 {
     *below = 1;
     switch (e->trigger) {
+    case SCN_TRIGGER_FSW_REQUEST: /* fires once the FSW raises bit `value` */
+        *below = 0;
+        return ((staging_request >> (unsigned)e->value) & 1u) != 0u ? e->value : -1.0;
     case SCN_TRIGGER_ALTITUDE_BELOW:
         return aux->geodetic.alt_m;
     case SCN_TRIGGER_MACH_BELOW:
@@ -131,11 +136,12 @@ static void check_events(run_t *r, const dyn_aux_t *aux, const traj_sample_t *at
     const scenario_t *s = &r->ps->scenario;
     for (size_t i = 0u; i < s->n_events; i++) {
         int below;
-        double v = trigger_value(&s->events[i], aux, r->t_ns, &below);
+        double v = trigger_value(&s->events[i], aux, r->t_ns, r->staging_request, &below);
         r->event_armed[i] |= below == 0 || v >= s->events[i].value;
         bool hit = below != 0 ? v < s->events[i].value : v >= s->events[i].value;
         if (!r->event_fired[i] && r->event_armed[i] && hit) {
             r->event_fired[i] = true;
+            r->pending_drop_kg += s->events[i].drop_mass_kg; /* staging: applied after the step */
             add_event(r, s->events[i].name, at);
         }
     }
@@ -210,6 +216,24 @@ static int at_step(run_t *r, const dyn_aux_t *aux, bool record)
     return 0;
 }
 
+/* Propellant bookkeeping of one plant step: the mass the RK4 state lost, the independent sum
+ * of T dt / (g0 Isp), then any staging mass drop of the step. */
+static void account_propellant(run_t *r, const dyn_state_t *before, const dyn_aux_t *aux,
+                               int64_t dt_ns)
+{
+    const dyn_engines_t *e = &r->ps->env.engines;
+    r->summary.propellant_used_kg += before->mass_kg - r->state.mass_kg;
+    if (aux->thrust_n > 0.0) {
+        r->summary.propellant_flow_integral_kg +=
+            aux->thrust_n * (double)dt_ns * 1e-9 / (DYN_G0_MPS2 * e->isp_s);
+    }
+    if (r->pending_drop_kg > 0.0) {
+        r->state.mass_kg -= r->pending_drop_kg;
+        r->summary.jettisoned_kg += r->pending_drop_kg;
+        r->pending_drop_kg = 0.0;
+    }
+}
+
 /* Integrates one base frame; returns 1 on a stop, -1 on a failure, 0 to go on. */
 static int integrate_frame(run_t *r, uint32_t frame)
 {
@@ -230,6 +254,7 @@ static int integrate_frame(run_t *r, uint32_t frame)
             return 1;
         }
         r->state = after;
+        account_propellant(r, &before, &aux, dt);
         r->heat_load_jm2 += aux.heat_rate_wm2 * (double)dt * 1e-9;
         r->t_ns += dt;
         r->summary.plant_steps++;
@@ -238,6 +263,26 @@ static int integrate_frame(run_t *r, uint32_t frame)
         }
     }
     return 0;
+}
+
+/* Commands -> the controls held over the frame; engines stop when the propellant is gone;
+ * the first frame of each guidance phase is recorded for summary.json. */
+static void apply_commands(run_t *r, const fsw_commands_t *cmd, const dyn_aux_t *aux)
+{
+    r->controls.bank_rad = cmd->bank_rad;
+    r->controls.alpha_rad = cmd->alpha_rad;
+    bool fuel = r->summary.propellant_used_kg < r->ps->scenario.gnc.propellant_kg;
+    r->controls.engine_on = cmd->engine_on != 0u && fuel;
+    r->controls.throttle = cmd->throttle;
+    r->controls.thrust_dir_pcpf =
+        vec3_make(cmd->thrust_dir_pcpf[0], cmd->thrust_dir_pcpf[1], cmd->thrust_dir_pcpf[2]);
+    r->staging_request = cmd->staging_request;
+    if (cmd->phase < FSW_PHASE_COUNT && !r->summary.phase_seen[cmd->phase]) {
+        r->summary.phase_seen[cmd->phase] = true;
+        r->summary.phase_start_s[cmd->phase] = (double)r->t_ns * 1e-9;
+        r->summary.phase_start_alt_m[cmd->phase] = aux->geodetic.alt_m;
+        r->summary.phase_start_vel_mps[cmd->phase] = aux->relative.speed_mps;
+    }
 }
 
 /* One lockstep exchange at t_k; returns 0 or -1 (failure recorded). */
@@ -259,8 +304,7 @@ static int exchange(run_t *r, uint32_t frame)
         fail(r, "fsw_timeout", r->lockstep.error);
         return -1;
     }
-    r->controls.bank_rad = cmd.bank_rad;
-    r->controls.alpha_rad = cmd.alpha_rad;
+    apply_commands(r, &cmd, &aux);
     count_bank_reversal(r, cmd.bank_rad);
     if (have_tlm) {
         run_output_fsw(&r->out, r->t_ns, &tlm);

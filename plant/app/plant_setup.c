@@ -75,6 +75,62 @@ static int setup_aero(plant_setup_t *ps, char *err, size_t err_len)
     return -1;
 }
 
+/* Bank pseudo-controller and theoretical guidance fields (report Tables 5.4.1.1, 5.2.3.1). */
+static void build_fsw_entry(const scenario_t *s, const planet_t *planet, fsw_config_t *c)
+{
+    const scenario_gnc_t *g = &s->gnc;
+    c->controller_mode = g->pseudo && s->fsw.controller == SCN_CONTROLLER_BANK_PC
+                             ? FSW_CONTROLLER_PSEUDO
+                             : FSW_CONTROLLER_PERFECT;
+    c->ctrl_dt_ns = g->dt_ns;
+    c->ctrl_maxaccel_radps2 = g->max_accel_radps2;
+    c->ctrl_maxrate_radps = g->max_rate_radps;
+    c->ctrl_osmode = g->osmode;
+    c->ctrl_idir = g->idir;
+    c->th_bank_init_rad = g->bank_init_rad;
+    c->th_decel_target_mps2 = g->decel_target_mps2;
+    c->th_capture_decel_mps2 = g->capture_decel_mps2;
+    c->th_omega_n_radps = g->omega_n_radps;
+    c->th_zeta = g->zeta;
+    c->th_scale_height_m = g->scale_height_m;
+    c->th_lift_drag = g->lift_drag;
+    c->th_vel_liftup_mps = g->vel_liftup_mps;
+    c->th_vel_ha_mps = g->vel_ha_mps;
+    c->th_bank_gain_ha = g->bank_gain_ha;
+    c->th_bank_limit_ha_rad = g->bank_limit_ha_rad;
+    c->th_target_lat_rad = g->target_lat_rad;
+    c->th_target_lon_rad = g->target_lon_rad;
+    c->th_crrng_offset_m = g->crossrange_offset_m;
+    c->th_delaz_deadband_rad = g->delaz_deadband_rad;
+    c->th_gm_m3s2 = planet->gm_m3s2;
+    c->th_guid_pick_bnkdir = g->guid_pick_bnkdir ? 1u : 0u;
+    c->th_bnkdir = g->bnkdir;
+    c->th_ha_init = g->ha_init ? 1u : 0u;
+    c->th_lock_azim_pd = g->lock_azim_pd ? 1u : 0u;
+    c->th_set_delaz_past_targ = g->set_delaz_past_targ ? 1u : 0u;
+}
+
+/* Gravity-turn fields (report Table 5.2.3.3); defaults from the planet and the engines. */
+static void build_fsw_terminal(const scenario_t *s, const planet_t *planet, fsw_config_t *c)
+{
+    const scenario_gnc_t *g = &s->gnc;
+    double max_thrust = g->engines * g->thrust_per_engine_n;
+    c->terminal_mode = g->gravity_turn ? FSW_TERMINAL_GRAVITY_TURN : FSW_TERMINAL_NONE;
+    c->gt_mode = g->gt_mode;
+    c->gt_thrust_profile = g->gt_profile;
+    c->gt_thrust_type = g->gt_type;
+    c->gt_g_mps2 = g->has_gt_g ? g->gt_g_mps2 : planet->surface_gravity_mps2;
+    c->gt_htarg_m = g->gt_htarg_m;
+    c->gt_vtarg_mps = g->gt_vtarg_mps;
+    c->gt_isp_s = g->has_gt_isp ? g->gt_isp_s : g->isp_s;
+    c->gt_max_thrust_n = max_thrust * g->throttle_max;
+    c->gt_min_thrust_n = g->has_gt_min_thrust ? g->gt_min_thrust_n : max_thrust * g->throttle_min;
+    c->gt_profile_c0 = g->gt_c0;
+    c->gt_profile_c1 = g->gt_c1;
+    c->gt_arm_velocity_mps = g->gt_arm_velocity_mps;
+    c->gt_staging_mask = g->ignition_staging_mask;
+}
+
 static void build_fsw_config(plant_setup_t *ps)
 {
     const scenario_t *s = &ps->scenario;
@@ -83,11 +139,13 @@ static void build_fsw_config(plant_setup_t *ps)
     c->frame_period_ns = s->fsw.frame_period_ns;
     c->telemetry_divisor = (uint32_t)s->output.frames_per_sample;
     c->guidance_divisor = 1u;
-    c->guidance_mode = s->fsw.guidance == SCN_GUIDANCE_CONSTANT_BANK ? FSW_GUIDANCE_CONSTANT_BANK
-                                                                     : FSW_GUIDANCE_NONE;
+    static const fsw_guidance_mode_t modes[] = {FSW_GUIDANCE_NONE, FSW_GUIDANCE_CONSTANT_BANK,
+                                                FSW_GUIDANCE_THEORETICAL};
+    c->guidance_mode = (uint32_t)modes[s->fsw.guidance];
     c->bank_cmd_rad = s->fsw.bank_rad;
     c->alpha_cmd_rad = s->fsw.alpha_rad;
-    c->controller_mode = FSW_CONTROLLER_PERFECT;
+    build_fsw_entry(s, &ps->planet, c);
+    build_fsw_terminal(s, &ps->planet, c);
     c->eq_radius_m = ps->planet.eq_radius_m;
     c->polar_radius_m = ps->planet.polar_radius_m;
     c->omega_radps = ps->env.omega_radps;
@@ -132,6 +190,11 @@ int plant_setup(plant_setup_t *ps, const scenario_t *scn, const char *data_dir, 
     e->aero = &ps->aero;
     e->ref_area_m2 = scn->vehicle.ref_area_m2;
     e->nose_radius_m = scn->vehicle.nose_radius_m;
+    if (scn->gnc.has_propulsion) {
+        const scenario_gnc_t *g = &scn->gnc;
+        e->engines = (dyn_engines_t){g->engines * g->thrust_per_engine_n, g->isp_s, g->throttle_min,
+                                     g->throttle_max};
+    }
     if (setup_initial_state(ps, err, err_len) != 0) {
         return -1;
     }

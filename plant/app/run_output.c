@@ -33,7 +33,8 @@ static const char *const traj_names[TRAJ_COLUMNS] = {"time_s",
                                                      "temperature_k",
                                                      "speed_of_sound_mps",
                                                      "cd",
-                                                     "cl"};
+                                                     "cl",
+                                                     "thrust_n"};
 
 const char *traj_column_name(int i)
 {
@@ -66,6 +67,7 @@ void traj_sample_fill(traj_sample_t *out, int64_t t_ns, const dyn_state_t *s, co
     v[TRAJ_SPEED_OF_SOUND_MPS] = aux->atmos.speed_of_sound_mps;
     v[TRAJ_CD] = aux->coeffs.cd;
     v[TRAJ_CL] = aux->coeffs.cl;
+    v[TRAJ_THRUST_N] = aux->thrust_n;
 }
 
 /* mkdir -p: creates each missing parent of path in turn. */
@@ -130,7 +132,13 @@ int run_output_open(run_output_t *o, const char *dir, char *err, size_t err_len)
     }
     fputc('\n', o->trajectory);
     fputs("time_s,frame,phase,guidance_bank_cmd_deg,ctrl_bnkcmd_deg,ctrl_bnkang_deg,"
-          "ctrl_bnkdot_dps,nav_altitude_m,nav_velocity_mps,nav_sensed_accel_g,health\n",
+          "ctrl_bnkdot_dps,nav_altitude_m,nav_velocity_mps,nav_sensed_accel_g,health,"
+          "th_total_range_m,th_crossrange_m,th_downrang_m,th_targ_az_deg,th_delaz_deg,"
+          "th_guid_total_range_m,th_guid_crossrange_m,th_guid_downrang_m,th_guid_targ_az_deg,"
+          "th_guid_delaz_deg,th_bnkcmd_deg,th_lat_guid_init_deg,th_lon_guid_init_deg,"
+          "th_drag_mps2,th_drag_ref_mps2,th_reversals,gt_mode,eta,gt_accel_cmd_mps2,"
+          "gt_thrust_cmd_n,gt_alt_loss_m,gt_time_to_go_s,gt_prop_pred_kg,gt_altitude_m,"
+          "gt_velr_mps,gt_mass_kg,gt_asmx1_mps2,gt_asmx2_mps2,gt_asmx3_mps2\n",
           o->fsw);
     return 0;
 }
@@ -145,11 +153,24 @@ void run_output_trajectory(run_output_t *o, const traj_sample_t *row)
 
 void run_output_fsw(run_output_t *o, int64_t t_ns, const fsw_telemetry_t *t)
 {
-    fprintf(o->fsw, "%.10g,%u,%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%u\n",
+    fprintf(o->fsw, "%.10g,%u,%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%u,",
             (double)t_ns * 1.0e-9, t->frame, t->phase, t->guidance_bank_cmd_rad * RAD_TO_DEG,
             t->ctrl_bnkcmd_rad * RAD_TO_DEG, t->ctrl_bnkang_rad * RAD_TO_DEG,
             t->ctrl_bnkdot_radps * RAD_TO_DEG, t->nav_altitude_m, t->nav_velocity_mps,
             t->nav_sensed_accel_g, t->health);
+    fprintf(o->fsw,
+            "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
+            "%.10g,%.10g,%u,",
+            t->th_total_range_m, t->th_crossrange_m, t->th_downrang_m,
+            t->th_targ_az_rad * RAD_TO_DEG, t->th_delaz_rad * RAD_TO_DEG, t->th_guid_total_range_m,
+            t->th_guid_crossrange_m, t->th_guid_downrang_m, t->th_guid_targ_az_rad * RAD_TO_DEG,
+            t->th_guid_delaz_rad * RAD_TO_DEG, t->th_bnkcmd_rad * RAD_TO_DEG,
+            t->th_lat_guid_init_rad * RAD_TO_DEG, t->th_lon_guid_init_rad * RAD_TO_DEG,
+            t->th_drag_mps2, t->th_drag_ref_mps2, t->th_reversals);
+    fprintf(o->fsw, "%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+            t->gt_mode, t->eta, t->gt_accel_cmd_mps2, t->gt_thrust_cmd_n, t->gt_alt_loss_m,
+            t->gt_time_to_go_s, t->gt_prop_pred_kg, t->gt_altitude_m, t->gt_velr_mps, t->gt_mass_kg,
+            t->gt_asmx_mps2[0], t->gt_asmx_mps2[1], t->gt_asmx_mps2[2]);
 }
 
 static int close_one(FILE **f)

@@ -35,6 +35,7 @@ enum {
     TRAJ_SPEED_OF_SOUND_MPS,
     TRAJ_CD,
     TRAJ_CL,
+    TRAJ_THRUST_N,
     TRAJ_COLUMNS
 };
 

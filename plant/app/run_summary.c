@@ -79,6 +79,38 @@ static void add_counters(cJSON *root, const run_summary_t *s)
     cJSON_AddNumberToObject(l, "unexpected", (double)s->counters.unexpected);
 }
 
+/* Guidance phases (start time, altitude, speed), propellant, jettisoned mass and the touchdown
+ * state when the run stopped on the ground (stop altitude_m at or below 0). */
+static void add_gnc(cJSON *root, const run_summary_t *s)
+{
+    static const char *const names[FSW_PHASE_COUNT] = {
+        "init",          "entry",           "decel_hold",    "lift_up",
+        "heading_align", "powered_descent", "terminal_hold", "touchdown"};
+    cJSON *p = cJSON_AddObjectToObject(root, "phases");
+    for (int i = 0; i < FSW_PHASE_COUNT; i++) {
+        if (s->phase_seen[i]) {
+            cJSON *o = cJSON_AddObjectToObject(p, names[i]);
+            cJSON_AddNumberToObject(o, "start_time_s", s->phase_start_s[i]);
+            cJSON_AddNumberToObject(o, "altitude_m", s->phase_start_alt_m[i]);
+            cJSON_AddNumberToObject(o, "velocity_mps", s->phase_start_vel_mps[i]);
+        }
+    }
+    cJSON_AddNumberToObject(root, "propellant_used_kg", s->propellant_used_kg);
+    cJSON_AddNumberToObject(root, "propellant_flow_integral_kg", s->propellant_flow_integral_kg);
+    cJSON_AddNumberToObject(root, "jettisoned_kg", s->jettisoned_kg);
+    const scenario_t *scn = s->scenario;
+    if (s->have_final && strcmp(s->stop_reason, "altitude_m") == 0 && scn->stop.altitude_m <= 0.0) {
+        const double deg = 3.14159265358979323846 / 180.0;
+        double v = s->final.v[TRAJ_VELOCITY_MPS], fpa = s->final.v[TRAJ_FPA_DEG] * deg;
+        cJSON *t = cJSON_AddObjectToObject(root, "touchdown");
+        cJSON_AddNumberToObject(t, "speed_mps", v);
+        cJSON_AddNumberToObject(t, "vertical_speed_mps", -v * sin(fpa));
+        cJSON_AddNumberToObject(t, "horizontal_speed_mps", v * cos(fpa));
+        cJSON_AddNumberToObject(t, "time_s", s->final.v[TRAJ_TIME_S]);
+        cJSON_AddNumberToObject(t, "mass_kg", s->final.v[TRAJ_MASS_KG]);
+    }
+}
+
 static void add_run(cJSON *root, const run_summary_t *s)
 {
     char crc[16];
@@ -111,6 +143,7 @@ static cJSON *build(const run_summary_t *s)
         add_orbit(root, s);
     }
     add_counters(root, s);
+    add_gnc(root, s);
     add_run(root, s);
     return root;
 }

@@ -9,6 +9,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "fsw_types.h"
 #include "lockstep.h"
 #include "orbit.h"
 #include "run_output.h"
@@ -37,6 +38,13 @@ typedef struct {
     orbit_elements_t orbit;
     double orbit_ref_radius_m; /* altitudes of apsides above this radius */
     uint32_t bank_reversals;
+    double propellant_used_kg;          /* mass the engines burned (state mass change) */
+    double propellant_flow_integral_kg; /* sum of T dt / (g0 Isp): the bookkeeping check */
+    double jettisoned_kg;               /* staging mass drops */
+    bool phase_seen[FSW_PHASE_COUNT];   /* guidance phases flown (Commands.phase) */
+    double phase_start_s[FSW_PHASE_COUNT];
+    double phase_start_alt_m[FSW_PHASE_COUNT];
+    double phase_start_vel_mps[FSW_PHASE_COUNT];
     uint64_t envelope_violations;
     lockstep_counters_t counters;
     uint32_t frames;

@@ -13,6 +13,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "scenario_gnc.h"
+
 #define SCENARIO_NAME_MAX   64
 #define SCENARIO_PATH_MAX   512
 #define SCENARIO_EVENTS_MAX 16
@@ -39,24 +41,30 @@ typedef enum {
 
 typedef enum { SCN_FRAME_INERTIAL = 0, SCN_FRAME_RELATIVE } scenario_frame_t;
 
-typedef enum { SCN_GUIDANCE_NONE = 0, SCN_GUIDANCE_CONSTANT_BANK } scenario_guidance_t;
+typedef enum {
+    SCN_GUIDANCE_NONE = 0,
+    SCN_GUIDANCE_CONSTANT_BANK,
+    SCN_GUIDANCE_THEORETICAL
+} scenario_guidance_t;
 
-typedef enum { SCN_CONTROLLER_PERFECT = 0 } scenario_controller_t;
+typedef enum { SCN_CONTROLLER_PERFECT = 0, SCN_CONTROLLER_BANK_PC } scenario_controller_t;
 
 /* A recorded (non-stopping) event: the first time its trigger fires, the plant records
  * the time and state in summary.json events[]. Exactly one trigger is set (> 0 or true). */
 typedef enum {
-    SCN_TRIGGER_ALTITUDE_BELOW = 0,    /* altitude_below_m */
-    SCN_TRIGGER_MACH_BELOW,            /* mach_below */
-    SCN_TRIGGER_VELOCITY_BELOW,        /* velocity_below_mps */
-    SCN_TRIGGER_TIME,                  /* time_s */
-    SCN_TRIGGER_DYNAMIC_PRESSURE_ABOVE /* dynamic_pressure_above_pa */
+    SCN_TRIGGER_ALTITUDE_BELOW = 0,     /* altitude_below_m */
+    SCN_TRIGGER_MACH_BELOW,             /* mach_below */
+    SCN_TRIGGER_VELOCITY_BELOW,         /* velocity_below_mps */
+    SCN_TRIGGER_TIME,                   /* time_s */
+    SCN_TRIGGER_DYNAMIC_PRESSURE_ABOVE, /* dynamic_pressure_above_pa */
+    SCN_TRIGGER_FSW_REQUEST             /* fsw_request_bit: the FSW raised this staging bit */
 } scenario_trigger_t;
 
 typedef struct {
     char name[SCENARIO_NAME_MAX];
     scenario_trigger_t trigger;
-    double value; /* SI, in the trigger's unit */
+    double value;        /* SI, in the trigger's unit */
+    double drop_mass_kg; /* drop_mass_kg: mass jettisoned when it fires (staging), 0 none */
 } scenario_event_t;
 
 typedef struct {
@@ -130,6 +138,8 @@ typedef struct {
 
     size_t n_events;
     scenario_event_t events[SCENARIO_EVENTS_MAX]; /* events: list of {name:, <trigger>: value} */
+
+    scenario_gnc_t gnc; /* controller, theoretical/gravity-turn guidance, engines */
 
     char source_path[SCENARIO_PATH_MAX]; /* the file it was read from */
     uint32_t digest_crc32;               /* CRC-32 of the file's bytes (summary metadata) */

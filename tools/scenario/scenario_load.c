@@ -27,9 +27,9 @@ static const scn_range_t ALTITUDE_M = {-1e4, 1e8, false, false};
 static const scn_range_t RATE_HZ = {0.0, 1e4, true, false};
 
 /* Keys of each mapping, in the order the schema documents them. */
-static const char *const ROOT_KEYS[] = {"scenario", "planet",  "rotation", "gravity", "atmosphere",
-                                        "vehicle",  "initial", "fsw",      "plant",   "stop",
-                                        "output",   "events",  NULL};
+static const char *const ROOT_KEYS[] = {
+    "scenario", "planet", "rotation", "gravity", "atmosphere", "vehicle",    "initial",
+    "fsw",      "plant",  "stop",     "output",  "events",     "propulsion", NULL};
 static const char *const PLANETS[] = {"earth",   "mars",   "venus",  "titan", "neptune",
                                       "jupiter", "saturn", "uranus", "moon",  NULL};
 
@@ -218,15 +218,16 @@ static void load_initial(const scn_map_t *root, scenario_t *out)
 
 static void load_guidance(const scn_map_t *fsw, scenario_t *out)
 {
-    static const char *const keys[] = {"mode", "bank_deg", "alpha_deg", NULL};
-    static const char *const modes[] = {"none", "constant_bank", NULL};
-    static const char *const later[] = {"theoretical", "hypas", "npc", "gravity_turn", NULL};
+    static const char *const modes[] = {"none", "constant_bank", "theoretical", NULL};
+    static const char *const later[] = {"hypas", "npc", "gravity_turn", NULL};
     static const scn_range_t bank_deg = {-180.0, 180.0, false, false};
     scn_map_t g;
     int mode = 0;
-    if (scn_get_map(fsw, "guidance", true, keys, &g) != SCN_OK ||
-        scn_get_enum(&g, "mode", true, modes, later, "(available: none|constant_bank)", &mode) !=
-            SCN_OK) {
+    if (scn_get_map(fsw, "guidance", true, SCN_GNC_GUIDANCE_KEYS, &g) != SCN_OK ||
+        scn_get_enum(&g, "mode", true, modes, later,
+                     "(available: none|constant_bank|theoretical; gravity_turn is "
+                     "fsw.terminal_guidance)",
+                     &mode) != SCN_OK) {
         return;
     }
     out->fsw.guidance = (scenario_guidance_t)mode;
@@ -240,16 +241,19 @@ static void load_guidance(const scn_map_t *fsw, scenario_t *out)
         scn_only_with(&g, "bank_deg", "mode: constant_bank");
         scn_only_with(&g, "alpha_deg", "mode: constant_bank");
     }
+    if (mode == SCN_GUIDANCE_THEORETICAL) {
+        scn_gnc_load_theoretical(&g, out);
+    } else {
+        scn_gnc_not_theoretical(&g);
+    }
 }
 
 /* The FSW frame period must be a whole number of nanoseconds: the bus clock is integer ns. */
 static void load_fsw(const scn_map_t *root, scenario_t *out)
 {
-    static const char *const keys[] = {"frame_hz", "guidance", "controller", NULL};
-    static const char *const ctrl_keys[] = {"mode", NULL};
-    static const char *const ctrl_modes[] = {"perfect", NULL};
-    static const char *const ctrl_later[] = {"bank_pc", NULL};
-    scn_map_t f, c;
+    static const char *const keys[] = {"frame_hz", "guidance", "controller", "terminal_guidance",
+                                       NULL};
+    scn_map_t f;
     if (scn_get_map(root, "fsw", true, keys, &f) != SCN_OK) {
         return;
     }
@@ -265,12 +269,8 @@ static void load_fsw(const scn_map_t *root, scenario_t *out)
         }
     }
     load_guidance(&f, out);
-    int mode = 0;
-    if (scn_get_map(&f, "controller", false, ctrl_keys, &c) == SCN_OK &&
-        scn_get_enum(&c, "mode", true, ctrl_modes, ctrl_later, "(available: perfect)", &mode) ==
-            SCN_OK) {
-        out->fsw.controller = (scenario_controller_t)mode;
-    }
+    scn_gnc_load_controller(&f, out);
+    scn_gnc_load_terminal(&f, out);
 }
 
 /* The plant step is whole nanoseconds and a whole number of steps makes one FSW frame. */
@@ -351,9 +351,9 @@ static void load_output(const scn_map_t *root, scenario_t *out)
               scn_map_value(&o, "rate_hz") ? "" : "the default ", rate, frame);
 }
 
-static const char *const TRIGGERS[] = {"altitude_below_m",          "mach_below",
-                                       "velocity_below_mps",        "time_s",
-                                       "dynamic_pressure_above_pa", NULL};
+static const char *const TRIGGERS[] = {
+    "altitude_below_m", "mach_below", "velocity_below_mps", "time_s", "dynamic_pressure_above_pa",
+    "fsw_request_bit",  NULL};
 
 /* Exactly one trigger per event; a second one is reported at its own key. */
 static void load_event_trigger(const scn_map_t *e, scenario_event_t *ev)
@@ -364,6 +364,7 @@ static void load_event_trigger(const scn_map_t *e, scenario_event_t *ev)
         {0.0, 1e5, true, false},   /* velocity_below_mps */
         {0.0, 1e7, true, false},   /* time_s */
         {0.0, 1e9, true, false},   /* dynamic_pressure_above_pa */
+        {0.0, 31.0, false, false}, /* fsw_request_bit */
     };
     int found = -1;
     for (int i = 0; TRIGGERS[i] != NULL; i++) {
@@ -385,15 +386,16 @@ static void load_event_trigger(const scn_map_t *e, scenario_event_t *ev)
     if (found < 0) {
         scn_error(e->ctx, e->node, e->path,
                   "needs one trigger: altitude_below_m|mach_below|velocity_below_mps|time_s|"
-                  "dynamic_pressure_above_pa");
+                  "dynamic_pressure_above_pa|fsw_request_bit");
     }
 }
 
 static void load_event(scn_ctx_t *c, yaml_node_t *item, size_t index, scenario_t *out)
 {
     static const char *const keys[] = {
-        "name",   "altitude_below_m",          "mach_below", "velocity_below_mps",
-        "time_s", "dynamic_pressure_above_pa", NULL};
+        "name",   "altitude_below_m",          "mach_below",      "velocity_below_mps",
+        "time_s", "dynamic_pressure_above_pa", "fsw_request_bit", "drop_mass_kg",
+        NULL};
     char path[SCN_KEYPATH_MAX];
     (void)snprintf(path, sizeof path, "events[%zu]", index);
     scn_map_t e;
@@ -411,6 +413,8 @@ static void load_event(scn_ctx_t *c, yaml_node_t *item, size_t index, scenario_t
         }
     }
     load_event_trigger(&e, ev);
+    (void)scn_get_number(&e, "drop_mass_kg", false, (scn_range_t){0.0, INFINITY, false, false},
+                         &ev->drop_mass_kg);
 }
 
 static void load_events(const scn_map_t *root, scenario_t *out)
@@ -446,6 +450,8 @@ static void set_defaults(scenario_t *out)
     out->atmosphere.seed = 1;
     out->atmosphere.rpscale = 1.0;
     out->fsw.controller = SCN_CONTROLLER_PERFECT;
+    out->gnc.max_accel_radps2 = 5.0 * SCN_DEG_TO_RAD; /* CTRL_MAXACCEL, CTRL_MAXRATE defaults */
+    out->gnc.max_rate_radps = 20.0 * SCN_DEG_TO_RAD;
     out->output.rate_hz = 10.0;
 }
 
@@ -468,6 +474,8 @@ static void load_root(scn_ctx_t *c, yaml_node_t *root_node, scenario_t *out)
     load_stop(&root, out);
     load_output(&root, out);
     load_events(&root, out);
+    scn_gnc_load_propulsion(&root, out);
+    scn_gnc_check(&root, out);
 }
 
 /* Reads the whole file into a NUL-terminated heap buffer; NULL (and a message) on failure. */

@@ -83,4 +83,13 @@ scn_status_t scn_get_enum(const scn_map_t *m, const char *key, bool required,
                           const char *const *names, const char *const *later,
                           const char *later_note, int *out);
 
+/* GN&C sections (scenario_gnc.c). */
+extern const char *const SCN_GNC_GUIDANCE_KEYS[];
+void scn_gnc_load_controller(const scn_map_t *fsw, scenario_t *out);
+void scn_gnc_load_theoretical(const scn_map_t *guidance, scenario_t *out);
+void scn_gnc_not_theoretical(const scn_map_t *guidance);
+void scn_gnc_load_terminal(const scn_map_t *fsw, scenario_t *out);
+void scn_gnc_load_propulsion(const scn_map_t *root, scenario_t *out);
+void scn_gnc_check(const scn_map_t *root, scenario_t *out);
+
 #endif

@@ -193,7 +193,7 @@ static const bad_case_t BAD_CASES[] = {
      "3:9: planet: expected one of: earth|mars|venus|titan|neptune|jupiter|saturn|uranus|moon", 1},
     {"unknown_key_top.yaml",
      "25:1: duration_s: unknown key (allowed: scenario, planet, rotation, gravity, atmosphere, "
-     "vehicle, initial, fsw, plant, stop, output, events)",
+     "vehicle, initial, fsw, plant, stop, output, events, propulsion)",
      1},
     {"unknown_key_nested.yaml",
      "11:46: vehicle.aero.cm: unknown key (allowed: model, cd, cl, ca, cn, file)", 1},
@@ -215,8 +215,9 @@ static const bad_case_t BAD_CASES[] = {
      "6:24: atmosphere.perturbation.mode: mode 'perturbed' is not available yet (GRAM-style "
      "atmospheres arrive in a later release)",
      1},
-    {"controller_not_available.yaml",
-     "23:22: fsw.controller.mode: mode 'bank_pc' is not available yet (available: perfect)", 1},
+    {"controller_bad_overshoot.yaml",
+     "23:42: fsw.controller.overshoot: expected one of: normal|no_overshoot|no_wrong_way|perfect",
+     1},
     {"guidance_key_for_mode.yaml",
      "22:26: fsw.guidance.bank_deg: only valid with mode: constant_bank", 1},
     {"aero_mixed.yaml",

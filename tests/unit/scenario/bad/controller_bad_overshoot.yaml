@@ -1,4 +1,4 @@
-# bank_pc controller is not available yet
+# bank_pc controller with an overshoot mode that does not exist
 scenario: bad_case
 planet: mars
 atmosphere:
@@ -20,7 +20,7 @@ initial:
 fsw:
   frame_hz: 50
   guidance: {mode: constant_bank, bank_deg: 0}
-  controller: {mode: bank_pc}
+  controller: {mode: bank_pc, overshoot: sideways}
 plant: {dt_s: 0.01}
 stop: {altitude_m: 0, time_s: 3000}
 output: {rate_hz: 10}
