@@ -338,6 +338,7 @@ static void finish_summary(run_t *r)
     s->have_orbit = (vacuum || exited) && orbit_from_state(ps->planet.gm_m3s2, r->state.r_m,
                                                            r->state.v_mps, &s->orbit) == 0;
     s->orbit_ref_radius_m = ps->planet.eq_radius_m;
+    s->ellipsoid = ps->env.ellipsoid;
     s->envelope_violations = ps->aero.envelope_violations;
     s->counters = r->lockstep.counters;
     s->wall_time_s = wall_now_s() - r->wall_start_s;

@@ -5,6 +5,8 @@
  */
 #include "run_summary.h"
 
+#include "range.h"
+
 #include <cjson/cJSON.h>
 #include <errno.h>
 #include <math.h>
@@ -111,6 +113,23 @@ static void add_gnc(cJSON *root, const run_summary_t *s)
     }
 }
 
+/* Miss of the final point from the theoretical-guidance target, on the oblate planet, split
+ * about the track from the initial point to the target (fsw/lib/range). */
+static void add_target(cJSON *root, const run_summary_t *s)
+{
+    const scenario_t *scn = s->scenario;
+    const double deg = 3.14159265358979323846 / 180.0;
+    geodetic_t start = {scn->initial.latitude_rad, scn->initial.longitude_rad, 0.0};
+    geodetic_t target = {scn->gnc.target_lat_rad, scn->gnc.target_lon_rad, 0.0};
+    geodetic_t end = {s->final.v[TRAJ_LATITUDE_DEG] * deg, s->final.v[TRAJ_LONGITUDE_DEG] * deg,
+                      0.0};
+    range_split_t r = range_split(&s->ellipsoid, &start, &target, &end);
+    cJSON *t = cJSON_AddObjectToObject(root, "target");
+    cJSON_AddNumberToObject(t, "miss_distance_m", r.total_range_m);
+    cJSON_AddNumberToObject(t, "downrange_error_m", -r.downrange_m);  /* + long (overflown) */
+    cJSON_AddNumberToObject(t, "crossrange_error_m", r.crossrange_m); /* + right of track */
+}
+
 static void add_run(cJSON *root, const run_summary_t *s)
 {
     char crc[16];
@@ -144,6 +163,9 @@ static cJSON *build(const run_summary_t *s)
     }
     add_counters(root, s);
     add_gnc(root, s);
+    if (s->have_final && s->scenario->fsw.guidance == SCN_GUIDANCE_THEORETICAL) {
+        add_target(root, s);
+    }
     add_run(root, s);
     return root;
 }

@@ -10,6 +10,7 @@
 #include <stdint.h>
 
 #include "fsw_types.h"
+#include "geodesy.h"
 #include "lockstep.h"
 #include "orbit.h"
 #include "run_output.h"
@@ -37,6 +38,7 @@ typedef struct {
     bool have_orbit;
     orbit_elements_t orbit;
     double orbit_ref_radius_m; /* altitudes of apsides above this radius */
+    ellipsoid_t ellipsoid;     /* for the target miss distance */
     uint32_t bank_reversals;
     double propellant_used_kg;          /* mass the engines burned (state mass change) */
     double propellant_flow_integral_kg; /* sum of T dt / (g0 Isp): the bookkeeping check */

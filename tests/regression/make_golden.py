@@ -13,7 +13,10 @@ import sys
 PATHS = ["final.time_s", "final.altitude_m", "final.velocity_mps", "final.mach",
          "final.latitude_deg", "final.longitude_deg", "final.fpa_deg", "final.heat_load_jm2",
          "peak.sensed_accel_g", "peak.dynamic_pressure_pa", "peak.heat_rate_wm2",
-         "orbit.apoapsis_alt_m", "orbit.periapsis_alt_m", "orbit.inclination_deg"]
+         "orbit.apoapsis_alt_m", "orbit.periapsis_alt_m", "orbit.inclination_deg",
+         "propellant_used_kg", "touchdown.speed_mps", "target.miss_distance_m",
+         "phases.decel_hold.start_time_s", "phases.powered_descent.start_time_s",
+         "phases.powered_descent.altitude_m", "phases.terminal_hold.start_time_s"]
 
 
 def main():

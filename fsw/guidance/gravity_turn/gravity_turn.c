@@ -166,15 +166,22 @@ static void thrust_along_minus_v(const nav_state_t *nav, gravity_turn_output_t *
     out->thrust_dir_pcpf[2] = d.z;
 }
 
-/* Thrust-to-weight ratio wanted in execute and hold modes. */
+/* Hold mode: the thrust acceleration that cancels gravity and brings the velocity to a
+ * vertical descent at GT_VTARG with time constant GT_HOLD_TAU_S (planet-fixed axes, local
+ * geocentric vertical). */
+static vec3_t hold_accel(const gravity_turn_state_t *st, const nav_state_t *nav)
+{
+    vec3_t up = vec3_unit(nav->pos_pcpf_m);
+    vec3_t v_des = vec3_scale(up, -st->cfg.gt_vtarg_mps);
+    vec3_t dv = vec3_sub(v_des, nav->vel_pcpf_mps);
+    return vec3_add(vec3_scale(up, st->cfg.gt_g_mps2), vec3_scale(dv, 1.0 / GT_HOLD_TAU_S));
+}
+
+/* Thrust-to-weight ratio wanted in execute mode. */
 static double wanted_ratio(gravity_turn_state_t *st, const nav_state_t *nav, double psi,
                            double n_max)
 {
     const fsw_config_t *c = &st->cfg;
-    double g = c->gt_g_mps2;
-    if (st->mode == FSW_GT_HOLD) {
-        return (g * cos(psi) + (nav->velocity_mps - c->gt_vtarg_mps) / GT_HOLD_TAU_S) / g;
-    }
     double h_avail = nav->geodetic.alt_m - c->gt_htarg_m;
     double n_lo = 1.0 + 1e-9;
     double n_hi = fmax(n_max, n_lo * 2.0);
@@ -207,12 +214,21 @@ void gravity_turn_step(gravity_turn_state_t *st, const nav_state_t *nav, double 
     if (st->mode == FSW_GT_PREDICT) {
         return;
     }
-    double n_max = c->gt_max_thrust_n / (m * g);
-    double thrust = wanted_ratio(st, nav, psi, n_max) * m * g;
+    double thrust;
+    if (st->mode == FSW_GT_HOLD) {
+        vec3_t a = hold_accel(st, nav);
+        vec3_t d = vec3_unit(a);
+        thrust = vec3_norm(a) * m;
+        out->thrust_dir_pcpf[0] = d.x;
+        out->thrust_dir_pcpf[1] = d.y;
+        out->thrust_dir_pcpf[2] = d.z;
+    } else {
+        thrust = wanted_ratio(st, nav, psi, c->gt_max_thrust_n / (m * g)) * m * g;
+        thrust_along_minus_v(nav, out);
+    }
     out->thrust_cmd_n = fmax(c->gt_min_thrust_n, fmin(c->gt_max_thrust_n, thrust));
     out->accel_cmd_mps2 = out->thrust_cmd_n / m;
     out->eta = out->thrust_cmd_n / c->gt_max_thrust_n;
     out->engine_on = true;
-    thrust_along_minus_v(nav, out);
     st->t_burn_s += dt_s;
 }

@@ -15,7 +15,9 @@
  * it reaches h - GT_HTARG; 1 execute - the profile scale that meets GT_HTARG at GT_VTARG
  * (bisection; for V_f = 0 and constant n the root of the notes' quadratic
  * 8 g H n^2 - 4 V^2 cos(psi) n - [8 g H + V^2 (3 + cos 2psi)] = 0), thrust clamped to
- * [GT_MIN_THRUST, max], ETA = T/T_max <= 1; 2 hold - constant velocity to touchdown.
+ * [GT_MIN_THRUST, max], ETA = T/T_max <= 1; 2 hold - constant velocity to touchdown: thrust
+ * cancels gravity and steers the velocity to a vertical descent at GT_VTARG (first-order,
+ * time constant GT_HOLD_TAU_S), no longer along -V.
  */
 #ifndef EDL_GRAVITY_TURN_H
 #define EDL_GRAVITY_TURN_H
