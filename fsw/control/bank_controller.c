@@ -14,20 +14,8 @@
 #include <math.h>
 #include <stddef.h>
 
-#define PI 3.14159265358979323846
+#include "angle.h"
 
-/* Wraps an angle to (-pi, pi]; an angle already there is returned unchanged (bit-exact). */
-static double wrap_pi(double a_rad)
-{
-    if (a_rad > -PI && a_rad <= PI) {
-        return a_rad;
-    }
-    double w = fmod(a_rad + PI, 2.0 * PI);
-    if (w <= 0.0) {
-        w += 2.0 * PI;
-    }
-    return w - PI;
-}
 
 bank_controller_config_t bank_controller_config(const fsw_config_t *table)
 {
@@ -67,7 +55,7 @@ int bank_controller_init(bank_controller_state_t *st, const bank_controller_conf
 
 void bank_controller_reset(bank_controller_state_t *st, double bank_rad)
 {
-    st->bank_rad = wrap_pi(bank_rad);
+    st->bank_rad = angle_wrap_pi(bank_rad);
     st->bank_cmd_rad = st->bank_rad;
     st->bank_rate_radps = 0.0;
     st->started = true;
@@ -75,13 +63,13 @@ void bank_controller_reset(bank_controller_state_t *st, double bank_rad)
 
 double bank_controller_error_rad(double bank_rad, double cmd_rad, int32_t idir)
 {
-    double shortest = wrap_pi(cmd_rad - bank_rad);
+    double shortest = angle_wrap_pi(cmd_rad - bank_rad);
     bool reversal = (bank_rad > 0.0 && cmd_rad < 0.0) || (bank_rad < 0.0 && cmd_rad > 0.0);
     if (idir == 0 || !reversal) {
         return shortest;
     }
     double over = cmd_rad - bank_rad; /* both in (-pi, pi]: this arc never crosses 180 deg */
-    double under = over - copysign(2.0 * PI, over);
+    double under = over - copysign(2.0 * ANGLE_PI, over);
     switch (idir) {
     case -2:
         return under;
@@ -110,7 +98,7 @@ static void integrate(bank_controller_state_t *st, double acc, double dt)
     } else {
         dtheta = w * dt + 0.5 * acc * dt * dt;
     }
-    st->bank_rad = wrap_pi(st->bank_rad + dtheta);
+    st->bank_rad = angle_wrap_pi(st->bank_rad + dtheta);
     st->bank_rate_radps = w_end;
 }
 
@@ -164,10 +152,10 @@ void bank_controller_step(bank_controller_state_t *st, double bank_cmd_rad)
         st->bank_cmd_rad = bank_cmd_rad;
         st->bank_rad = bank_cmd_rad;
         st->bank_rate_radps =
-            started ? wrap_pi(bank_cmd_rad - previous_rad) / st->cfg.frame_s : 0.0;
+            started ? angle_wrap_pi(bank_cmd_rad - previous_rad) / st->cfg.frame_s : 0.0;
         return;
     }
-    double cmd = wrap_pi(bank_cmd_rad);
+    double cmd = angle_wrap_pi(bank_cmd_rad);
     st->bank_cmd_rad = cmd;
     for (uint32_t i = 0u; i < st->cfg.substeps; i++) {
         pseudo_substep(st, cmd);

@@ -7,18 +7,10 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "angle.h"
+
 #include "range.h"
 
-#define PI 3.14159265358979323846
-
-static double wrap_pi(double a)
-{
-    double w = fmod(a + PI, 2.0 * PI);
-    if (w <= 0.0) {
-        w += 2.0 * PI;
-    }
-    return w - PI;
-}
 
 int theoretical_init(theoretical_state_t *st, const fsw_config_t *cfg)
 {
@@ -51,7 +43,7 @@ theoretical_range_t theoretical_range(const theoretical_state_t *st, const nav_s
     r.downrange_m = s.downrange_m;
     /* Divert: aim at the point offset to the right of the track by TH_GUID_CRRNG_OFFSET. */
     r.targ_az_rad = s.target_azimuth_rad + atan2(c->th_crrng_offset_m, fmax(s.total_range_m, 1.0));
-    r.delaz_rad = wrap_pi(nav->azimuth_rad - r.targ_az_rad);
+    r.delaz_rad = angle_wrap_pi(nav->azimuth_rad - r.targ_az_rad);
     if (c->th_set_delaz_past_targ != 0u && s.downrange_m < 0.0) {
         r.delaz_rad = 0.0;
     }
