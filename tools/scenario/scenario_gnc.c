@@ -279,23 +279,32 @@ void scn_gnc_load_propulsion(const scn_map_t *root, scenario_t *out)
     }
 }
 
+/* The node of fsw.<key> (for messages about cross-section problems), or the root. */
+static yaml_node_t *fsw_node(const scn_map_t *root, const char *key)
+{
+    scn_map_t fsw = {root->ctx, scn_map_value(root, "fsw"), "fsw"};
+    yaml_node_t *n =
+        fsw.node != NULL && fsw.node->type == YAML_MAPPING_NODE ? scn_map_value(&fsw, key) : NULL;
+    return n != NULL ? n : root->node;
+}
+
 /* Checks across sections, after everything is read. */
 void scn_gnc_check(const scn_map_t *root, scenario_t *out)
 {
     scenario_gnc_t *g = &out->gnc;
     if (g->gravity_turn && !g->has_propulsion) {
-        scn_error(root->ctx, root->node, "fsw.terminal_guidance",
+        scn_error(root->ctx, fsw_node(root, "terminal_guidance"), "fsw.terminal_guidance",
                   "gravity_turn needs a propulsion section (engines)");
     }
     if (g->gravity_turn && out->fsw.guidance != SCN_GUIDANCE_THEORETICAL) {
-        scn_error(root->ctx, root->node, "fsw.terminal_guidance",
+        scn_error(root->ctx, fsw_node(root, "terminal_guidance"), "fsw.terminal_guidance",
                   "the sequencer hands over to gravity_turn from guidance mode theoretical only");
     }
     if (out->fsw.guidance == SCN_GUIDANCE_THEORETICAL && !g->has_lift_drag) {
         if (out->vehicle.aero == SCN_AERO_CONSTANT_CDCL && out->vehicle.cd > 0.0) {
             g->lift_drag = out->vehicle.cl / out->vehicle.cd; /* guidance knows the vehicle */
         } else {
-            scn_error(root->ctx, root->node, "fsw.guidance.lift_drag",
+            scn_error(root->ctx, fsw_node(root, "guidance"), "fsw.guidance.lift_drag",
                       "needed unless vehicle.aero is constant cd/cl");
         }
     }

@@ -1,0 +1,141 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * Unit tests of the GN&C scenario keys (tools/scenario/scenario_gnc.c): the shipped
+ * entry-to-touchdown scenario loads with the right SI values (degrees -> radians, g -> m/s^2
+ * with g = 9.80665, CTRL_DT in integer ns, direction/overshoot codes of report Table
+ * 5.4.1.1), defaults (CTRL_MAXACCEL 5 deg/s^2, CTRL_MAXRATE 20 deg/s, L/D from cl/cd), and
+ * broken variants give their exact first message. The variants are the minimal good file
+ * plus a few lines, written to a temporary folder.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "scenario.h"
+
+#define PI  3.14159265358979323846
+#define D2R (PI / 180.0)
+
+static scenario_t scn;
+static scenario_errors_t errs;
+
+static void test_shipped_scenario_values(void **state)
+{
+    (void)state;
+    int rc =
+        scenario_load(EDL_SOURCE_DIR "/scenarios/mars_human_entry_to_touchdown.yaml", &scn, &errs);
+    if (rc != 0) {
+        print_error("%s", errs.text);
+    }
+    assert_int_equal(rc, 0);
+    const scenario_gnc_t *g = &scn.gnc;
+    assert_int_equal(scn.fsw.guidance, SCN_GUIDANCE_THEORETICAL);
+    assert_int_equal(scn.fsw.controller, SCN_CONTROLLER_BANK_PC);
+    assert_true(g->pseudo && g->dt_ns == 10000000 && g->idir == 0 && g->osmode == 0u);
+    assert_true(fabs(g->max_accel_radps2 - 5.0 * D2R) < 1e-15);
+    assert_true(fabs(g->decel_target_mps2 - 2.0 * 9.80665) < 1e-12);
+    assert_true(fabs(g->capture_decel_mps2 - 9.80665) < 1e-12);
+    assert_true(fabs(g->bank_init_rad - 70.0 * D2R) < 1e-15);
+    assert_true(fabs(g->target_lon_rad - 22.4 * D2R) < 1e-15);
+    assert_true(fabs(g->lift_drag - 0.43 / 0.80) < 1e-15); /* from vehicle cl/cd */
+    assert_true(g->guid_pick_bnkdir && g->lock_azim_pd && !g->ha_init);
+    assert_true(g->gravity_turn && g->gt_mode == 0u && g->gt_type == 1u && g->gt_profile == 0u);
+    assert_true(g->gt_htarg_m == 20.0 && g->gt_vtarg_mps == 2.5 && g->gt_c0 == 7.0);
+    assert_int_equal(g->ignition_staging_mask, 1u);
+    assert_true(g->has_propulsion && g->engines == 8u && g->thrust_per_engine_n == 250000.0);
+    assert_int_equal(scn.events[0].trigger, SCN_TRIGGER_FSW_REQUEST);
+    assert_true(scn.events[0].value == 0.0 && scn.events[0].drop_mass_kg == 8000.0);
+}
+
+static const char *const MINIMAL =
+    "scenario: gnc\nplanet: mars\natmosphere: {model: mars}\n"
+    "vehicle: {mass_kg: 1000, ref_area_m2: 1, ref_length_m: 1, nose_radius_m: 0.5,\n"
+    "          aero: {model: constant, cd: 1.5, cl: 0.3}}\n"
+    "initial: {frame: inertial, altitude_m: 120000, latitude_deg: 0, longitude_deg: 0,\n"
+    "          velocity_mps: 5000, fpa_deg: -12, azimuth_deg: 90}\n"
+    "plant: {dt_s: 0.01}\nstop: {time_s: 100}\n";
+
+/* Loads MINIMAL + extra; returns the first error line (or "" when it loads). */
+static const char *load_text(const char *extra)
+{
+    static char path[64], first[512];
+    snprintf(path, sizeof path, "/tmp/edl_gnc_XXXXXX");
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    FILE *f = fdopen(fd, "w");
+    assert_non_null(f);
+    fprintf(f, "%s%s", MINIMAL, extra);
+    assert_int_equal(fclose(f), 0);
+    int rc = scenario_load(path, &scn, &errs);
+    (void)remove(path);
+    if (rc == 0) {
+        return "";
+    }
+    const char *colon = strchr(errs.text, ':'); /* drop the temporary file name */
+    size_t n = strcspn(colon + 1, "\n");
+    snprintf(first, sizeof first, "%.*s", (int)n, colon + 1);
+    return first;
+}
+
+static void test_defaults(void **state)
+{
+    (void)state;
+    assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: theoretical, "
+                                  "scale_height_m: 9000, target: {latitude_deg: 1, "
+                                  "longitude_deg: 2}}, controller: {mode: bank_pc}}\n"),
+                        "");
+    assert_true(fabs(scn.gnc.max_rate_radps - 20.0 * D2R) < 1e-15);
+    assert_true(scn.gnc.dt_ns == 20000000); /* CTRL_DT defaults to the frame */
+    assert_true(fabs(scn.gnc.lift_drag - 0.2) < 1e-15);
+    assert_true(fabs(scn.gnc.omega_n_radps - 0.036) < 1e-15 && scn.gnc.zeta == 0.9);
+    assert_true(scn.gnc.bnkdir == 1 && scn.gnc.idir == 0);
+    /* overshoot: perfect is CTRL_OSMODE -1, the perfect controller */
+    assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: none}, controller: "
+                                  "{mode: bank_pc, overshoot: perfect, direction: under}}\n"),
+                        "");
+    assert_int_equal(scn.fsw.controller, SCN_CONTROLLER_PERFECT);
+}
+
+static void test_errors(void **state)
+{
+    (void)state;
+    assert_string_equal(
+        load_text("fsw: {frame_hz: 50, guidance: {mode: none, scale_height_m: 9000}}\n"),
+        "10:44: fsw.guidance.scale_height_m: only valid with mode: theoretical");
+    assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: none}, controller: "
+                                  "{mode: bank_pc, dt_s: 0.003}}\n"),
+                        "10:79: fsw.controller.dt_s: CTRL_DT must be whole nanoseconds and divide "
+                        "the FSW frame");
+    assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: theoretical, "
+                                  "scale_height_m: 9000, target: {latitude_deg: 1, "
+                                  "longitude_deg: 2}}, terminal_guidance: {mode: gravity_turn, "
+                                  "htarg_m: 20, vtarg_mps: 2, profile_c0: 3}}\n"),
+                        "10:138: fsw.terminal_guidance: gravity_turn needs a propulsion section "
+                        "(engines)");
+    assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: none}}\n"
+                                  "propulsion: {engines: 2, thrust_per_engine_n: 1000, isp_s: 300, "
+                                  "throttle_min: 0.9, throttle_max: 0.5, propellant_kg: 10}\n"),
+                        "11:79: propulsion.throttle_min: greater than throttle_max");
+    assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: none}}\n"
+                                  "events: [{name: x, fsw_request_bit: 32}]\n"),
+                        "11:37: events[0].fsw_request_bit: must be in [0, 31]");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_shipped_scenario_values),
+        cmocka_unit_test(test_defaults),
+        cmocka_unit_test(test_errors),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
