@@ -3,3 +3,4 @@
 # the partition with perfect navigation, constant-bank guidance and the perfect controller.
 edl_unit_test(test_fsw_config SOURCES test_fsw_config.c LIBS edl_fsw)
 edl_unit_test(test_fsw_partition SOURCES test_fsw_partition.c LIBS edl_fsw)
+edl_unit_test(test_fsw_gnc SOURCES test_fsw_gnc.c LIBS edl_fsw)
