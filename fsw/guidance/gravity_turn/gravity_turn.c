@@ -145,7 +145,7 @@ static double solve_scale(const gravity_turn_state_t *st, double v, double psi, 
 {
     const fsw_config_t *c = &st->cfg;
     double n0 = st->n0_nom + st->n1_nom * st->t_burn_s;
-    for (uint32_t i = 0u; i < GT_BISECT_ITERS; i++) {
+    for (uint32_t i = 0u; i < GT_SCALE_ITERS; i++) {
         double s = 0.5 * (s_lo + s_hi);
         gt_prediction_t p =
             gt_predict(v, psi, c->gt_vtarg_mps, c->gt_g_mps2, s * n0, s * st->n1_nom);
@@ -196,15 +196,17 @@ void gravity_turn_step(gravity_turn_state_t *st, const nav_state_t *nav, double 
     memset(out, 0, sizeof *out);
     double psi = 0.5 * PI + nav->fpa_rad;
     double m = nav->mass_kg, g = c->gt_g_mps2;
-    gt_prediction_t nominal = gt_predict(nav->velocity_mps, psi, c->gt_vtarg_mps, g,
-                                         st->n0_nom + st->n1_nom * st->t_burn_s, st->n1_nom);
-    out->alt_loss_m = nominal.alt_loss_m;
-    out->time_to_go_s = nominal.time_s;
-    out->prop_pred_kg = m * (1.0 - exp(-g * nominal.n_integral_s / (c->g0_mps2 * c->gt_isp_s)));
     bool armed = nav->velocity_mps < c->gt_arm_velocity_mps && nav->altitude_rate_mps < 0.0;
-    if (st->mode == FSW_GT_PREDICT && armed && nominal.ok &&
-        nominal.alt_loss_m >= nav->geodetic.alt_m - c->gt_htarg_m) {
-        st->mode = FSW_GT_EXECUTE; /* ignition */
+    if (armed || st->mode != FSW_GT_PREDICT) { /* the predictor is not needed before arming */
+        gt_prediction_t nominal = gt_predict(nav->velocity_mps, psi, c->gt_vtarg_mps, g,
+                                             st->n0_nom + st->n1_nom * st->t_burn_s, st->n1_nom);
+        out->alt_loss_m = nominal.alt_loss_m;
+        out->time_to_go_s = nominal.time_s;
+        out->prop_pred_kg = m * (1.0 - exp(-g * nominal.n_integral_s / (c->g0_mps2 * c->gt_isp_s)));
+        if (st->mode == FSW_GT_PREDICT && nominal.ok &&
+            nominal.alt_loss_m >= nav->geodetic.alt_m - c->gt_htarg_m) {
+            st->mode = FSW_GT_EXECUTE; /* ignition */
+        }
     }
     if (st->mode == FSW_GT_EXECUTE &&
         (nav->geodetic.alt_m <= c->gt_htarg_m || nav->velocity_mps <= c->gt_vtarg_mps)) {

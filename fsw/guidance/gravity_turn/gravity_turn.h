@@ -28,7 +28,8 @@
 #include "fsw_config.h"
 #include "nav.h"
 
-#define GT_BISECT_ITERS  60u  /* bisections (u_f, profile scale): 2^-60 of the bracket */
+#define GT_BISECT_ITERS  60u  /* bisections of u_f: 2^-60 of the bracket */
+#define GT_SCALE_ITERS   44u  /* bisections of the profile scale: 2^-44 (6e-14) of the bracket */
 #define GT_PREDICT_STEPS 400u /* RK4 steps of a linear-profile prediction */
 #define GT_HOLD_TAU_S    2.0  /* hold mode: speed error time constant */
 
@@ -66,7 +67,8 @@ typedef struct {
 /* 0 ok; -1 on bad configuration. */
 int gravity_turn_init(gravity_turn_state_t *st, const fsw_config_t *cfg);
 
-/* One guidance cycle of dt_s. The predictor runs below GT arm velocity while descending. */
+/* One guidance cycle of dt_s. In predict mode the predictor runs only once armed (below the
+ * arm velocity, descending); GT_ALT_LOSS is 0 before. */
 void gravity_turn_step(gravity_turn_state_t *st, const nav_state_t *nav, double dt_s,
                        gravity_turn_output_t *out);
 
