@@ -155,11 +155,51 @@ static void test_closed_loop_damping(void **state)
     }
 }
 
+/* Lateral logic on the sphere: target due east on the equator, vehicle heading 80 deg
+ * (10 deg left of the target azimuth, TH_DELAZ = -10 deg): guidance picks a right bank;
+ * heading alignment commands +gain*10 deg limited to TH_BANK_LIMIT_HA; a 50 km divert to the
+ * right moves the aim azimuth by atan(50/range) to the right (larger delaz magnitude); past
+ * the target with TH_SET_DELAZ_PAST_TARG, delaz is 0; TH_LOCK_AZIM_PD gives wings level. */
+static void test_lateral_and_heading_alignment(void **state)
+{
+    (void)state;
+    fsw_config_t c = th_table(0.05, 0.7, 10000.0, 19.6, 0.5);
+    c.th_guid_pick_bnkdir = 1u;
+    c.th_bnkdir = -1;
+    c.th_bank_gain_ha = 1.5;
+    c.th_bank_limit_ha_rad = 12.0 * D2R;
+    c.th_bank_init_rad = 60.0 * D2R;
+    theoretical_state_t st;
+    assert_int_equal(theoretical_init(&st, &c), 0);
+    planar_t p = {30000.0, 2000.0, -0.05};
+    nav_state_t nav = planar_nav(&p, 10.0);
+    nav.azimuth_rad = 80.0 * D2R;
+    theoretical_output_t out;
+    theoretical_step(&st, &nav, FSW_PHASE_ENTRY, &out);
+    assert_true(fabs(out.guid.delaz_rad + 10.0 * D2R) < 1e-9);
+    assert_true(fabs(out.bank_cmd_rad - 60.0 * D2R) < 1e-15); /* picked: right, towards it */
+    theoretical_step(&st, &nav, FSW_PHASE_HEADING_ALIGN, &out);
+    assert_true(fabs(out.bank_cmd_rad - 12.0 * D2R) < 1e-15); /* 15 deg limited to 12 */
+    theoretical_step(&st, &nav, FSW_PHASE_POWERED_DESCENT, &out);
+    assert_true(fabs(out.bank_cmd_rad - 12.0 * D2R) < 1e-15); /* no azimuth lock */
+    st.cfg.th_lock_azim_pd = 1u;
+    theoretical_step(&st, &nav, FSW_PHASE_POWERED_DESCENT, &out);
+    assert_true(out.bank_cmd_rad == 0.0);
+    double range = out.guid.total_range_m;
+    st.cfg.th_crrng_offset_m = 50000.0;
+    theoretical_range_t r = theoretical_range(&st, &nav);
+    assert_true(fabs(r.targ_az_rad - (PI / 2 + atan2(50000.0, range))) < 1e-9);
+    st.cfg.th_set_delaz_past_targ = 1u;
+    nav.geodetic.lon_rad = 11.0 * D2R; /* past the target at 10 deg */
+    assert_true(theoretical_range(&st, &nav).delaz_rad == 0.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_gains_match_apollo),
         cmocka_unit_test(test_closed_loop_damping),
+        cmocka_unit_test(test_lateral_and_heading_alignment),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
