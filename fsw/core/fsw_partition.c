@@ -143,11 +143,14 @@ fsw_status_t fsw_step(fsw_partition_t *p, const fsw_sensors_t *in, fsw_commands_
         p->health |= FSW_HEALTH_BAD_INPUT;
         p->bad_input_frames++;
     } else {
-        if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_THEORETICAL) {
-            p->th_range = theoretical_range(&p->guidance.theoretical, &p->nav);
-        }
-        if (p->frame % p->cfg.guidance_divisor == 0u && !guidance_cycle(p)) {
+        bool guidance_frame = p->frame % p->cfg.guidance_divisor == 0u;
+        if (guidance_frame && !guidance_cycle(p)) {
             p->health |= FSW_HEALTH_BAD_INPUT;
+        }
+        if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_THEORETICAL) {
+            /* TH_* every frame; on a guidance frame they are the TH_GUID_* just computed */
+            p->th_range = guidance_frame ? p->guidance_out.th.guid
+                                         : theoretical_range(&p->guidance.theoretical, &p->nav);
         }
         if (p->frame == 0u && p->cfg.controller_mode == (uint32_t)FSW_CONTROLLER_PSEUDO) {
             /* the vehicle is flown to the first command before the run starts */

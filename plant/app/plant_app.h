@@ -54,6 +54,7 @@ typedef struct {
     double wall_time_s;
     double peak_sensed_accel_g, peak_heat_rate_wm2, peak_dynamic_pressure_pa;
     double final_altitude_m, final_velocity_mps, final_mach;
+    double propellant_used_kg;
 } plant_result_t;
 
 void plant_run(plant_setup_t *ps, bus_t *bus, const plant_run_options_t *opt, plant_result_t *res);

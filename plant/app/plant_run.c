@@ -360,6 +360,7 @@ static void report(const run_t *r, plant_result_t *res)
     res->final_altitude_m = s->final.v[TRAJ_ALTITUDE_M];
     res->final_velocity_mps = s->final.v[TRAJ_VELOCITY_MPS];
     res->final_mach = s->final.v[TRAJ_MACH];
+    res->propellant_used_kg = s->propellant_used_kg;
 }
 
 void plant_run(plant_setup_t *ps, bus_t *bus, const plant_run_options_t *opt, plant_result_t *res)

@@ -94,6 +94,10 @@ static void print_result(const plant_result_t *res, const char *out_dir)
             res->final_velocity_mps, res->final_mach);
     fprintf(f, "  peak: sensed accel %.3f g, dynamic pressure %.1f Pa, heat rate %.4g W/m^2\n",
             res->peak_sensed_accel_g, res->peak_dynamic_pressure_pa, res->peak_heat_rate_wm2);
+    if (res->propellant_used_kg > 0.0) {
+        fprintf(f, "  propellant used: %.1f kg (phase times in summary.json phases)\n",
+                res->propellant_used_kg);
+    }
     fprintf(f, "  outputs: %s/{trajectory.csv,fsw.csv,summary.json}\n", out_dir);
 }
 
