@@ -3,7 +3,7 @@
  * theoretical and gravity-turn guidance (fsw/core/fsw_config: bit-exact round trip, range
  * checks) and of the sequencer (fsw/core/fsw_sequencer: the phase order entry -> decel hold
  * -> lift up -> heading alignment -> powered descent -> terminal hold -> touchdown, driven by
- * its conditions, never backwards).
+ * its conditions, never backwards) and one partition frame at gravity-turn ignition.
  */
 #include <math.h>
 #include <setjmp.h>
@@ -17,7 +17,9 @@
 #define EDL_TEST_WITH_FSW_CONFIG
 #include "edl_test_support.h"
 
+#include "fsw_partition.h"
 #include "fsw_sequencer.h"
+#include "geodesy.h"
 
 #define PI 3.14159265358979323846
 
@@ -142,12 +144,56 @@ static void test_sequencer_order(void **state)
     assert_int_equal(step(&s, 4500, 120e3, 0.1, 0), FSW_PHASE_HEADING_ALIGN);
 }
 
+/* One partition frame low and slow (1500 m, 300 m/s, 60 deg below the horizon): the
+ * nominal profile's altitude loss (T/W 7 in Mars g: > 1480 m available) commands ignition on
+ * the first frame: phase powered descent, engines on, 0 < throttle <= 1, thrust along -V
+ * (planet-fixed), the ignition staging bit raised and latched, the pseudo-controller started
+ * at rest on the first command, GT_* telemetry filled. */
+static void test_partition_ignition_frame(void **state)
+{
+    (void)state;
+    fsw_config_t c = gnc_table();
+    static fsw_partition_t p;
+    assert_int_equal(fsw_init(&p, &c), FSW_OK);
+    const ellipsoid_t mars = {c.eq_radius_m, c.polar_radius_m};
+    geodetic_t g = {0.0, 0.0, 1500.0};
+    vec3_t r = geodesy_to_pcpf(&mars, &g);
+    double v[3] = {-300.0 * sin(PI / 3), 300.0 * cos(PI / 3), 0.0}; /* up = +x, east = +y */
+    fsw_sensors_t in;
+    memset(&in, 0, sizeof in);
+    in.pos_pcpf_m[0] = in.pos_pci_m[0] = r.x;
+    memcpy(in.vel_pcpf_mps, v, sizeof v);
+    memcpy(in.vel_pci_mps, v, sizeof v);
+    in.sensed_accel_pci_mps2[0] = 5.0;
+    in.mass_kg = 50000.0;
+    fsw_commands_t cmd;
+    fsw_telemetry_t tlm;
+    bool due = false;
+    assert_int_equal(fsw_step(&p, &in, &cmd, &tlm, &due), FSW_OK);
+    assert_true(due);
+    assert_int_equal(cmd.phase, FSW_PHASE_POWERED_DESCENT);
+    assert_int_equal(cmd.engine_on, 1u);
+    assert_true(cmd.throttle > 0.0 && cmd.throttle <= 1.0);
+    assert_int_equal(cmd.staging_request, 1u);
+    for (int i = 0; i < 3; i++) {
+        assert_true(fabs(cmd.thrust_dir_pcpf[i] + v[i] / 300.0) < 1e-12);
+    }
+    assert_int_equal(tlm.gt_mode, FSW_GT_EXECUTE);
+    assert_true(tlm.gt_alt_loss_m > 1480.0 && tlm.eta == cmd.throttle);
+    assert_true(cmd.bank_rate_radps == 0.0 && cmd.bank_rad == p.guidance_out.bank_cmd_rad);
+    in.pos_pcpf_m[0] = in.pos_pci_m[0] = r.x + 1.0e4; /* higher: still powered, bit latched */
+    assert_int_equal(fsw_step(&p, &in, &cmd, &tlm, &due), FSW_OK);
+    assert_int_equal(cmd.phase, FSW_PHASE_POWERED_DESCENT);
+    assert_int_equal(cmd.staging_request, 1u);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_range_checks),
         cmocka_unit_test(test_sequencer_order),
+        cmocka_unit_test(test_partition_ignition_frame),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
