@@ -8,11 +8,15 @@
 #   LOX/CH4 descent engines (Isp ~360 s). EDL-SA / follow-on human-class studies as
 #   summarised in the guidance notes §7: ~59 t, L/D ~0.54, entry 4.7 km/s at 125 km,
 #   flight-path angle -10.2 deg, powered descent near 2.5 km and ~480 m/s.
-# Engineering choices (not published values): C_D 0.80 / C_L 0.43 on 150 m^2 (L/D 0.54,
-#   ballistic coefficient ~520 kg/m^2); 8 engines of 250 kN with 20-100 % throttle; 12 t of
-#   propellant; 8 t aeroshell jettisoned at ignition; guidance gains (w_n 0.06 rad/s,
-#   zeta 0.7, H 10.5 km for the Mars lower atmosphere); the target point; bank pseudo-
-#   controller at the report's default limits (5 deg/s^2, 20 deg/s).
+# Engineering choices (not published values): 62 t at entry; C_D 0.80 / C_L 0.43 on 200 m^2
+#   (L/D 0.54, ballistic coefficient ~390 kg/m^2); initial bank 70 deg and capture at 1 g (a
+#   full-lift-up entry at -10.2 deg skips out); lift up below 2000 m/s; 8 engines of 250 kN,
+#   cluster throttle 5-100 % (the low end stands for shutting engines down: one engine does
+#   not throttle to 5 %); 12 t of propellant; 8 t aeroshell jettisoned at ignition; nominal
+#   powered-descent T/W 7 in Mars g (~2.6 Earth g, DRA 5.0's ~3 g); guidance gains (w_n
+#   0.06 rad/s, zeta 0.7, H 10.5 km for the Mars lower atmosphere); the target point (near
+#   the nominal landing point); bank pseudo-controller at the report's default limits
+#   (5 deg/s^2, 20 deg/s) with CTRL_DT 10 ms.
 # Approximations: constant C_L/C_D (the mid-L/D database comes with the aero models); Mars
 #   mean atmosphere (data/atmos/mars_mean.txt), no winds; perfect navigation.
 scenario: mars_human_entry_to_touchdown

@@ -73,7 +73,9 @@ static void test_rest_to_rest_minimum_time(void **state)
 
 /* A demanding command history (steps, reversals, a command that jumps while moving); on
  * every CTRL_DT step |rate| <= max rate and |delta rate| / dt <= max accel (1e-9 relative
- * for rounding) in the normal and no-wrong-way modes. */
+ * for rounding) in the normal and no-wrong-way modes; in no-wrong-way mode the documented
+ * forced snaps onto a command behind the vehicle (rate set to 0) are the exception and are
+ * not counted. */
 static void test_limits_never_exceeded(void **state)
 {
     (void)state;
