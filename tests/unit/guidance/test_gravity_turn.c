@@ -176,6 +176,14 @@ static void test_execute_matches_quadratic(void **state)
     print_message("  n %.12f, quadratic root %.12f\n", out.thrust_cmd_n / (m * g), n);
     assert_true(fabs(out.thrust_cmd_n / (m * g) - n) < 1e-9 * n);
     assert_true(fabs(out.eta - n * m * g / c.gt_max_thrust_n) < 1e-12);
+    /* GT_THRUST_TYPE thrust-to-mass: the profile value 3 g [m/s^2] is the same nominal
+     * profile as thrust-to-weight 3, so the nominal prediction is identical. */
+    gravity_turn_output_t tw = out;
+    c.gt_thrust_type = (uint32_t)FSW_GT_TYPE_THRUST_TO_MASS;
+    c.gt_profile_c0 = 3.0 * G_MARS;
+    assert_int_equal(gravity_turn_init(&st, &c), 0);
+    gravity_turn_step(&st, &nav, 0.1, &out);
+    assert_true(fabs(out.alt_loss_m - tw.alt_loss_m) < 1e-9 * tw.alt_loss_m);
 }
 
 /* Closed loop on the flat planet (the guidance's own model, with mass flow and a 10 Hz
