@@ -39,6 +39,7 @@ enum {
     TRAJ_WIND_EAST_MPS,  /* WINDEW (0 unless atmosphere.winds is on) */
     TRAJ_WIND_NORTH_MPS, /* WINDNS */
     TRAJ_AIRSPEED_MPS,   /* speed relative to the air: Mach and q use it */
+    TRAJ_THRUST_N,
     TRAJ_COLUMNS
 };
 

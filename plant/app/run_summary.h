@@ -10,6 +10,8 @@
 #include <stdint.h>
 
 #include "bus.h"
+#include "fsw_types.h"
+#include "geodesy.h"
 #include "lockstep.h"
 #include "orbit.h"
 #include "run_output.h"
@@ -38,7 +40,15 @@ typedef struct {
     bool have_orbit;
     orbit_elements_t orbit;
     double orbit_ref_radius_m; /* altitudes of apsides above this radius */
+    ellipsoid_t ellipsoid;     /* for the target miss distance */
     uint32_t bank_reversals;
+    double propellant_used_kg;          /* mass the engines burned (state mass change) */
+    double propellant_flow_integral_kg; /* sum of T dt / (g0 Isp): the bookkeeping check */
+    double jettisoned_kg;               /* staging mass drops */
+    bool phase_seen[FSW_PHASE_COUNT];   /* guidance phases flown (Commands.phase) */
+    double phase_start_s[FSW_PHASE_COUNT];
+    double phase_start_alt_m[FSW_PHASE_COUNT];
+    double phase_start_vel_mps[FSW_PHASE_COUNT];
     uint64_t envelope_violations;
     lockstep_counters_t counters;
     const timing_hist_t *frame_round_trip; /* wall time from Sensors(k) out to frame k complete */

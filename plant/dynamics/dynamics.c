@@ -7,6 +7,8 @@
  * data/planets.txt. Winds (report NPC(6) = 4): v_air = v - w x r - W, W the atmosphere's east
  * and north wind at the geodetic position, e = (-sin lon, cos lon, 0) and
  * n = (-sin lat cos lon, -sin lat sin lon, cos lat) in planet-fixed axes.
+ * Engines: T along the commanded planet-fixed direction rotated to PCI at
+ * each stage time, m' = -T / (g0 Isp) with g0 = 9.80665 m/s^2 (the Isp definition).
  */
 #include "dynamics.h"
 
@@ -48,7 +50,6 @@ static void aerodynamics(const dyn_env_t *env, const dyn_state_t *s, const dyn_c
         aux->sensed_accel_mps2 = vec3_add(drag, lift);
     }
     if (full) {
-        aux->sensed_accel_g = vec3_norm(aux->sensed_accel_mps2) / DYN_G0_MPS2;
         aux->heat_rate_wm2 = env->planet->sutton_graves_k_si *
                              sqrt(a->density_kgm3 / env->nose_radius_m) * v_air * v_air * v_air;
     }
@@ -62,6 +63,30 @@ static vec3_t wind_pci(const geodetic_t *g, double east_mps, double north_mps, d
     vec3_t w = vec3_make(-east_mps * so - north_mps * sl * co, east_mps * co - north_mps * sl * so,
                          north_mps * cl);
     return frames_pcpf_to_pci(w, rot_rad);
+}
+
+double dyn_thrust_n(const dyn_engines_t *e, const dyn_controls_t *u)
+{
+    if (!u->engine_on || e->thrust_max_n <= 0.0) {
+        return 0.0;
+    }
+    return e->thrust_max_n * fmax(e->throttle_min, fmin(e->throttle_max, u->throttle));
+}
+
+/* Thrust acceleration (PCI) and mass flow at t. */
+static void propulsion(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
+                       const dyn_controls_t *u, dyn_deriv_t *d, dyn_aux_t *aux)
+{
+    double thrust = dyn_thrust_n(&env->engines, u);
+    aux->thrust_n = thrust;
+    d->dm_kgps = 0.0;
+    if (thrust > 0.0) {
+        vec3_t dir =
+            frames_pcpf_to_pci(vec3_unit(u->thrust_dir_pcpf), dyn_rotation_angle_rad(env, t_ns));
+        aux->sensed_accel_mps2 =
+            vec3_add(aux->sensed_accel_mps2, vec3_scale(dir, thrust / s->mass_kg));
+        d->dm_kgps = -thrust / (DYN_G0_MPS2 * env->engines.isp_s);
+    }
 }
 
 /* Derivatives at (t, s). The intermediate RK4 stages need only the forces (full = false);
@@ -95,10 +120,13 @@ static int evaluate(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
         aux->airspeed_mps = vec3_norm(aux->v_air_pci_mps);
     }
     aerodynamics(env, s, u, aux, full);
+    propulsion(env, t_ns, s, u, d, aux);
+    if (full) {
+        aux->sensed_accel_g = vec3_norm(aux->sensed_accel_mps2) / DYN_G0_MPS2;
+    }
     aux->gravity_mps2 = gravity_accel_pci(env->gravity, env->planet, s->r_m);
     d->dr_mps = s->v_mps;
     d->dv_mps2 = vec3_add(aux->gravity_mps2, aux->sensed_accel_mps2);
-    d->dm_kgps = 0.0;
     return 0;
 }
 

@@ -32,3 +32,8 @@ add_test(NAME integration_atmos_cli
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_atmos_cli PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
+add_test(NAME integration_entry_to_touchdown
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_entry_to_touchdown.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(integration_entry_to_touchdown PROPERTIES
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)

@@ -270,7 +270,7 @@ mount -t tmpfs -o mode=1777 shm /dev/shm
 chmod 1777 /tmp # rootfs is already a tmpfs; no mount over /tmp, which would hide host files there
 echo 1 > /proc/sys/kernel/printk  # only emergencies interleave with the script's output
 halt_vm() { sync; poweroff -f; sleep 60; }
-setup_fail() { echo "EDL-VCAN-ERROR $*"; dmesg | tail -n 20 | sed 's/^/EDL-VCAN-KMSG|/'; halt_vm; }
+setup_fail() { echo "EDL-VCAN-ERROR $*"; dmesg | tail -n 8 | sed 's/^/EDL-VCAN-KMSG|/'; halt_vm; }
 . /vcan/config
 while read -r m; do
   insmod "/vcan/modules/$m" || setup_fail "insmod $m failed"
@@ -305,7 +305,7 @@ halt_vm
 EOF
 chmod 755 "$root/init"
 
-(cd "$root" && find . -mindepth 1 | LC_ALL=C sort | cpio -o -H newc --quiet -R 0:0) | ${EDL_VCAN_COMPRESS:-gzip -1} > "$work/initrd.gz"
+(cd "$root" && find . -mindepth 1 | LC_ALL=C sort | cpio -o -H newc --quiet -R 0:0) | gzip -1 > "$work/initrd.gz"
 initrd_mb=$(awk -v b="$(stat -c %s "$work/initrd.gz")" 'BEGIN { printf "%.1f", b / 1048576 }')
 root_mb=$(du -sm "$root" | cut -f1)
 t_built=$(now)
@@ -328,6 +328,7 @@ fi
 
 console=$work/console.log
 fifo=$work/console.fifo
+: > "$console"
 mkfifo "$fifo"
 timeout -k 5 "$timeout_s" "${qemu[@]}" -display none -monitor none -serial stdio < /dev/null > "$fifo" 2>&1 &
 qemu_pid=$!
@@ -375,6 +376,8 @@ if [ -z "$status" ]; then
     echo "$prog: cause: timeout after $timeout_s s (QEMU killed)$([ -z "$t_ready" ] && echo ' before the guest finished booting')" >&2
   elif grep -q 'Kernel panic' "$console"; then
     echo "$prog: cause: kernel panic: $(grep -m1 'Kernel panic' "$console")" >&2
+  elif [ ! -s "$console" ]; then
+    echo "$prog: cause: no console output at all: the kernel did not boot (too little --mem for kernel + initramfs?)" >&2
   elif [ -z "$t_ready" ]; then
     echo "$prog: cause: the guest never reached the test script (see the console below)" >&2
   else

@@ -74,7 +74,7 @@ static void test_venus_superrotation(void **state)
     const atmos_config_t cfg = {.kind = ATMOS_VENUS_MEAN, .winds = ATMOS_WINDS_MEAN};
     wind_fixture_t *f = fixture("venus", &cfg);
     const dyn_state_t s = at_rest(f, 0.0, 0.0, 65000.0);
-    const dyn_controls_t u = {0.0, 0.0};
+    const dyn_controls_t u = {0};
     dyn_deriv_t d;
     dyn_aux_t aux;
     assert_int_equal(dyn_eval(&f->env, 0, &s, &u, &d, &aux), 0);
@@ -103,7 +103,7 @@ static void test_profile_east_and_north(void **state)
     wind_fixture_t *f = fixture("mars", &cfg);
     const double lat = 10.5 * DYN_TEST_DEG2RAD, lon = 20.0 * DYN_TEST_DEG2RAD;
     const dyn_state_t s = at_rest(f, 10.5, 20.0, 5000.0);
-    const dyn_controls_t u = {0.0, 0.0};
+    const dyn_controls_t u = {0};
     dyn_deriv_t d;
     dyn_aux_t aux;
     assert_int_equal(dyn_eval(&f->env, 0, &s, &u, &d, &aux), 0);

@@ -1,0 +1,53 @@
+# SPDX-License-Identifier: Apache-2.0
+# SocketCAN tests on virtual CAN buses (vcan0, vcan1). run_in_vm.sh boots the Debian kernel with
+# its CAN modules under QEMU (this machine's kernel has no CAN) and runs a POSIX-sh guest script
+# there, or natively where the host kernel has vcan. See README.md in this folder.
+set(EDL_VCAN_RUNNER ${CMAKE_CURRENT_SOURCE_DIR}/run_in_vm.sh)
+
+# edl_vcan_test(NAME name GUEST_SCRIPT file [BINS file...] [FILES path...] [ARGS arg...]
+#               [ENV NAME=VALUE...] [OUT_DIR dir] [TIMEOUT s] [MEM mb] [SMP n])
+# Registers CTest test `name` (label vcan): GUEST_SCRIPT runs in the VM (or natively, if the
+# host has vcan) with the BINS (e.g. $<TARGET_FILE:edl>, copied with their shared libraries),
+# FILES (plain files/folders) at their host paths, the source tree's scenarios/ data/ tests/
+# read-only at their host paths, ARGS as its arguments and the source tree as working directory.
+# OUT_DIR receives what the script writes to $EDL_VCAN_OUT. TIMEOUT (default 240 s) is the
+# CTest limit; the VM gets 20 s less so that the harness, not CTest, reports a hang.
+function(edl_vcan_test)
+  cmake_parse_arguments(V "" "NAME;GUEST_SCRIPT;OUT_DIR;TIMEOUT;MEM;SMP" "BINS;FILES;ARGS;ENV"
+    ${ARGN})
+  if(NOT V_NAME OR NOT V_GUEST_SCRIPT)
+    message(FATAL_ERROR "edl_vcan_test: NAME and GUEST_SCRIPT are required")
+  endif()
+  if(NOT V_TIMEOUT)
+    set(V_TIMEOUT 240)
+  endif()
+  math(EXPR vm_timeout "${V_TIMEOUT} - 20")
+  set(cmd ${EDL_VCAN_RUNNER} --src ${CMAKE_SOURCE_DIR} --guest-script ${V_GUEST_SCRIPT}
+    --timeout ${vm_timeout} --host-native)
+  foreach(b IN LISTS V_BINS)
+    list(APPEND cmd --bin ${b})
+  endforeach()
+  foreach(f IN LISTS V_FILES)
+    list(APPEND cmd --file ${f})
+  endforeach()
+  foreach(e IN LISTS V_ENV)
+    list(APPEND cmd --env ${e})
+  endforeach()
+  if(V_OUT_DIR)
+    list(APPEND cmd --out ${V_OUT_DIR})
+  endif()
+  if(V_MEM)
+    list(APPEND cmd --mem ${V_MEM})
+  endif()
+  if(V_SMP)
+    list(APPEND cmd --smp ${V_SMP})
+  endif()
+  if(V_ARGS)
+    list(APPEND cmd -- ${V_ARGS})
+  endif()
+  add_test(NAME ${V_NAME} COMMAND ${cmd} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${V_NAME} PROPERTIES LABELS vcan TIMEOUT ${V_TIMEOUT})
+endfunction()
+
+# The harness itself: CAN raw sockets, CAN FD, separate buses, candump/canplayer record/replay.
+edl_vcan_test(NAME vcan_smoke GUEST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/guest_smoke.sh)
