@@ -81,9 +81,9 @@ i=0
 while [ $i -lt 8 ]; do
   cansend vcan0 "181##1$(hex 64)"            # a middle frame alone: sequence
   cansend vcan0 "180#0102030405060708"       # a classic frame on the FD link: length
-  # to the plant (Commands 0x100..0x101: 64 + 24 bytes): wrong CRC, wrong length
+  # to the plant (Commands 0x100..0x101: 64 + 48 bytes): wrong CRC, wrong length
   c=$(hex 1)
-  cansend vcan0 "100##1${c}$(hex 63)"; cansend vcan0 "101##1${c}$(hex 21)$(zeros 2)"
+  cansend vcan0 "100##1${c}$(hex 63)"; cansend vcan0 "101##1${c}$(hex 45)$(zeros 2)"
   cansend vcan0 "101##1$(hex 8)"             # wrong length for the last frame
   sleep 0.05
   i=$((i + 1))
