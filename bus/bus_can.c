@@ -109,8 +109,8 @@ static bus_status_t can_send(bus_t *bus, const bus_msg_t *msg)
         return BUS_E_ARG;
     }
     can_wire_frame_t frames[CAN_ID_STRIDE];
-    size_t count = can_segment(m, msg, !e->opt.classic, e->counter[m - cat]++, frames,
-                               CAN_ID_STRIDE);
+    size_t count =
+        can_segment(m, msg, !e->opt.classic, e->counter[m - cat]++, frames, CAN_ID_STRIDE);
     if (count == 0u) {
         return BUS_E_ARG;
     }

@@ -13,7 +13,10 @@
 
 #include "byte_codec.h"
 
-#define F(type_, member, ft, n) {#member, offsetof(type_, member), ft, n}
+#define F(type_, member, ft, n)                                                                    \
+    {                                                                                              \
+#member, offsetof(type_, member), ft, n                                                    \
+    }
 
 static const can_field_t STOP[] = {F(bus_stop_t, reason, CAN_F_U32, 1)};
 

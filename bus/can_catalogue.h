@@ -15,8 +15,8 @@
 
 #include "bus_msg.h"
 
-#define CAN_ID_STRIDE      0x80u /* identifiers per message: at most 128 frames a transfer */
-#define CAN_PAYLOAD_MAX    1024u /* bytes of the largest message payload (checked at start) */
+#define CAN_ID_STRIDE   0x80u /* identifiers per message: at most 128 frames a transfer */
+#define CAN_PAYLOAD_MAX 1024u /* bytes of the largest message payload (checked at start) */
 
 typedef enum { CAN_F_U8 = 1, CAN_F_U32 = 4, CAN_F_I64 = 8, CAN_F_F64 = 9 } can_field_type_t;
 

@@ -19,9 +19,9 @@ int can_socket_open(const char *ifname, bool fd_frames, const uint32_t *filter_i
                     const uint32_t *filter_masks, size_t n, char *err, size_t err_len);
 
 typedef struct {
-    int64_t unix_ns;    /* kernel receive time */
-    uint32_t rx_drops;  /* the kernel's count of frames dropped from this socket's queue */
-    bool error_frame;   /* a CAN error frame (not data) */
+    int64_t unix_ns;   /* kernel receive time */
+    uint32_t rx_drops; /* the kernel's count of frames dropped from this socket's queue */
+    bool error_frame;  /* a CAN error frame (not data) */
 } can_rx_info_t;
 
 /* Waits up to timeout_ms (0: poll, -1: forever) for one frame. 1 a frame (data or error, see

@@ -16,7 +16,6 @@
 
 #include "angle.h"
 
-
 bank_controller_config_t bank_controller_config(const fsw_config_t *table)
 {
     bank_controller_config_t c;

@@ -308,15 +308,47 @@ chmod 755 "$root/init"
 (cd "$root" && find . -mindepth 1 | LC_ALL=C sort | cpio -o -H newc --quiet -R 0:0) | gzip -1 > "$work/initrd.gz"
 initrd_mb=$(awk -v b="$(stat -c %s "$work/initrd.gz")" 'BEGIN { printf "%.1f", b / 1048576 }')
 root_mb=$(du -sm "$root" | cut -f1)
+
+# ---------------------------------------------------------------- kernel image
+# Under TCG the bzImage's own XZ decompressor costs ~3 s per boot, so the uncompressed ELF vmlinux
+# is extracted once on the host (cached, keyed by kernel version and vmlinuz time) and booted
+# through its PVH entry point. Falls back to the bzImage if no payload decompresses to an ELF.
+extract_vmlinux() { # extract_vmlinux VMLINUZ OUT: first xz/zstd/gzip payload that is an ELF
+  local magic off tool
+  for magic in '\xfd7zXZ\x00:xz -dcq --single-stream' '\x28\xb5\x2f\xfd:zstd -dcq' '\x1f\x8b\x08:gzip -dcq'; do
+    tool=${magic#*:}
+    command -v "${tool%% *}" > /dev/null || continue
+    for off in $(LC_ALL=C grep -obUaP "${magic%%:*}" "$1" 2> /dev/null | cut -d: -f1); do
+      tail -c "+$((off + 1))" "$1" | $tool > "$2" 2> /dev/null
+      [ "$(head -c 4 "$2" | od -An -c | tr -d ' ')" = '177ELF' ] && return 0
+    done
+  done
+  return 1
+}
+kernel_img=/boot/vmlinuz-$kver
+cache=${EDL_VCAN_CACHE:-${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/edl-vcan}
+vmlinux=$cache/vmlinux-$kver
+if [ "${EDL_VCAN_BZIMAGE:-0}" != 1 ]; then
+  if [ -s "$vmlinux" ] && [ "$vmlinux" -nt "$kernel_img" ]; then
+    kernel_img=$vmlinux
+  elif mkdir -p "$cache" 2> /dev/null && extract_vmlinux "$kernel_img" "$vmlinux.$$"; then
+    mv -f "$vmlinux.$$" "$vmlinux" # atomic: parallel tests may extract at the same time
+    kernel_img=$vmlinux
+  elif extract_vmlinux "$kernel_img" "$work/vmlinux"; then
+    kernel_img=$work/vmlinux
+  fi
+  rm -f "$vmlinux.$$"
+fi
 t_built=$(now)
-echo "$prog: mode=vm kernel=$kver initramfs=${initrd_mb} MB (${root_mb} MB unpacked, built in $(elapsed "$t_start" "$t_built") s)"
+echo "$prog: mode=vm kernel=$kver ($kernel_img) initramfs=${initrd_mb} MB (${root_mb} MB unpacked)," \
+  "prepared in $(elapsed "$t_start" "$t_built") s"
 
 # ---------------------------------------------------------------- boot
 accel=(-accel tcg -cpu max)
 accel_name=tcg
 if [ -w /dev/kvm ] && [ -r /dev/kvm ]; then accel=(-accel kvm -cpu host); accel_name=kvm; fi
 qemu=(qemu-system-x86_64 "${accel[@]}" -m "$mem_mb" -smp "$smp" -nodefaults -no-reboot
-  -kernel "/boot/vmlinuz-$kver" -initrd "$work/initrd.gz"
+  -kernel "$kernel_img" -initrd "$work/initrd.gz"
   -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off")
 # shellcheck disable=SC2206 # word splitting wanted: extra QEMU options for debugging
 qemu+=(${EDL_VCAN_QEMU_EXTRA:-})

@@ -86,7 +86,8 @@ int main(int argc, char **argv)
     can_wire_frame_t req[CAN_ID_STRIDE], rep[CAN_ID_STRIDE];
     size_t nreq = frames_of(BUS_MSG_SENSORS, BUS_ROLE_PLANT, fd, req);
     size_t nrep = frames_of(BUS_MSG_COMMANDS, BUS_ROLE_FSW, fd, rep);
-    int to_echo = open_for(ifname, fd, req[0].can_id), to_ping = open_for(ifname, fd, rep[0].can_id);
+    int to_echo = open_for(ifname, fd, req[0].can_id),
+        to_ping = open_for(ifname, fd, rep[0].can_id);
     if (to_echo < 0 || to_ping < 0) {
         return 1;
     }

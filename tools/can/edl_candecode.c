@@ -115,12 +115,10 @@ static void report(const decoder_t *d)
 
 int main(int argc, char **argv)
 {
-    static const struct option longopts[] = {{"log", required_argument, NULL, 'l'},
-                                             {"if", required_argument, NULL, 'i'},
-                                             {"classic", no_argument, NULL, 'c'},
-                                             {"idle-timeout", required_argument, NULL, 't'},
-                                             {"help", no_argument, NULL, 'h'},
-                                             {NULL, 0, NULL, 0}};
+    static const struct option longopts[] = {
+        {"log", required_argument, NULL, 'l'}, {"if", required_argument, NULL, 'i'},
+        {"classic", no_argument, NULL, 'c'},   {"idle-timeout", required_argument, NULL, 't'},
+        {"help", no_argument, NULL, 'h'},      {NULL, 0, NULL, 0}};
     const char *log = NULL, *ifname = NULL;
     bool classic = false;
     int64_t idle_ns = 2000000000LL;
@@ -133,8 +131,8 @@ int main(int argc, char **argv)
             ifname = optarg;
         } else if (c == 'c') {
             classic = true;
-        } else if (c == 't' && cli_parse_seconds("--idle-timeout", optarg, &idle_ns, err,
-                                                 sizeof err) != 0) {
+        } else if (c == 't' &&
+                   cli_parse_seconds("--idle-timeout", optarg, &idle_ns, err, sizeof err) != 0) {
             fprintf(stderr, "edl-candecode: %s\n", err);
             return 2;
         } else if (c == 'h' || c == '?') {

@@ -91,8 +91,8 @@ int cli_bus_finish(cli_bus_t *b, char *err, size_t err_len)
 int cli_bus_open(const cli_bus_t *b, bus_role_t role, bus_t **bus, char *err, size_t err_len)
 {
     if (strcmp(b->transport, "can") == 0) {
-        bus_can_options_t o = {role,        b->can_if, b->can_classic, b->can_log,
-                               b->can_bitrate_bps, b->can_data_bitrate_bps};
+        bus_can_options_t o = {role,       b->can_if,          b->can_classic,
+                               b->can_log, b->can_bitrate_bps, b->can_data_bitrate_bps};
         return bus_can_open(&o, bus, err, err_len) == BUS_OK ? 0 : -1;
     }
     bus_dds_options_t o = {role, b->domain_id};

@@ -31,7 +31,9 @@ enum {
         {"can-classic", no_argument, NULL, CLI_OPT_CAN_CLASSIC},                                   \
         {"can-log", required_argument, NULL, CLI_OPT_CAN_LOG},                                     \
         {"can-bitrate", required_argument, NULL, CLI_OPT_CAN_BITRATE},                             \
-        {"can-data-bitrate", required_argument, NULL, CLI_OPT_CAN_DATA_BITRATE}
+    {                                                                                              \
+        "can-data-bitrate", required_argument, NULL, CLI_OPT_CAN_DATA_BITRATE                      \
+    }
 
 /* Usage lines for those options. */
 extern const char CLI_BUS_USAGE[];

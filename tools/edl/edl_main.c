@@ -111,8 +111,8 @@ static int cmd_run(const char *path, run_cli_t *cli)
         two_process_options_t two = {path, out_dir, &cli->bus, run_new_id(), progress};
         return two_process_run(&two);
     }
-    plant_run_options_t opt = {out_dir, "inproc", run_new_id(), run_default_timing(), progress,
-                               NULL};
+    plant_run_options_t opt = {out_dir,  "inproc", run_new_id(), run_default_timing(),
+                               progress, NULL};
     return run_inproc(&ps, &opt);
 }
 

@@ -222,8 +222,13 @@ int two_process_run(const two_process_options_t *opt)
     snprintf(fsw_path, sizeof fsw_path, "%s/edl-fsw", dir);
     char run_id[16], plant_store[3][32], fsw_store[3][32];
     snprintf(run_id, sizeof run_id, "%u", opt->run_id);
-    char *plant_argv[24] = {plant_path, (char *)opt->scenario, "--out", (char *)opt->out_dir,
-                            "--run-id", run_id, opt->progress ? "--progress" : "--quiet"};
+    char *plant_argv[24] = {plant_path,
+                            (char *)opt->scenario,
+                            "--out",
+                            (char *)opt->out_dir,
+                            "--run-id",
+                            run_id,
+                            opt->progress ? "--progress" : "--quiet"};
     char *fsw_argv[24] = {fsw_path, "--run-id", run_id, "--quiet"};
     int pn = cli_bus_args(opt->bus, true, plant_argv, 7, plant_store);
     int fn = cli_bus_args(opt->bus, false, fsw_argv, 4, fsw_store);
@@ -256,8 +261,7 @@ int two_process_run(const two_process_options_t *opt)
     bool ok = p_code == 0 && f_code == 0;
     char where[64];
     cli_bus_describe(opt->bus, where, sizeof where);
-    fprintf(ok ? stdout : stderr, "edl: %s; %s (%s, run %u)\n", p_text, f_text, where,
-            opt->run_id);
+    fprintf(ok ? stdout : stderr, "edl: %s; %s (%s, run %u)\n", p_text, f_text, where, opt->run_id);
     if (p_code == EXIT_BAD_INPUT) {
         return EXIT_BAD_INPUT;
     }

@@ -11,7 +11,6 @@
 
 #include "range.h"
 
-
 int theoretical_init(theoretical_state_t *st, const fsw_config_t *cfg)
 {
     if (st == NULL || cfg == NULL || cfg->guidance_mode != (uint32_t)FSW_GUIDANCE_THEORETICAL ||

@@ -78,8 +78,8 @@ static void test_frame_counts_and_lengths(void **state)
     /* header 16 + t_ns 8 + 15 doubles + mass 8 + flags 4 = 156 bytes, + CRC 4 = 160 */
     assert_int_equal(can_payload_bytes(s), 156u);
     uint8_t last;
-    assert_int_equal(can_transfer_frames(s, true, &last), 3u); /* 63 + 63 + 34 */
-    assert_int_equal(last, 48u);                               /* 35 rounded up to an FD length */
+    assert_int_equal(can_transfer_frames(s, true, &last), 3u);   /* 63 + 63 + 34 */
+    assert_int_equal(last, 48u);                                 /* 35 rounded up to an FD length */
     assert_int_equal(can_transfer_frames(s, false, &last), 23u); /* 22 x 7 + 6 */
     assert_int_equal(last, 7u);
     const can_message_t *stop = can_catalogue_find(BUS_MSG_STOP, BUS_ROLE_PLANT);
@@ -228,7 +228,7 @@ static void test_rejects_counted_and_recovered(void **state)
     }
     assert_int_equal(delivered, 1);
     assert_memory_equal(&out.body.sensors, &in.body.sensors, sizeof in.body.sensors);
-    assert_int_equal(r.counters.transfer_gaps, 0u); /* the first one delivered */
+    assert_int_equal(r.counters.transfer_gaps, 0u);      /* the first one delivered */
     n = sensors_frames(f, (uint8_t)(counter + 3u), &in); /* three transfers never seen */
     feed(&r, f, n, &delivered);
     assert_int_equal(r.counters.transfer_gaps, 1u);
