@@ -2,6 +2,8 @@
  *
  * Bus API front end: argument checks, statistics and error text, then the backend.
  */
+#define _POSIX_C_SOURCE 200809L
+
 #include "bus_backend.h"
 
 #include <stddef.h>

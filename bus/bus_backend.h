@@ -6,6 +6,8 @@
 #ifndef EDL_BUS_BACKEND_H
 #define EDL_BUS_BACKEND_H
 
+#include <time.h>
+
 #include "bus.h"
 
 typedef struct {
@@ -21,5 +23,13 @@ struct bus {
     void *impl;
     bus_stats_t stats;
 };
+
+/* CLOCK_MONOTONIC in ns, for the backends' timeouts. */
+static inline int64_t bus_monotonic_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
+}
 
 #endif

@@ -52,13 +52,6 @@ static int64_t realtime_ns(void)
     return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
 }
 
-static int64_t monotonic_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
-}
-
 static void log_frame(can_end_t *e, int64_t unix_ns, const can_wire_frame_t *f)
 {
     if (e->log != NULL) {
@@ -144,9 +137,9 @@ static int read_frame(can_end_t *e, int timeout_ms, can_wire_frame_t *f)
 static bus_status_t can_recv(bus_t *bus, bus_msg_t *msg, int64_t timeout_ns)
 {
     can_end_t *e = end_of(bus);
-    int64_t deadline = monotonic_ns() + timeout_ns;
+    int64_t deadline = bus_monotonic_ns() + timeout_ns;
     for (;;) {
-        int64_t left = deadline - monotonic_ns();
+        int64_t left = deadline - bus_monotonic_ns();
         int ms = left <= 0 ? 0 : (int)((left + 999999LL) / 1000000LL);
         can_wire_frame_t f;
         int r = read_frame(e, ms, &f);

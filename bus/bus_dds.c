@@ -106,13 +106,6 @@ static dds_end_t *end_of(bus_t *bus)
     return (dds_end_t *)bus->impl;
 }
 
-static int64_t monotonic_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
-}
-
 static const dds_channel_t *write_channel(const dds_end_t *e, bus_msg_type_t type, size_t *index)
 {
     for (size_t i = 0u; i < N_CHANNELS; i++) {
@@ -166,12 +159,12 @@ static int take_one(dds_end_t *e, bus_msg_t *msg)
 static bus_status_t dds_recv(bus_t *bus, bus_msg_t *msg, int64_t timeout_ns)
 {
     dds_end_t *e = end_of(bus);
-    int64_t deadline = monotonic_ns() + timeout_ns;
+    int64_t deadline = bus_monotonic_ns() + timeout_ns;
     for (;;) {
         if (take_one(e, msg)) {
             return BUS_OK;
         }
-        int64_t left = deadline - monotonic_ns();
+        int64_t left = deadline - bus_monotonic_ns();
         if (left <= 0) {
             return BUS_E_TIMEOUT;
         }
@@ -348,9 +341,9 @@ static bool all_matched(const dds_end_t *e)
 static bus_status_t dds_wait_peer(bus_t *bus, int64_t timeout_ns)
 {
     const dds_end_t *e = end_of(bus);
-    int64_t deadline = monotonic_ns() + timeout_ns;
+    int64_t deadline = bus_monotonic_ns() + timeout_ns;
     while (!all_matched(e)) {
-        if (monotonic_ns() >= deadline) {
+        if (bus_monotonic_ns() >= deadline) {
             return BUS_E_TIMEOUT;
         }
         dds_sleepfor(DDS_MSECS(1));

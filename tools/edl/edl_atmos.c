@@ -11,6 +11,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "edl_atmos.h"
+#include "scenario.h"
 
 #include <getopt.h>
 #include <math.h>
@@ -30,19 +31,6 @@ static const char *const BODIES[] = {"earth",  "mars",    "venus",  "titan", "ne
 static const atmos_kind_t KINDS[] = {ATMOS_EARTH_US76,   ATMOS_MARS_MEAN,    ATMOS_VENUS_MEAN,
                                      ATMOS_TITAN_MEAN,   ATMOS_NEPTUNE_MEAN, ATMOS_URANUS_MEAN,
                                      ATMOS_JUPITER_MEAN, ATMOS_SATURN_MEAN};
-/* IATMFL3 order. */
-static const char *const MODES[] = {"mean",
-                                    "perturbed",
-                                    "low1",
-                                    "high1",
-                                    "cospar",
-                                    "low1_perturbed",
-                                    "high1_perturbed",
-                                    "cospar_perturbed",
-                                    "low3",
-                                    "high3",
-                                    NULL};
-static const char *const WINDS[] = {"none", "mean", "perturbed", NULL};
 
 typedef struct {
     double from_km, to_km, step_km, lat_deg, lon_deg;
@@ -181,7 +169,7 @@ static int parse_options(int argc, char **argv, atmos_config_t *cfg, profile_arg
             ok = parse_number(optarg, &a->lon_deg) == 0;
             break;
         case 'm':
-            idx = index_of(MODES, optarg);
+            idx = index_of(SCENARIO_ATMOS_MODE_NAMES, optarg);
             cfg->mode = (atmos_mode_t)idx;
             ok = idx >= 0;
             break;
@@ -197,7 +185,7 @@ static int parse_options(int argc, char **argv, atmos_config_t *cfg, profile_arg
             ok = parse_number(optarg, &cfg->corlmin) == 0;
             break;
         case 'w':
-            idx = index_of(WINDS, optarg);
+            idx = index_of(SCENARIO_WIND_MODE_NAMES, optarg);
             cfg->winds = (atmos_winds_t)idx;
             ok = idx >= 0;
             break;

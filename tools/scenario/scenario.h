@@ -160,6 +160,11 @@ typedef struct {
     uint32_t digest_crc32;               /* CRC-32 of the file's bytes (summary metadata) */
 } scenario_t;
 
+/* The names the atmosphere keys accept, NULL-terminated: perturbation.mode in IATMFL3 order
+ * (index = mode number) and winds (scenario_winds_t order). Shared with `edl atmos`. */
+extern const char *const SCENARIO_ATMOS_MODE_NAMES[];
+extern const char *const SCENARIO_WIND_MODE_NAMES[];
+
 /* Where scenario_load() writes its messages: one line per error, "file:line:col: key: msg".
  * The caller provides the buffer; n_errors counts every error found, even past the buffer. */
 typedef struct {

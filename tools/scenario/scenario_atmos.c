@@ -13,6 +13,20 @@
 
 #define DEG_TO_RAD (3.14159265358979323846 / 180.0)
 
+/* Names of perturbation.mode in IATMFL3 order (0..9), and of winds (IATMFL4-style). */
+const char *const SCENARIO_ATMOS_MODE_NAMES[] = {"mean",
+                                                 "perturbed",
+                                                 "low1",
+                                                 "high1",
+                                                 "cospar",
+                                                 "low1_perturbed",
+                                                 "high1_perturbed",
+                                                 "cospar_perturbed",
+                                                 "low3",
+                                                 "high3",
+                                                 NULL};
+const char *const SCENARIO_WIND_MODE_NAMES[] = {"none", "mean", "perturbed", NULL};
+
 /* Model names in scenario_atmos_t order; the body models need that planet. */
 static const char *const MODELS[] = {"none",    "exponential", "earth",   "mars",
                                      "venus",   "titan",       "neptune", "uranus",
@@ -21,25 +35,14 @@ static const char *const MODELS[] = {"none",    "exponential", "earth",   "mars"
 static void load_perturbation(const scn_map_t *atmos, scenario_t *out)
 {
     static const char *const keys[] = {"mode", "seed", "rpscale", "corlmin", NULL};
-    /* In IATMFL3 order (0..9). */
-    static const char *const modes[] = {"mean",
-                                        "perturbed",
-                                        "low1",
-                                        "high1",
-                                        "cospar",
-                                        "low1_perturbed",
-                                        "high1_perturbed",
-                                        "cospar_perturbed",
-                                        "low3",
-                                        "high3",
-                                        NULL};
     static const scn_range_t unit = {0.0, 1.0, false, false};
     static const scn_range_t rpscale = {0.0, 2.0, false, false};
     scn_map_t p;
     if (scn_get_map(atmos, "perturbation", false, keys, &p) != SCN_OK) {
         return;
     }
-    (void)scn_get_enum(&p, "mode", false, modes, NULL, NULL, &out->atmosphere.mode);
+    (void)scn_get_enum(&p, "mode", false, SCENARIO_ATMOS_MODE_NAMES, NULL, NULL,
+                       &out->atmosphere.mode);
     (void)scn_get_uint32(&p, "seed", false, &out->atmosphere.seed);
     (void)scn_get_number(&p, "rpscale", false, rpscale, &out->atmosphere.rpscale);
     (void)scn_get_number(&p, "corlmin", false, unit, &out->atmosphere.corlmin);
@@ -69,7 +72,6 @@ static void load_profile(const scn_map_t *atmos, scenario_t *out)
 /* Keys that only mean something for a body model. */
 static void load_gram(const scn_map_t *a, int model, scenario_t *out)
 {
-    static const char *const winds[] = {"none", "mean", "perturbed", NULL};
     static const scn_range_t fminmax = {-1.0, 1.0, false, false};
     const bool body = model != SCN_ATMOS_NONE && model != SCN_ATMOS_EXPONENTIAL;
     if (!body) {
@@ -85,7 +87,7 @@ static void load_gram(const scn_map_t *a, int model, scenario_t *out)
                   "modes other than mean need a body model (earth, mars, venus, ...)");
     }
     int w = 0;
-    if (scn_get_enum(a, "winds", false, winds, NULL, NULL, &w) == SCN_OK) {
+    if (scn_get_enum(a, "winds", false, SCENARIO_WIND_MODE_NAMES, NULL, NULL, &w) == SCN_OK) {
         out->atmosphere.winds = (scenario_winds_t)w;
     }
     (void)scn_get_number(a, "fminmax", false, fminmax, &out->atmosphere.fminmax);
