@@ -27,6 +27,7 @@ static void encode_body(byte_writer_t *c, const fsw_config_t *cfg)
     byte_put_f64(c, cfg->polar_radius_m);
     byte_put_f64(c, cfg->omega_radps);
     byte_put_f64(c, cfg->g0_mps2);
+    byte_put_u32(c, cfg->use_trim);
 }
 
 static void decode_body(byte_reader_t *c, fsw_config_t *cfg)
@@ -42,6 +43,7 @@ static void decode_body(byte_reader_t *c, fsw_config_t *cfg)
     cfg->polar_radius_m = byte_get_f64(c);
     cfg->omega_radps = byte_get_f64(c);
     cfg->g0_mps2 = byte_get_f64(c);
+    cfg->use_trim = byte_get_u32(c);
 }
 
 size_t fsw_config_encode(const fsw_config_t *cfg, uint8_t *image, size_t cap)
@@ -112,7 +114,8 @@ fsw_config_status_t fsw_config_validate(const fsw_config_t *cfg)
              finite_in(cfg->alpha_cmd_rad, -pi / 2, pi / 2) &&
              finite_in(cfg->eq_radius_m, 1.0e3, 1.0e9) &&
              finite_in(cfg->polar_radius_m, 0.5 * cfg->eq_radius_m, cfg->eq_radius_m) &&
-             finite_in(cfg->omega_radps, -1.0e-2, 1.0e-2) && finite_in(cfg->g0_mps2, 0.01, 100.0);
+             finite_in(cfg->omega_radps, -1.0e-2, 1.0e-2) && finite_in(cfg->g0_mps2, 0.01, 100.0) &&
+             cfg->use_trim <= 1u;
     return ok ? FSW_CONFIG_OK : FSW_CONFIG_E_RANGE;
 }
 

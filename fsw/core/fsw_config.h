@@ -13,7 +13,7 @@
 #include <stdint.h>
 
 #define FSW_CONFIG_MAGIC     0x434C4445u /* bytes "EDLC" in little-endian order */
-#define FSW_CONFIG_VERSION   1u
+#define FSW_CONFIG_VERSION   2u /* 2: use_trim */
 #define FSW_CONFIG_IMAGE_MAX 512u /* bytes; the encoded image is smaller, checked at encode */
 
 typedef enum { FSW_GUIDANCE_NONE = 0, FSW_GUIDANCE_CONSTANT_BANK = 1 } fsw_guidance_mode_t;
@@ -31,6 +31,7 @@ typedef struct {
     double polar_radius_m;
     double omega_radps; /* planet rotation rate used by navigation (0 when off) */
     double g0_mps2;     /* standard gravity for g-load telemetry */
+    uint32_t use_trim;  /* constant_bank: 1 asks the plant to fly its aerodynamic trim */
 } fsw_config_t;
 
 typedef enum {

@@ -12,6 +12,7 @@ guidance_status_t guidance_init(guidance_state_t *st, const fsw_config_t *cfg)
         return GUIDANCE_E_CONFIG;
     }
     st->mode = (fsw_guidance_mode_t)cfg->guidance_mode;
+    st->use_trim = cfg->use_trim;
     switch (st->mode) {
     case FSW_GUIDANCE_NONE:
         return GUIDANCE_OK;
@@ -37,6 +38,7 @@ guidance_status_t guidance_step(guidance_state_t *st, const nav_state_t *nav,
         return GUIDANCE_OK;
     case FSW_GUIDANCE_CONSTANT_BANK:
         constant_bank_step(&st->constant_bank, &out->bank_cmd_rad, &out->alpha_cmd_rad);
+        out->use_trim = st->use_trim;
         return GUIDANCE_OK;
     }
     return GUIDANCE_E_MODE;

@@ -21,6 +21,7 @@ typedef struct {
 typedef struct {
     fsw_guidance_mode_t mode;
     constant_bank_state_t constant_bank;
+    uint32_t use_trim; /* constant_bank: from the table */
 } guidance_state_t;
 
 typedef enum { GUIDANCE_OK = 0, GUIDANCE_E_MODE, GUIDANCE_E_CONFIG } guidance_status_t;

@@ -20,6 +20,13 @@ void aero_init_constant(aero_model_t *m, aero_kind_t kind, double c1, double c2)
     m->c2 = c2;
 }
 
+void aero_init_database(aero_model_t *m, aero_db_t *db)
+{
+    memset(m, 0, sizeof *m);
+    m->kind = AERO_DATABASE;
+    m->db = db;
+}
+
 typedef struct {
     const char *path;
     int line;
@@ -35,7 +42,7 @@ static int fail(const table_reader_t *r, const char *msg)
 
 /* Adds one grid row; the first Mach block defines the alpha list every later block repeats. */
 static int add_row(aero_model_t *m, const table_reader_t *r, size_t *in_block, double mach,
-                   double alpha_rad, double ca, double cn)
+                   double alpha_rad, const double c[3])
 {
     if (m->n_mach == 0u || mach != m->mach[m->n_mach - 1u]) {
         if (m->n_mach > 0u && (mach <= m->mach[m->n_mach - 1u] || *in_block != m->n_alpha)) {
@@ -62,24 +69,26 @@ static int add_row(aero_model_t *m, const table_reader_t *r, size_t *in_block, d
     } else if (j >= m->n_alpha || fabs(alpha_rad - m->alpha_rad[j]) > 1e-12) {
         return fail(r, "alpha list differs from the first Mach block");
     }
-    m->ca[i][j] = ca;
-    m->cn[i][j] = cn;
+    m->ca[i][j] = c[0];
+    m->cn[i][j] = c[1];
+    m->cy[i][j] = c[2];
     (*in_block)++;
     return 0;
 }
 
 static int parse_line(aero_model_t *m, table_reader_t *r, const char *text, size_t *in_block)
 {
-    double mach, alpha_deg, ca, cn;
+    double mach, alpha_deg, c[3] = {0.0, 0.0, 0.0};
     char extra;
-    if (sscanf(text, "%lf %lf %lf %lf %c", &mach, &alpha_deg, &ca, &cn, &extra) != 4) {
-        return fail(r, "expected four numbers: mach alpha_deg ca cn");
+    int n = sscanf(text, "%lf %lf %lf %lf %lf %c", &mach, &alpha_deg, &c[0], &c[1], &c[2], &extra);
+    if (n != 4 && n != 5) {
+        return fail(r, "expected four or five numbers: mach alpha_deg ca cn [cy]");
     }
-    if (!(mach >= 0.0 && mach < 1e3) || !(fabs(alpha_deg) <= 180.0) || !isfinite(ca) ||
-        !isfinite(cn)) {
-        return fail(r, "value out of range (mach [0,1000), |alpha_deg| <= 180, finite ca/cn)");
+    if (!(mach >= 0.0 && mach < 1e3) || !(fabs(alpha_deg) <= 180.0) || !isfinite(c[0]) ||
+        !isfinite(c[1]) || !isfinite(c[2])) {
+        return fail(r, "value out of range (mach [0,1000), |alpha_deg| <= 180, finite ca/cn/cy)");
     }
-    return add_row(m, r, in_block, mach, alpha_deg * DEG_TO_RAD, ca, cn);
+    return add_row(m, r, in_block, mach, alpha_deg * DEG_TO_RAD, c);
 }
 
 int aero_load_table(aero_model_t *m, const char *path, char *err, size_t err_len)
@@ -145,31 +154,54 @@ static double bilinear(const double t[AERO_TABLE_MACH_MAX][AERO_TABLE_ALPHA_MAX]
     return a + wi * (b - a);
 }
 
-void aero_eval(aero_model_t *m, double mach, double alpha_rad, aero_coeffs_t *out)
+static void wind_axes(double alpha_rad, aero_coeffs_t *out)
 {
-    double ca_v, a = alpha_rad, c = cos(a), s = sin(a);
-    if (m->kind == AERO_CONSTANT_CDCL) {
+    double c = cos(alpha_rad), s = sin(alpha_rad);
+    out->cd = out->ca * c + out->cn * s;
+    out->cl = out->cn * c - out->ca * s;
+}
+
+void aero_eval(aero_model_t *m, const aero_query_t *q, aero_coeffs_t *out)
+{
+    double a = q->alpha_rad;
+    out->cy = 0.0;
+    switch (m->kind) {
+    case AERO_CONSTANT_CDCL:
         out->cd = m->c1;
         out->cl = m->c2;
-        out->ca = m->c1 * c - m->c2 * s;
-        out->cn = m->c2 * c + m->c1 * s;
+        out->ca = m->c1 * cos(a) - m->c2 * sin(a);
+        out->cn = m->c2 * cos(a) + m->c1 * sin(a);
         return;
-    }
-    double cn_v;
-    if (m->kind == AERO_CONSTANT_CACN) {
-        ca_v = m->c1;
-        cn_v = m->c2;
-    } else {
+    case AERO_CONSTANT_CACN:
+        out->ca = m->c1;
+        out->cn = m->c2;
+        break;
+    case AERO_TABLE: {
         double wi, wj;
         int clipped = 0;
-        size_t i = bracket(m->mach, m->n_mach, mach, &wi, &clipped);
+        size_t i = bracket(m->mach, m->n_mach, q->mach, &wi, &clipped);
         size_t j = bracket(m->alpha_rad, m->n_alpha, a, &wj, &clipped);
         m->envelope_violations += clipped != 0 ? 1u : 0u;
-        ca_v = bilinear(m->ca, i, wi, m->n_mach, j, wj, m->n_alpha);
-        cn_v = bilinear(m->cn, i, wi, m->n_mach, j, wj, m->n_alpha);
+        out->ca = bilinear(m->ca, i, wi, m->n_mach, j, wj, m->n_alpha);
+        out->cn = bilinear(m->cn, i, wi, m->n_mach, j, wj, m->n_alpha);
+        out->cy = bilinear(m->cy, i, wi, m->n_mach, j, wj, m->n_alpha);
+        break;
     }
-    out->ca = ca_v;
-    out->cn = cn_v;
-    out->cd = ca_v * c + cn_v * s;
-    out->cl = cn_v * c - ca_v * s;
+    case AERO_DATABASE: {
+        aero_db_query_t dq = {q->mach, q->velocity_mps, a, q->beta_rad,
+                              aero_db_knudsen(&m->db->cfg, q->density_kgm3), q->dynamic_pressure_pa};
+        aero_db_result_t r;
+        aero_db_eval(m->db, &dq, &r);
+        out->ca = r.dis.ca;
+        out->cn = r.dis.cn;
+        out->cy = r.dis.cy;
+        break;
+    }
+    }
+    wind_axes(a, out);
+}
+
+uint64_t aero_envelope_total(const aero_model_t *m)
+{
+    return m->envelope_violations + (m->kind == AERO_DATABASE ? aero_db_envelope_total(m->db) : 0u);
 }

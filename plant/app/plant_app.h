@@ -25,6 +25,7 @@ typedef struct {
     planet_t planet;
     atmos_model_t atmos;
     aero_model_t aero;
+    aero_db_t aero_db; /* vehicle.aero is a database: the model aero points at */
     dyn_env_t env;
     dyn_state_t initial;
     fsw_config_t fsw_config;

@@ -15,6 +15,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "aero_trim.h"
 #include "orbit.h"
 #include "run_output.h"
 #include "run_summary.h"
@@ -35,6 +36,9 @@ typedef struct {
     bool event_armed[SCENARIO_EVENTS_MAX];
     double last_bank_sign;
     double wall_start_s, last_progress_s;
+    bool envelope_fired[AERO_ENV_COUNT]; /* database envelope: first occurrence recorded */
+    bool have_trim;                      /* trim_alpha/beta hold a solution */
+    double trim_alpha_rad, trim_beta_rad;
 } run_t;
 
 static double wall_now_s(void)
@@ -141,6 +145,22 @@ static void check_events(run_t *r, const dyn_aux_t *aux, const traj_sample_t *at
     }
 }
 
+/* The first query outside the database's populated range, per variable, is an event. */
+static void check_envelope(run_t *r, const traj_sample_t *at)
+{
+    if (r->ps->aero.kind != AERO_DATABASE) {
+        return;
+    }
+    for (int v = 0; v < AERO_ENV_COUNT; v++) {
+        if (!r->envelope_fired[v] && r->ps->aero_db.envelope[v] > 0u) {
+            char name[SCENARIO_NAME_MAX];
+            snprintf(name, sizeof name, "aero_envelope_%s", aero_env_var_name((aero_env_var_t)v));
+            r->envelope_fired[v] = true;
+            add_event(r, name, at);
+        }
+    }
+}
+
 static void track_peaks(run_t *r, const traj_sample_t *now)
 {
     run_summary_t *s = &r->summary;
@@ -193,6 +213,7 @@ static int at_step(run_t *r, const dyn_aux_t *aux, bool record)
     traj_sample_fill(&now, r->t_ns, &r->state, aux, &r->controls, r->heat_load_jm2);
     track_peaks(r, &now);
     check_events(r, aux, &now);
+    check_envelope(r, &now);
     r->summary.final = now;
     r->summary.have_final = true;
     const char *stop = stop_condition(r, aux);
@@ -240,6 +261,32 @@ static int integrate_frame(run_t *r, uint32_t frame)
     return 0;
 }
 
+/* Commands with use_trim: alpha/beta from the §5.4.2 trim solver at the frame-start state,
+ * searched from the last solution (held over the frame like every command). */
+static void fly_trim(run_t *r, const dyn_aux_t *aux, double alpha_cmd_rad)
+{
+    const plant_setup_t *ps = r->ps;
+    if (!r->have_trim) {
+        r->trim_alpha_rad = alpha_cmd_rad;
+        r->trim_beta_rad = 0.0;
+    }
+    if (aux->dynamic_pressure_pa > 0.0) {
+        aero_db_query_t q = {aux->mach,
+                             aux->relative.speed_mps,
+                             r->trim_alpha_rad,
+                             r->trim_beta_rad,
+                             aero_db_knudsen(&ps->aero_db.cfg, aux->atmos.density_kgm3),
+                             aux->dynamic_pressure_pa};
+        aero_trim_result_t t;
+        aero_trim_solve(&ps->aero_db, &ps->scenario.vehicle.aero_trim, &q, &t);
+        r->trim_alpha_rad = t.alpha_rad;
+        r->trim_beta_rad = t.beta_rad;
+        r->have_trim = true;
+    }
+    r->controls.alpha_rad = r->trim_alpha_rad;
+    r->controls.beta_rad = r->trim_beta_rad;
+}
+
 /* One lockstep exchange at t_k; returns 0 or -1 (failure recorded). */
 static int exchange(run_t *r, uint32_t frame)
 {
@@ -261,6 +308,11 @@ static int exchange(run_t *r, uint32_t frame)
     }
     r->controls.bank_rad = cmd.bank_rad;
     r->controls.alpha_rad = cmd.alpha_rad;
+    r->controls.beta_rad = 0.0;
+    if (cmd.use_trim != 0u && r->ps->aero.kind == AERO_DATABASE &&
+        r->ps->scenario.vehicle.aero_trim.mode != AERO_TRIM_OFF) {
+        fly_trim(r, &aux, cmd.alpha_rad);
+    }
     count_bank_reversal(r, cmd.bank_rad);
     if (have_tlm) {
         run_output_fsw(&r->out, r->t_ns, &tlm);
@@ -294,7 +346,9 @@ static void finish_summary(run_t *r)
     s->have_orbit = (vacuum || exited) && orbit_from_state(ps->planet.gm_m3s2, r->state.r_m,
                                                            r->state.v_mps, &s->orbit) == 0;
     s->orbit_ref_radius_m = ps->planet.eq_radius_m;
-    s->envelope_violations = ps->aero.envelope_violations;
+    s->envelope_violations = aero_envelope_total(&ps->aero);
+    s->have_aero_envelope = ps->aero.kind == AERO_DATABASE;
+    memcpy(s->aero_envelope, ps->aero_db.envelope, sizeof s->aero_envelope);
     s->counters = r->lockstep.counters;
     s->wall_time_s = wall_now_s() - r->wall_start_s;
 }

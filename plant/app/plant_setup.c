@@ -59,7 +59,33 @@ static int setup_atmosphere(plant_setup_t *ps, const char *data_dir, char *err, 
     return atmos_init(&ps->atmos, &cfg, data_dir, err, err_len);
 }
 
-static int setup_aero(plant_setup_t *ps, char *err, size_t err_len)
+/* Database configuration: scenario values, with 0 meaning the vehicle's reference length
+ * (DREFR/P/Y, LREF) or the planet's gas (MOLECULAR_WEIGHT, NOMINAL_MOLECULE_DIAMETER). */
+static int setup_aero_database(plant_setup_t *ps, const char *data_dir, char *err, size_t err_len)
+{
+    const scenario_t *s = &ps->scenario;
+    aero_db_config_t cfg;
+    aero_db_default_config(&cfg, s->vehicle.ref_length_m, strcmp(s->planet, "mars") == 0);
+    const aero_db_config_t *in = &s->vehicle.aero_db_cfg;
+    double gas_w = cfg.molecular_weight_kgmol, gas_d = cfg.molecule_diameter_m;
+    double len = s->vehicle.ref_length_m;
+    cfg = *in;
+    cfg.shape_length_m = len;
+    cfg.drefr_m = in->drefr_m > 0.0 ? in->drefr_m : len;
+    cfg.drefp_m = in->drefp_m > 0.0 ? in->drefp_m : len;
+    cfg.drefy_m = in->drefy_m > 0.0 ? in->drefy_m : len;
+    cfg.lref_m = in->lref_m > 0.0 ? in->lref_m : len;
+    cfg.molecular_weight_kgmol = in->molecular_weight_kgmol > 0.0 ? in->molecular_weight_kgmol : gas_w;
+    cfg.molecule_diameter_m = in->molecule_diameter_m > 0.0 ? in->molecule_diameter_m : gas_d;
+    if (aero_db_load(&ps->aero_db, (aero_db_id_t)s->vehicle.aero_db, data_dir, &cfg, err,
+                     err_len) != 0) {
+        return -1;
+    }
+    aero_init_database(&ps->aero, &ps->aero_db);
+    return 0;
+}
+
+static int setup_aero(plant_setup_t *ps, const char *data_dir, char *err, size_t err_len)
 {
     const scenario_t *s = &ps->scenario;
     switch (s->vehicle.aero) {
@@ -71,8 +97,10 @@ static int setup_aero(plant_setup_t *ps, char *err, size_t err_len)
         return 0;
     case SCN_AERO_TABLE:
         return aero_load_table(&ps->aero, s->vehicle.aero_file, err, err_len);
+    case SCN_AERO_DATABASE:
+        break;
     }
-    return -1;
+    return setup_aero_database(ps, data_dir, err, err_len);
 }
 
 static void build_fsw_config(plant_setup_t *ps)
@@ -87,6 +115,7 @@ static void build_fsw_config(plant_setup_t *ps)
                                                                      : FSW_GUIDANCE_NONE;
     c->bank_cmd_rad = s->fsw.bank_rad;
     c->alpha_cmd_rad = s->fsw.alpha_rad;
+    c->use_trim = s->fsw.use_trim ? 1u : 0u;
     c->controller_mode = FSW_CONTROLLER_PERFECT;
     c->eq_radius_m = ps->planet.eq_radius_m;
     c->polar_radius_m = ps->planet.polar_radius_m;
@@ -120,7 +149,7 @@ int plant_setup(plant_setup_t *ps, const scenario_t *scn, const char *data_dir, 
     memset(ps, 0, sizeof *ps);
     ps->scenario = *scn;
     if (planet_load(data_dir, scn->planet, &ps->planet, err, err_len) != 0 ||
-        setup_atmosphere(ps, data_dir, err, err_len) != 0 || setup_aero(ps, err, err_len) != 0) {
+        setup_atmosphere(ps, data_dir, err, err_len) != 0 || setup_aero(ps, data_dir, err, err_len) != 0) {
         return -1;
     }
     dyn_env_t *e = &ps->env;
@@ -133,6 +162,13 @@ int plant_setup(plant_setup_t *ps, const scenario_t *scn, const char *data_dir, 
     e->ref_area_m2 = scn->vehicle.ref_area_m2;
     e->nose_radius_m = scn->vehicle.nose_radius_m;
     if (setup_initial_state(ps, err, err_len) != 0) {
+        return -1;
+    }
+    if (scn->fsw.use_trim && (scn->vehicle.aero != SCN_AERO_DATABASE ||
+                              scn->vehicle.aero_trim.mode == AERO_TRIM_OFF)) {
+        snprintf(err, err_len,
+                 "%s: fsw.guidance.use_trim: needs a database vehicle.aero with trim.mode set",
+                 scn->source_path);
         return -1;
     }
     build_fsw_config(ps);

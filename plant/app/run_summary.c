@@ -71,6 +71,13 @@ static void add_counters(cJSON *root, const run_summary_t *s)
 {
     cJSON_AddNumberToObject(root, "bank_reversals", s->bank_reversals);
     cJSON_AddNumberToObject(root, "envelope_violations", (double)s->envelope_violations);
+    if (s->have_aero_envelope) {
+        cJSON *e = cJSON_AddObjectToObject(root, "aero_envelope");
+        for (int v = 0; v < AERO_ENV_COUNT; v++) {
+            cJSON_AddNumberToObject(e, aero_env_var_name((aero_env_var_t)v),
+                                    (double)s->aero_envelope[v]);
+        }
+    }
     cJSON *l = cJSON_AddObjectToObject(root, "lockstep");
     cJSON_AddNumberToObject(l, "frames", s->frames);
     cJSON_AddNumberToObject(l, "resends", (double)s->counters.resends);

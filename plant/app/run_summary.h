@@ -14,7 +14,7 @@
 #include "run_output.h"
 #include "scenario.h"
 
-#define RUN_SUMMARY_EVENTS_MAX (SCENARIO_EVENTS_MAX + 1)
+#define RUN_SUMMARY_EVENTS_MAX (SCENARIO_EVENTS_MAX + 1 + AERO_ENV_COUNT) /* + stop + envelope */
 
 typedef struct {
     char name[SCENARIO_NAME_MAX];
@@ -38,6 +38,8 @@ typedef struct {
     double orbit_ref_radius_m; /* altitudes of apsides above this radius */
     uint32_t bank_reversals;
     uint64_t envelope_violations;
+    bool have_aero_envelope;                /* vehicle.aero is a database */
+    uint64_t aero_envelope[AERO_ENV_COUNT]; /* its envelope counts per variable */
     lockstep_counters_t counters;
     uint32_t frames;
     uint64_t plant_steps;

@@ -41,6 +41,7 @@ typedef struct {
 typedef struct {
     double bank_rad; /* held over the frame (zero-order hold of Commands) */
     double alpha_rad;
+    double beta_rad; /* sideslip (aerodynamic trim in yaw); side force is not flown in 3-DoF */
 } dyn_controls_t;
 
 /* Everything derived at one state: what the outputs, stop conditions and Sensors need. */

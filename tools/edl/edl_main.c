@@ -14,6 +14,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "edl_aero.h"
 #include "inproc_run.h"
 #include "scenario.h"
 
@@ -24,6 +25,7 @@ static void usage(FILE *f)
 {
     fputs("usage: edl run SCENARIO [--out DIR] [--transport inproc] [--quiet]\n"
           "       edl validate SCENARIO\n"
+          "       edl aero MODEL --mach M --alpha-deg A [...] | --info   (edl aero --help)\n"
           "       edl --help | --version\n\n"
           "  run       fly the scenario: plant and flight software in lockstep, outputs\n"
           "            trajectory.csv, fsw.csv, summary.json in DIR (default out/<scenario>)\n"
@@ -154,6 +156,9 @@ int main(int argc, char **argv)
     const char *out_dir = NULL, *transport = "inproc";
     bool quiet = false;
     int c;
+    if (argc >= 2 && strcmp(argv[1], "aero") == 0) {
+        return edl_aero_main(argc - 1, argv + 1, data_dir());
+    }
     while ((c = getopt_long(argc, argv, "ho:t:qV", longopts, NULL)) != -1) {
         switch (c) {
         case 'h':

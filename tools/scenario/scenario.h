@@ -13,6 +13,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "aero_db.h"
+#include "aero_trim.h"
+
 #define SCENARIO_NAME_MAX   64
 #define SCENARIO_PATH_MAX   512
 #define SCENARIO_EVENTS_MAX 16
@@ -34,7 +37,8 @@ typedef enum {
 typedef enum {
     SCN_AERO_CONSTANT_CDCL = 0, /* aero: {model: constant, cd:, cl:} */
     SCN_AERO_CONSTANT_CACN,     /* aero: {model: constant, ca:, cn:} */
-    SCN_AERO_TABLE              /* aero: {model: table, file:} C_A, C_N vs Mach (and alpha) */
+    SCN_AERO_TABLE,             /* aero: {model: table, file:} C_A, C_N vs Mach (and alpha) */
+    SCN_AERO_DATABASE           /* aero: {model: mer|genesis|microprobe|ellipsled|hiad, ...} */
 } scenario_aero_t;
 
 typedef enum { SCN_FRAME_INERTIAL = 0, SCN_FRAME_RELATIVE } scenario_frame_t;
@@ -85,6 +89,9 @@ typedef struct {
         double ca, cn;                     /* constant, ca/cn form */
         char aero_file[SCENARIO_PATH_MAX]; /* table: resolved path (relative to the scenario file's
                                               directory) */
+        int aero_db;                       /* database: aero_db_id_t */
+        aero_db_config_t aero_db_cfg;      /* database: lengths/gas 0 = defaults (plant_setup) */
+        aero_trim_config_t aero_trim;      /* database: vehicle.aero.trim (mode off if absent) */
     } vehicle;
 
     struct {
@@ -103,6 +110,7 @@ typedef struct {
         scenario_guidance_t guidance;
         double bank_rad;  /* constant_bank: bank_deg */
         double alpha_rad; /* constant_bank: alpha_deg (default 0) */
+        bool use_trim;    /* constant_bank: use_trim (fly the plant's trim alpha/beta) */
         scenario_controller_t controller;
     } fsw;
 

@@ -7,6 +7,7 @@
  * "file:line:column: key.path: message". The CRC-32 of the file's bytes is its digest.
  */
 #include "scenario.h"
+#include "scenario_aero.h"
 #include "scenario_yaml.h"
 #include "crc32.h"
 
@@ -162,8 +163,8 @@ static void load_vehicle(const scn_map_t *root, scenario_t *out)
 {
     static const char *const keys[] = {"mass_kg",       "ref_area_m2", "ref_length_m",
                                        "nose_radius_m", "aero",        NULL};
-    static const char *const aero_keys[] = {"model", "cd", "cl", "ca", "cn", "file", NULL};
-    static const char *const aero_models[] = {"constant", "table", NULL};
+    static const char *const aero_models[] = {"constant", "table",     "mer",  "genesis",
+                                              "microprobe", "ellipsled", "hiad", NULL};
     scn_map_t v, aero;
     if (scn_get_map(root, "vehicle", true, keys, &v) != SCN_OK) {
         return;
@@ -173,9 +174,14 @@ static void load_vehicle(const scn_map_t *root, scenario_t *out)
     (void)scn_get_number(&v, "ref_length_m", true, POSITIVE, &out->vehicle.ref_length_m);
     (void)scn_get_number(&v, "nose_radius_m", true, POSITIVE, &out->vehicle.nose_radius_m);
     int model = 0;
-    if (scn_get_map(&v, "aero", true, aero_keys, &aero) != SCN_OK ||
+    if (scn_get_map(&v, "aero", true, scn_aero_keys, &aero) != SCN_OK ||
         scn_get_enum(&aero, "model", true, aero_models, NULL, NULL, &model) != SCN_OK) {
         return;
+    }
+    if (model >= 2) {
+        scn_only_with(&aero, "file", "model: table");
+    } else {
+        scn_reject_aero_db(&aero);
     }
     if (model == 0) {
         load_aero_constant(&aero, out);
@@ -184,6 +190,10 @@ static void load_vehicle(const scn_map_t *root, scenario_t *out)
     static const char *const coefficients[] = {"cd", "cl", "ca", "cn", NULL};
     for (size_t i = 0; coefficients[i] != NULL; i++) {
         scn_only_with(&aero, coefficients[i], "model: constant");
+    }
+    if (model >= 2) {
+        scn_load_aero_db(&aero, model - 2, out);
+        return;
     }
     load_aero_table(&aero, out);
 }
@@ -218,7 +228,7 @@ static void load_initial(const scn_map_t *root, scenario_t *out)
 
 static void load_guidance(const scn_map_t *fsw, scenario_t *out)
 {
-    static const char *const keys[] = {"mode", "bank_deg", "alpha_deg", NULL};
+    static const char *const keys[] = {"mode", "bank_deg", "alpha_deg", "use_trim", NULL};
     static const char *const modes[] = {"none", "constant_bank", NULL};
     static const char *const later[] = {"theoretical", "hypas", "npc", "gravity_turn", NULL};
     static const scn_range_t bank_deg = {-180.0, 180.0, false, false};
@@ -236,7 +246,9 @@ static void load_guidance(const scn_map_t *fsw, scenario_t *out)
         (void)scn_get_number(&g, "alpha_deg", false, LATITUDE_DEG, &alpha);
         out->fsw.bank_rad = bank * SCN_DEG_TO_RAD;
         out->fsw.alpha_rad = alpha * SCN_DEG_TO_RAD;
+        (void)scn_get_bool(&g, "use_trim", false, &out->fsw.use_trim);
     } else {
+        scn_only_with(&g, "use_trim", "mode: constant_bank");
         scn_only_with(&g, "bank_deg", "mode: constant_bank");
         scn_only_with(&g, "alpha_deg", "mode: constant_bank");
     }

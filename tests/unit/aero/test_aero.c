@@ -22,21 +22,27 @@
 
 static aero_model_t model;
 
+static void eval(aero_model_t *m, double mach, double alpha_rad, aero_coeffs_t *c)
+{
+    aero_query_t q = {mach, 0.0, alpha_rad, 0.0, 0.0, 0.0};
+    aero_eval(m, &q, c);
+}
+
 static void test_constant_rotation(void **state)
 {
     (void)state;
     aero_coeffs_t c;
     aero_init_constant(&model, AERO_CONSTANT_CDCL, 1.5, 0.4);
-    aero_eval(&model, 10.0, 20.0 * DEG, &c);
+    eval(&model, 10.0, 20.0 * DEG, &c);
     assert_true(fabs(c.cd - 1.5) < EXACT && fabs(c.cl - 0.4) < EXACT);
     assert_true(fabs(c.ca - (1.5 * cos(20 * DEG) - 0.4 * sin(20 * DEG))) < EXACT);
     assert_true(fabs(c.cn - (0.4 * cos(20 * DEG) + 1.5 * sin(20 * DEG))) < EXACT);
     aero_init_constant(&model, AERO_CONSTANT_CACN, c.ca, c.cn);
     aero_coeffs_t back;
-    aero_eval(&model, 10.0, 20.0 * DEG, &back);
+    eval(&model, 10.0, 20.0 * DEG, &back);
     assert_true(fabs(back.cd - 1.5) < EXACT && fabs(back.cl - 0.4) < EXACT);
     /* A pure axial force at alpha 90 deg is all lift, pointing down: C_L = -C_A. */
-    aero_eval(&model, 10.0, 90.0 * DEG, &back);
+    eval(&model, 10.0, 90.0 * DEG, &back);
     assert_true(fabs(back.cl - (-c.ca)) < EXACT);
 }
 
@@ -52,7 +58,7 @@ static void test_table_interpolation(void **state)
     for (size_t i = 0; i < 4; i++) {
         for (size_t j = 0; j < 3; j++) {
             aero_coeffs_t c;
-            aero_eval(&model, mach[i], alpha_deg[j] * DEG, &c);
+            eval(&model, mach[i], alpha_deg[j] * DEG, &c);
             assert_true(fabs(c.ca - (1.0 + 0.1 * mach[i] + 0.01 * alpha_deg[j])) < EXACT);
             assert_true(fabs(c.cn - 0.02 * alpha_deg[j]) < EXACT);
         }
@@ -66,9 +72,9 @@ static void test_table_clips_and_counts(void **state)
     char err[256] = "";
     assert_int_equal(aero_load_table(&model, FIXTURES "grid.txt", err, sizeof err), 0);
     aero_coeffs_t c;
-    aero_eval(&model, 20.0, 5.0 * DEG, &c); /* Mach above the table: the Mach 8 row */
+    eval(&model, 20.0, 5.0 * DEG, &c); /* Mach above the table: the Mach 8 row */
     assert_true(fabs(c.ca - (1.8 + 0.05)) < EXACT);
-    aero_eval(&model, 1.0, -5.0 * DEG, &c); /* both below: the corner (Mach 2, alpha 0) */
+    eval(&model, 1.0, -5.0 * DEG, &c); /* both below: the corner (Mach 2, alpha 0) */
     assert_true(fabs(c.ca - 1.2) < EXACT && fabs(c.cn) < EXACT);
     assert_int_equal(model.envelope_violations, 2);
 }
@@ -85,7 +91,7 @@ static void expect_error(const char *file, const char *message)
 static void test_table_errors(void **state)
 {
     (void)state;
-    expect_error(FIXTURES "short_row.txt", "short_row.txt:3: expected four numbers");
+    expect_error(FIXTURES "short_row.txt", "short_row.txt:3: expected four or five numbers");
     expect_error(FIXTURES "descending.txt", "descending.txt:4: Mach must be ascending");
     expect_error(FIXTURES "alpha_mismatch.txt",
                  "alpha_mismatch.txt:5: alpha list differs from the first Mach block");

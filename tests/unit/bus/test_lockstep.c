@@ -196,8 +196,8 @@ static void test_handshake_and_frames(void **state)
     /* Hello + TableAck + one Commands per frame + FswTelemetry on frames 0, 4, ..., 16: the
      * plant received exactly these, so no answer was duplicated or discarded on the way. */
     assert_int_equal(bus_stats(r->plant_end).received, 2u + FRAMES + FRAMES / TLM_DIV);
-    /* One Hello + two 48-byte segments of the 88-byte table + one Sensors per frame. */
-    assert_int_equal(r->table_len, 88u);
+    /* One Hello + two 48-byte segments of the 92-byte table + one Sensors per frame. */
+    assert_int_equal(r->table_len, 92u);
     assert_int_equal(bus_stats(r->plant_end).sent, 1u + 2u + FRAMES);
 }
 

@@ -49,7 +49,7 @@ void dyn_test_exponential_atmos(atmos_model_t *atmos, double rho0_kgm3, double s
 void dyn_test_propagate(const dyn_env_t *env, dyn_state_t *s, int64_t t0_ns, int64_t t_end_ns,
                         int64_t dt_ns, dyn_test_observer_t observer, void *ctx)
 {
-    const dyn_controls_t u = {0.0, 0.0};
+    const dyn_controls_t u = {0.0, 0.0, 0.0};
     dyn_aux_t aux;
     int64_t t_ns = t0_ns;
     while (t_ns < t_end_ns) {

@@ -77,7 +77,7 @@ static double qs_over_m(const aero_fixture_t *f, const dyn_state_t *s)
 
 static vec3_t sensed(aero_fixture_t *f, const dyn_state_t *s, double bank_rad, dyn_aux_t *aux)
 {
-    dyn_controls_t u = {bank_rad, 0.0};
+    dyn_controls_t u = {bank_rad, 0.0, 0.0};
     dyn_deriv_t d;
     assert_int_equal(dyn_eval(&f->env, 0, s, &u, &d, aux), 0);
     vec3_t expect_dv = vec3_add(aux->gravity_mps2, aux->sensed_accel_mps2);

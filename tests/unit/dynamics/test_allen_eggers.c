@@ -59,7 +59,7 @@ static void fly_to_peak(double fpa_rad, peak_t *peak)
                                90.0 * DYN_TEST_DEG2RAD};
     dyn_state_t s = {.mass_kg = MASS_KG};
     assert_int_equal(initial_state_build(&env.ellipsoid, 0.0, &ic, &s.r_m, &s.v_mps), 0);
-    const dyn_controls_t u = {0.0, 0.0};
+    const dyn_controls_t u = {0.0, 0.0, 0.0};
     dyn_aux_t aux;
     *peak = (peak_t){0};
     int64_t t_ns = 0;

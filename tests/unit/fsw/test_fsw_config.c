@@ -21,7 +21,7 @@
 #define PI 3.14159265358979323846
 
 /* 12 header bytes + i64 + 3 u32 + 2 f64 + u32 + 4 f64 (= 72 body bytes) + 4 CRC bytes. */
-#define IMAGE_BYTES 88u
+#define IMAGE_BYTES 92u
 
 static fsw_config_t mars_config(void)
 {
@@ -38,6 +38,7 @@ static fsw_config_t mars_config(void)
     c.polar_radius_m = 3376200.0;
     c.omega_radps = 7.088218e-5;
     c.g0_mps2 = 9.80665;
+    c.use_trim = 1u;
     return c;
 }
 
@@ -102,6 +103,7 @@ static void test_round_trip_bit_exact(void **state)
     assert_true(same_bits(out.polar_radius_m, in.polar_radius_m));
     assert_true(same_bits(out.omega_radps, in.omega_radps));
     assert_true(same_bits(out.g0_mps2, in.g0_mps2));
+    assert_int_equal(out.use_trim, in.use_trim);
 }
 
 static void test_negative_zero_survives(void **state)

@@ -1,0 +1,223 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * `edl aero` (see edl_aero.h). One evaluation per call of aero_db_eval() at the given
+ * flight condition; with --trim the angle(s) come from the §5.4.2 trim solver instead.
+ * Lengths are per unit shape length (D = 1) unless --ref-length-m is given.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include "edl_aero.h"
+
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "aero_db.h"
+#include "aero_trim.h"
+
+#define EXIT_BAD_INPUT 2
+#define DEG            (3.14159265358979323846 / 180.0)
+
+static void usage(FILE *f)
+{
+    fputs("usage: edl aero MODEL --mach M --alpha-deg A [--beta-deg B] [--kn KN]\n"
+          "                [--velocity-mps V] [--qbar-pa Q] [--ref-length-m D]\n"
+          "                [--xcg-m X] [--zcg-m Z] [--earth] [--trim pitch|yaw|both]\n"
+          "       edl aero MODEL --info\n"
+          "  MODEL: mer genesis microprobe ellipsled hiad\n"
+          "  --kn        Knudsen number (default 1e-6: continuum)\n"
+          "  --velocity-mps  planet-relative speed (default Mach x 207.65 m/s, MER's relation)\n"
+          "  --qbar-pa   dynamic pressure (ellipsled index; default 1e4 Pa)\n"
+          "  --xcg-m, --zcg-m  cg aft of the nose and below the axis (default 0)\n"
+          "  --trim      alpha and/or beta from the trim solver (start: --alpha-deg/--beta-deg)\n"
+          "Prints a CSV header and one row: nominal and dispersed coefficients (report Table\n"
+          "5.1.6.2 names), Knudsen number, XCG_OVER_D, envelope flags.\n",
+          f);
+}
+
+static void print_info(aero_db_id_t id)
+{
+    const aero_db_info_t *i = aero_db_info(id);
+    printf("model:    %s (data/aero/%s)\nshape:    %s\nranges:   %s\nrules:    %s\n"
+           "sources:  %s\nfidelity: %s\n",
+           i->name, i->file, i->shape, i->ranges, i->rules, i->sources, i->fidelity);
+}
+
+static int number(const char *opt, const char *text, double *out)
+{
+    char *end = NULL;
+    double v = strtod(text, &end);
+    if (end == text || *end != '\0' || !isfinite(v)) {
+        fprintf(stderr, "edl aero: %s: '%s' is not a number\n", opt, text);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+static void print_set(const char *suffix, const aero_set_t *s, const aero_set_t *t, bool header)
+{
+    if (header) {
+        printf("CA_%s,CN_%s,CY_%s,CLL_%s,CM_%s,CW_%s,CMQ_%s,CWR_%s,CLLP_%s,CLLR_%s,CWP_%s,"
+               "CAT_%s,CNT_%s,CMT_%s,",
+               suffix, suffix, suffix, suffix, suffix, suffix, suffix, suffix, suffix, suffix,
+               suffix, suffix, suffix, suffix);
+        return;
+    }
+    printf("%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,", s->ca, s->cn,
+           s->cy, s->cll, s->cm, s->cw, s->cmq, s->cwr, s->cllp, s->cllr, s->cwp, t->ca, t->cn,
+           t->cm);
+}
+
+typedef struct {
+    double mach, alpha_deg, beta_deg, kn, velocity, qbar, ref_len, xcg, zcg;
+    bool earth, info, have_mach, have_alpha, have_velocity;
+    aero_trim_mode_t trim;
+} aero_args_t;
+
+static int parse(int argc, char **argv, aero_args_t *a)
+{
+    static const struct option opts[] = {
+        {"mach", required_argument, NULL, 'm'},         {"alpha-deg", required_argument, NULL, 'a'},
+        {"beta-deg", required_argument, NULL, 'b'},     {"kn", required_argument, NULL, 'k'},
+        {"velocity-mps", required_argument, NULL, 'v'}, {"qbar-pa", required_argument, NULL, 'q'},
+        {"ref-length-m", required_argument, NULL, 'd'}, {"xcg-m", required_argument, NULL, 'x'},
+        {"zcg-m", required_argument, NULL, 'z'},        {"earth", no_argument, NULL, 'e'},
+        {"trim", required_argument, NULL, 't'},         {"info", no_argument, NULL, 'i'},
+        {"help", no_argument, NULL, 'h'},               {NULL, 0, NULL, 0}};
+    int c, rc = 0;
+    optind = 1;
+    while (rc == 0 && (c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
+        switch (c) {
+        case 'm':
+            rc = number("--mach", optarg, &a->mach);
+            a->have_mach = true;
+            break;
+        case 'a':
+            rc = number("--alpha-deg", optarg, &a->alpha_deg);
+            a->have_alpha = true;
+            break;
+        case 'b':
+            rc = number("--beta-deg", optarg, &a->beta_deg);
+            break;
+        case 'k':
+            rc = number("--kn", optarg, &a->kn);
+            break;
+        case 'v':
+            rc = number("--velocity-mps", optarg, &a->velocity);
+            a->have_velocity = true;
+            break;
+        case 'q':
+            rc = number("--qbar-pa", optarg, &a->qbar);
+            break;
+        case 'd':
+            rc = number("--ref-length-m", optarg, &a->ref_len);
+            break;
+        case 'x':
+            rc = number("--xcg-m", optarg, &a->xcg);
+            break;
+        case 'z':
+            rc = number("--zcg-m", optarg, &a->zcg);
+            break;
+        case 'e':
+            a->earth = true;
+            break;
+        case 'i':
+            a->info = true;
+            break;
+        case 't': {
+            static const char *const modes[] = {"pitch", "yaw", "both"};
+            a->trim = AERO_TRIM_OFF;
+            for (int i = 0; i < 3; i++) {
+                a->trim = strcmp(optarg, modes[i]) == 0 ? (aero_trim_mode_t)(i + 1) : a->trim;
+            }
+            if (a->trim == AERO_TRIM_OFF) {
+                fprintf(stderr, "edl aero: --trim: '%s' is not pitch, yaw or both\n", optarg);
+                rc = -1;
+            }
+            break;
+        }
+        case 'h':
+            usage(stdout);
+            exit(0);
+        default:
+            rc = -1;
+            break;
+        }
+    }
+    return rc;
+}
+
+int edl_aero_main(int argc, char **argv, const char *data_dir)
+{
+    aero_args_t a = {0.0, 0.0, 0.0, 1e-6, 0.0, 1e4, 1.0, 0.0, 0.0, false, false, false, false,
+                     false, AERO_TRIM_OFF};
+    if (argc < 2 || argv[1][0] == '-') {
+        usage(stderr);
+        return EXIT_BAD_INPUT;
+    }
+    int id = aero_db_lookup(argv[1]);
+    if (id < 0) {
+        fprintf(stderr, "edl aero: unknown model '%s' (available: mer genesis microprobe "
+                        "ellipsled hiad)\n", argv[1]);
+        return EXIT_BAD_INPUT;
+    }
+    if (parse(argc - 1, argv + 1, &a) != 0 || optind != argc - 1) {
+        usage(stderr);
+        return EXIT_BAD_INPUT;
+    }
+    if (a.info) {
+        print_info((aero_db_id_t)id);
+        return 0;
+    }
+    if (!a.have_mach || !a.have_alpha || a.mach < 0.0 || a.kn <= 0.0 || a.ref_len <= 0.0) {
+        fprintf(stderr, "edl aero: need --mach >= 0 and --alpha-deg (and --kn, --ref-length-m "
+                        "> 0)\n");
+        return EXIT_BAD_INPUT;
+    }
+    static aero_db_t db;
+    aero_db_config_t cfg;
+    aero_db_default_config(&cfg, a.ref_len, !a.earth);
+    cfg.xcg_m = a.xcg;
+    cfg.zcg_m = a.zcg;
+    char err[512];
+    if (aero_db_load(&db, (aero_db_id_t)id, data_dir, &cfg, err, sizeof err) != 0) {
+        fprintf(stderr, "edl aero: %s\n", err);
+        return EXIT_BAD_INPUT;
+    }
+    aero_db_query_t q = {a.mach, a.have_velocity ? a.velocity : a.mach * 207.65, a.alpha_deg * DEG,
+                         a.beta_deg * DEG, a.kn, a.qbar};
+    if (a.trim != AERO_TRIM_OFF) {
+        aero_trim_config_t tc;
+        aero_trim_result_t tr;
+        aero_trim_default_config(&tc, a.trim);
+        aero_trim_solve(&db, &tc, &q, &tr);
+        q.alpha_rad = tr.alpha_rad;
+        q.beta_rad = tr.beta_rad;
+    }
+    aero_db_result_t r;
+    unsigned outside = aero_db_check_envelope(&db, &q);
+    aero_db_eval_pure(&db, &q, &r);
+    double ca = r.dis.ca, cn = r.dis.cn, al = q.alpha_rad;
+    double cd = ca * cos(al) + cn * sin(al), cl = cn * cos(al) - ca * sin(al);
+    printf("model,mach,velocity_mps,alpha_deg,beta_deg,alpha_total_deg,KNUDSEN,XCG_OVER_D,");
+    print_set("NOM", NULL, NULL, true);
+    print_set("DIS", NULL, NULL, true);
+    printf("CD,CL,L_over_D,envelope\n");
+    printf("%s,%.6g,%.6g,%.6f,%.6f,%.6f,%.6g,%.6f,", argv[1], q.mach, q.velocity_mps, al / DEG,
+           q.beta_rad / DEG, r.alpha_total_rad / DEG, r.knudsen, r.xcg_over_d);
+    print_set("NOM", &r.nom, &r.total_nom, false);
+    print_set("DIS", &r.dis, &r.total_dis, false);
+    printf("%.6f,%.6f,%.6f,", cd, cl, cd != 0.0 ? cl / cd : 0.0);
+    bool first = true;
+    for (int v = 0; v < AERO_ENV_COUNT; v++) {
+        if ((outside >> v) & 1u) {
+            printf("%s%s", first ? "" : "|", aero_env_var_name((aero_env_var_t)v));
+            first = false;
+        }
+    }
+    printf("%s\n", first ? "ok" : "");
+    return 0;
+}
