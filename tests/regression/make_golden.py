@@ -13,7 +13,9 @@ import sys
 PATHS = ["final.time_s", "final.altitude_m", "final.velocity_mps", "final.mach",
          "final.latitude_deg", "final.longitude_deg", "final.fpa_deg", "final.heat_load_jm2",
          "peak.sensed_accel_g", "peak.dynamic_pressure_pa", "peak.heat_rate_wm2",
-         "orbit.apoapsis_alt_m", "orbit.periapsis_alt_m", "orbit.inclination_deg"]
+         "orbit.apoapsis_alt_m", "orbit.periapsis_alt_m", "orbit.inclination_deg",
+         "envelope_violations", "aero_envelope.mach", "aero_envelope.velocity",
+         "aero_envelope.alpha", "aero_envelope.dynamic_pressure", "aero_envelope.deflection"]
 
 
 def main():
