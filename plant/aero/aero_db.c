@@ -420,8 +420,8 @@ unsigned aero_db_check_envelope(aero_db_t *db, const aero_db_query_t *q)
         m_min = 1.3;
         m_max = 50.0;
         at = q->alpha_rad / DEG;
-        double qb = q->dynamic_pressure_pa * 1e-5;
-        bad |= (qb < 1e-7 || qb > 0.75) ? 1u << AERO_ENV_DYNAMIC_PRESSURE : 0u;
+        double qb = q->dynamic_pressure_pa; /* 1e-7 .. 0.75 bar */
+        bad |= (qb < 1e-2 || qb > 7.5e4) ? 1u << AERO_ENV_DYNAMIC_PRESSURE : 0u;
         bad |= (at < 0.0) ? 1u << AERO_ENV_ALPHA : 0u;
         double fl = db->cfg.body_flap_deg, sb = db->cfg.speed_brake_deg;
         bad |= (fl < -10.0 || fl > 50.0 || sb < 0.0 || sb > 60.0) ? 1u << AERO_ENV_DEFLECTION : 0u;

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# `edl aero` through the real executable: --info for every model, a CSV row whose header and
+# values line up and whose C_A and L/D are the database's, trim output, and bad input (unknown
+# model, bad number, missing data folder, use_trim without a trim model) -> exit 2 with a
+# clear message.
+# usage: test_aero_cli.sh EDL_BINARY SOURCE_DIR
+set -u
+edl=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+check() {
+  if [ "$2" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
+}
+col() { # col CSV NAME -> value of column NAME in the second line
+  awk -F, -v n="$2" 'NR==1{for(i=1;i<=NF;i++) if($i==n) c=i} NR==2{print $c}' "$1"
+}
+
+for m in mer genesis microprobe ellipsled hiad; do
+  "$edl" aero $m --info >"$work/info" 2>&1; rc=$?
+  check "$m --info exit" $rc "exit $rc"
+  grep -q "NOT the NASA" "$work/info"; check "$m --info fidelity note" $? "no fidelity note"
+  grep -q "^ranges:" "$work/info"; check "$m --info ranges" $? "no ranges"
+done
+
+"$edl" aero mer --mach 25 --velocity-mps 5400 --alpha-deg 0 >"$work/mer.csv"; rc=$?
+check "mer csv exit" $rc "exit $rc"
+h=$(head -1 "$work/mer.csv" | tr ',' '\n' | wc -l); v=$(sed -n 2p "$work/mer.csv" | tr ',' '\n' | wc -l)
+check "mer csv columns" $([ "$h" -eq "$v" ]; echo $?) "header $h, values $v"
+ca=$(col "$work/mer.csv" CA_NOM)
+check "mer C_A(alpha 0) 1.65-1.70" $(awk -v c="$ca" 'BEGIN{exit !(c > 1.65 && c < 1.70)}'; echo $?) "C_A $ca"
+check "mer envelope ok" $([ "$(col "$work/mer.csv" envelope)" = ok ]; echo $?) "envelope flagged"
+
+"$edl" aero mer --mach 25 --velocity-mps 5400 --alpha-deg 5 --xcg-m 0.27 --zcg-m 0.0285 \
+  --trim pitch >"$work/trim.csv"; rc=$?
+check "trim exit" $rc "exit $rc"
+a=$(col "$work/trim.csv" alpha_deg); ld=$(col "$work/trim.csv" L_over_D)
+check "trim alpha ~16" $(awk -v a="$a" 'BEGIN{exit !(a > 15 && a < 17)}'; echo $?) "alpha $a"
+check "trim L/D ~0.24" $(awk -v l="$ld" 'BEGIN{l = l < 0 ? -l : l; exit !(l > 0.22 && l < 0.26)}'; echo $?) "L/D $ld"
+
+"$edl" aero ellipsled --mach 80 --alpha-deg 100 --ref-length-m 30 >"$work/clip.csv"
+env=$(col "$work/clip.csv" envelope)
+check "ellipsled clipped flags" $([ "$env" = "mach|alpha" ]; echo $?) "envelope '$env'"
+
+"$edl" aero apollo --mach 5 --alpha-deg 0 >/dev/null 2>"$work/err"; rc=$?
+check "unknown model exit 2" $([ $rc -eq 2 ]; echo $?) "exit $rc"
+grep -q "unknown model 'apollo'" "$work/err"; check "unknown model message" $? "$(cat "$work/err")"
+"$edl" aero hiad --mach fast --alpha-deg 0 >/dev/null 2>"$work/err"; rc=$?
+check "bad number exit 2" $([ $rc -eq 2 ]; echo $?) "exit $rc"
+grep -q -- "--mach: 'fast' is not a number" "$work/err"; check "bad number message" $? "$(cat "$work/err")"
+EDL_DATA_DIR="$work/nodata" "$edl" aero hiad --mach 5 --alpha-deg 0 >/dev/null 2>"$work/err"; rc=$?
+check "missing table exit 2" $([ $rc -eq 2 ]; echo $?) "exit $rc"
+grep -q "nodata/aero/hiad.txt: cannot open" "$work/err"; check "missing table message" $? "$(cat "$work/err")"
+
+sed '/trim: {mode: pitch/d' "$src/scenarios/hiad_mars_entry.yaml" >"$work/notrim.yaml"
+"$edl" validate "$work/notrim.yaml" >/dev/null 2>"$work/err"; rc=$?
+check "use_trim without trim exit 2" $([ $rc -eq 2 ]; echo $?) "exit $rc"
+grep -q "fsw.guidance.use_trim: needs a database vehicle.aero with trim.mode set" "$work/err"
+check "use_trim without trim message" $? "$(cat "$work/err")"
+sed 's/model: hiad/model: hiad\n    body_flap_deg: 10/' "$src/scenarios/hiad_mars_entry.yaml" >"$work/flap.yaml"
+"$edl" validate "$work/flap.yaml" >/dev/null 2>"$work/err"; rc=$?
+check "flap on hiad exit 2" $([ $rc -eq 2 ]; echo $?) "exit $rc"
+grep -q "vehicle.aero.body_flap_deg: only valid with model: ellipsled" "$work/err"
+check "flap on hiad message" $? "$(cat "$work/err")"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
