@@ -399,7 +399,9 @@ static const aero_grid_t *fm_grid(const aero_db_t *db)
 unsigned aero_db_check_envelope(aero_db_t *db, const aero_db_query_t *q)
 {
     double m = q->mach;
-    double at = acos(fmin(1.0, cos(q->alpha_rad) * cos(q->beta_rad))) / DEG;
+    double at = (q->beta_rad == 0.0 ? fabs(q->alpha_rad)
+                                    : acos(fmin(1.0, cos(q->alpha_rad) * cos(q->beta_rad)))) /
+                DEG;
     double a_max = 90.0, m_min = 0.0, m_max = INFINITY;
     unsigned bad = 0u;
     switch (db->id) {
@@ -464,7 +466,7 @@ double aero_db_knudsen(const aero_db_config_t *cfg, double density_kgm3)
     return lambda / cfg->lref_m;
 }
 
-static double bridge_weight(double kn)
+static double bridge_weight(double kn, double log10_kn)
 {
     if (kn <= KN_CONT) {
         return 0.0;
@@ -472,17 +474,21 @@ static double bridge_weight(double kn)
     if (kn >= KN_FM) {
         return 1.0;
     }
-    double s = sin(PI * (3.0 + log10(kn)) / 8.0);
+    double s = sin(PI * (3.0 + log10_kn) / 8.0);
     return s * s;
 }
 
-void aero_disp_weights(double knudsen, double mach, bool dynamic, double *w_fm, double *w_hyp)
+static void weights(double lk, double mach, bool dynamic, double *w_fm, double *w_hyp)
 {
-    double lk = log10(fmax(knudsen, 1e-300));
     *w_fm = clamp01((lk - log10(AERO_DISP_KN_CONT)) / (log10(AERO_DISP_KN_FM) - log10(AERO_DISP_KN_CONT)));
     double hyp = dynamic ? AERO_DISP_DYN_MACH_HYP : AERO_DISP_MACH_HYP;
     double sup = dynamic ? AERO_DISP_DYN_MACH_SUP : AERO_DISP_MACH_SUP;
     *w_hyp = clamp01((mach - sup) / (hyp - sup));
+}
+
+void aero_disp_weights(double knudsen, double mach, bool dynamic, double *w_fm, double *w_hyp)
+{
+    weights(log10(fmax(knudsen, 1e-300)), mach, dynamic, w_fm, w_hyp);
 }
 
 static double regime_value(const double u[3], double w_fm, double w_hyp)
@@ -526,10 +532,10 @@ static void disperse_set(const aero_disp_t *d, aero_set_t *s, bool lateral, doub
     }
 }
 
-static void disperse_damping(const aero_disp_t *d, aero_set_t *s, double knudsen, double mach)
+static void disperse_damping(const aero_disp_t *d, aero_set_t *s, double log10_kn, double mach)
 {
     double w_fm, w_hyp;
-    aero_disp_weights(knudsen, mach, true, &w_fm, &w_hyp);
+    weights(log10_kn, mach, true, &w_fm, &w_hyp);
     double mult[3] = {0.0, 0.0, d->cmq_cwr_unc3_mult};
     double m = regime_value(mult, w_fm, w_hyp), a = regime_value(d->cmq_cwr_add, w_fm, w_hyp);
     s->cmq = s->cmq * (1.0 + m) + a;
@@ -553,7 +559,8 @@ void aero_db_eval_pure(const aero_db_t *db, const aero_db_query_t *q, aero_db_re
     double cont[3], fm[3];
     continuum_static(db, q, at_deg, cont);
     grid_at(fm_grid(db), 0.0, at_deg, false, fm);
-    double w = bridge_weight(q->knudsen);
+    double lk = log10(fmax(q->knudsen, 1e-300));
+    double w = bridge_weight(q->knudsen, lk);
     double c[3];
     blend3(c, cont, fm, w);
     double scale = cfg->shape_length_m; /* table moments are per shape length */
@@ -566,17 +573,19 @@ void aero_db_eval_pure(const aero_db_t *db, const aero_db_query_t *q, aero_db_re
     t->cmq = t->cwr = damping(db, q->mach);
     transfer(cfg, t, 1.0, &out->nom);
     const aero_disp_t *d = &cfg->disp;
-    double w_fm, w_hyp;
-    aero_disp_weights(q->knudsen, q->mach, false, &w_fm, &w_hyp);
+    double w_fm = 0.0, w_hyp = 0.0;
+    if (d->idisp != 0) {
+        weights(lk, q->mach, false, &w_fm, &w_hyp);
+    }
     if (d->idisp == 1) {
         out->total_dis = *t;
         disperse_set(d, &out->total_dis, false, w_fm, w_hyp);
-        disperse_damping(d, &out->total_dis, q->knudsen, q->mach);
+        disperse_damping(d, &out->total_dis, lk, q->mach);
         transfer(cfg, &out->total_dis, 1.0, &out->dis);
     } else if (d->idisp == 2) {
         out->dis = out->nom;
         disperse_set(d, &out->dis, true, w_fm, w_hyp);
-        disperse_damping(d, &out->dis, q->knudsen, q->mach);
+        disperse_damping(d, &out->dis, lk, q->mach);
         transfer(cfg, &out->dis, -1.0, &out->total_dis);
     } else {
         out->total_dis = *t;

@@ -46,6 +46,17 @@ static void test_constant_rotation(void **state)
     assert_true(fabs(back.cl - (-c.ca)) < EXACT);
 }
 
+/* NPC(8) = 1 input tables may carry C_Y as a fifth column. */
+static void test_table_side_force(void **state)
+{
+    (void)state;
+    char err[256] = "";
+    assert_int_equal(aero_load_table(&model, FIXTURES "grid_cy.txt", err, sizeof err), 0);
+    aero_coeffs_t c;
+    eval(&model, 3.0, 5.0 * DEG, &c);
+    assert_true(fabs(c.ca - 1.3) < EXACT && fabs(c.cn - 0.1) < EXACT && fabs(c.cy + 0.05) < EXACT);
+}
+
 static void test_table_interpolation(void **state)
 {
     (void)state;
@@ -103,6 +114,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_constant_rotation),
         cmocka_unit_test(test_table_interpolation),
+        cmocka_unit_test(test_table_side_force),
         cmocka_unit_test(test_table_clips_and_counts),
         cmocka_unit_test(test_table_errors),
     };
