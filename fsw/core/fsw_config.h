@@ -13,7 +13,7 @@
 #include <stdint.h>
 
 #define FSW_CONFIG_MAGIC     0x434C4445u /* bytes "EDLC" in little-endian order */
-#define FSW_CONFIG_VERSION   2u /* 2: use_trim */
+#define FSW_CONFIG_VERSION   2u          /* 2: use_trim */
 #define FSW_CONFIG_IMAGE_MAX 512u /* bytes; the encoded image is smaller, checked at encode */
 
 typedef enum { FSW_GUIDANCE_NONE = 0, FSW_GUIDANCE_CONSTANT_BANK = 1 } fsw_guidance_mode_t;

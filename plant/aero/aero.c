@@ -188,8 +188,12 @@ void aero_eval(aero_model_t *m, const aero_query_t *q, aero_coeffs_t *out)
         break;
     }
     case AERO_DATABASE: {
-        aero_db_query_t dq = {q->mach, q->velocity_mps, a, q->beta_rad,
-                              aero_db_knudsen(&m->db->cfg, q->density_kgm3), q->dynamic_pressure_pa};
+        aero_db_query_t dq = {q->mach,
+                              q->velocity_mps,
+                              a,
+                              q->beta_rad,
+                              aero_db_knudsen(&m->db->cfg, q->density_kgm3),
+                              q->dynamic_pressure_pa};
         aero_db_result_t r;
         aero_db_eval(m->db, &dq, &r);
         out->ca = r.dis.ca;

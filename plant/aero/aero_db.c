@@ -18,12 +18,12 @@
 #include <stdio.h>
 #include <string.h>
 
-#define PI         3.14159265358979323846
-#define DEG        (PI / 180.0)
-#define AVOGADRO   6.02214076e23
-#define KN_CONT    1.0e-3 /* bridging: continuum at and below */
-#define KN_FM      10.0   /* bridging: free molecular at and above */
-#define KN_VACUUM  1.0e30
+#define PI        3.14159265358979323846
+#define DEG       (PI / 180.0)
+#define AVOGADRO  6.02214076e23
+#define KN_CONT   1.0e-3 /* bridging: continuum at and below */
+#define KN_FM     10.0   /* bridging: free molecular at and above */
+#define KN_VACUUM 1.0e30
 
 /* ---------------------------------------------------------------- model facts sheets */
 
@@ -38,14 +38,16 @@ static const aero_db_info_t infos[AERO_DB_COUNT] = {
      "Cp,max (CO2, effective gamma 1.29 -> 1.20 with speed), base pressure trend, "
      "hyperthermal diffuse free-molecular panels, Newtonian pitch damping plus a low-"
      "supersonic dynamic-instability trend"},
-    {"genesis", "genesis.txt", "60 deg sphere-cone, rn/rb 0.57, 30 deg backshell (Genesis/Stardust)",
+    {"genesis", "genesis.txt",
+     "60 deg sphere-cone, rn/rb 0.57, 30 deg backshell (Genesis/Stardust)",
      "static: Mach 0.2-12 tabulated, Newtonian (Mach-independent) above 12; total alpha to "
      "30 deg below Mach 12, 45 deg above",
      "Mach-indexed only; above Mach 12 the Mach-12 Newtonian data",
      "report §5.1.2; Desai & Cheatwood, JSR 38(3) 2001 (trends only)",
      "NOT the NASA Genesis database: modified Newtonian (air, gamma 1.4, Rayleigh-pitot "
      "Cp,max), base pressure trend, free-molecular panels, damping trend"},
-    {"microprobe", "microprobe.txt", "45 deg sphere-cone, rn/rb 0.5, spherical backshell centred "
+    {"microprobe", "microprobe.txt",
+     "45 deg sphere-cone, rn/rb 0.5, spherical backshell centred "
      "on the design cg (Mars Microprobe / DS-2)",
      "low-speed set Mach 0.2-5 (alpha to 13.5 deg for Mach 0.65-1, 20 deg otherwise); "
      "Newtonian set from Mach 10, alpha 0-180 deg",
@@ -55,7 +57,8 @@ static const aero_db_info_t infos[AERO_DB_COUNT] = {
      "NOT the NASA Microprobe database: the low-speed set is modified Newtonian with a "
      "Rayleigh-pitot Cp,max in air plus a base pressure trend, not wind-tunnel data; the "
      "hypersonic set is modified Newtonian with Cp,max 1.9 as in the report"},
-    {"ellipsled", "ellipsled.txt", "mid-L/D ellipsled, 30 m long, 10 m wide, 6 m high, body "
+    {"ellipsled", "ellipsled.txt",
+     "mid-L/D ellipsled, 30 m long, 10 m wide, 6 m high, body "
      "flap and two speed brakes at the base",
      "Mach 1.3-50, alpha 0-90 deg, dynamic pressure 1e-7-0.75 bar, body flap -10-50 deg, "
      "speed brake 0-60 deg",
@@ -64,7 +67,8 @@ static const aero_db_info_t infos[AERO_DB_COUNT] = {
      "NOT the NASA ellipsled database: modified Newtonian (CO2, Rayleigh-pitot Cp,max) "
      "panels over an elliptic-section body with an ellipsoidal nose, laminar/turbulent "
      "flat-plate skin friction vs dynamic pressure, Newtonian flap and brake increments"},
-    {"hiad", "hiad.txt", "23 m Apollo-like heat shield (spherical segment R/D 1.2), 33 deg "
+    {"hiad", "hiad.txt",
+     "23 m Apollo-like heat shield (spherical segment R/D 1.2), 33 deg "
      "backshell",
      "Mach 0.3-50, total alpha 0-33 deg, dynamic pressure 1e-7-0.75 bar",
      "low-speed set Mach 0.3-0.95, supersonic/hypersonic set from Mach 1.3, linear blend "
@@ -462,7 +466,8 @@ double aero_db_knudsen(const aero_db_config_t *cfg, double density_kgm3)
         return KN_VACUUM;
     }
     double d = cfg->molecule_diameter_m;
-    double lambda = cfg->molecular_weight_kgmol / (AVOGADRO * sqrt(2.0) * PI * d * d * density_kgm3);
+    double lambda =
+        cfg->molecular_weight_kgmol / (AVOGADRO * sqrt(2.0) * PI * d * d * density_kgm3);
     return lambda / cfg->lref_m;
 }
 
@@ -480,7 +485,8 @@ static double bridge_weight(double kn, double log10_kn)
 
 static void weights(double lk, double mach, bool dynamic, double *w_fm, double *w_hyp)
 {
-    *w_fm = clamp01((lk - log10(AERO_DISP_KN_CONT)) / (log10(AERO_DISP_KN_FM) - log10(AERO_DISP_KN_CONT)));
+    *w_fm = clamp01((lk - log10(AERO_DISP_KN_CONT)) /
+                    (log10(AERO_DISP_KN_FM) - log10(AERO_DISP_KN_CONT)));
     double hyp = dynamic ? AERO_DISP_DYN_MACH_HYP : AERO_DISP_MACH_HYP;
     double sup = dynamic ? AERO_DISP_DYN_MACH_SUP : AERO_DISP_MACH_SUP;
     *w_hyp = clamp01((mach - sup) / (hyp - sup));
@@ -501,7 +507,8 @@ static double regime_value(const double u[3], double w_fm, double w_hyp)
 
 /* Moves the moment reference by r (body axes, metres): M' = M - r x F (sign +1), or back
  * (sign -1). Moments are coefficients times their reference lengths. */
-static void transfer(const aero_db_config_t *cfg, const aero_set_t *in, double sign, aero_set_t *out)
+static void transfer(const aero_db_config_t *cfg, const aero_set_t *in, double sign,
+                     aero_set_t *out)
 {
     double r[3] = {-(cfg->xcg_m + cfg->xcg_offset_m), cfg->ycg_m, cfg->zcg_m};
     double f[3] = {-in->ca, in->cy, -in->cn};

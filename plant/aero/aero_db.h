@@ -70,16 +70,23 @@ typedef struct {
 
 /* Coefficients of one set (totals at the reference point, or standard at the cg). */
 typedef struct {
-    double ca, cn, cy;   /* axial, normal, side force */
-    double cll, cm, cw;  /* rolling, pitching, yawing moment (report names CLL, CM, CW) */
-    double cmq, cwr;     /* pitch damping due to pitch rate, yaw damping due to yaw rate */
-    double cllp, cllr;   /* roll damping due to roll rate, rolling moment due to yaw rate */
-    double cwp;          /* yawing moment due to roll rate */
+    double ca, cn, cy;  /* axial, normal, side force */
+    double cll, cm, cw; /* rolling, pitching, yawing moment (report names CLL, CM, CW) */
+    double cmq, cwr;    /* pitch damping due to pitch rate, yaw damping due to yaw rate */
+    double cllp, cllr;  /* roll damping due to roll rate, rolling moment due to yaw rate */
+    double cwp;         /* yawing moment due to roll rate */
 } aero_set_t;
 
 /* §5.1.6 dispersion inputs: [regime][coefficient] for regimes UNC1 free molecular, UNC2
  * hypersonic continuum, UNC3 supersonic continuum. */
-typedef enum { AERO_UNC_CA = 0, AERO_UNC_CN, AERO_UNC_CM, AERO_UNC_CY, AERO_UNC_CW, AERO_UNC_N } aero_unc_coef_t;
+typedef enum {
+    AERO_UNC_CA = 0,
+    AERO_UNC_CN,
+    AERO_UNC_CM,
+    AERO_UNC_CY,
+    AERO_UNC_CW,
+    AERO_UNC_N
+} aero_unc_coef_t;
 
 typedef struct {
     int idisp; /* IDISP_AERO: 0 nominal, 1 disperse totals at the reference point, 2 at the cg */
@@ -90,21 +97,21 @@ typedef struct {
 } aero_disp_t;
 
 /* Regime limits of §5.1.6 (see aero_db.c for the reading of the text). */
-#define AERO_DISP_KN_FM       1000.0 /* free molecular at and above */
-#define AERO_DISP_KN_CONT     1.0e-3 /* continuum at and below */
-#define AERO_DISP_MACH_HYP    10.0   /* static: hypersonic at and above */
-#define AERO_DISP_MACH_SUP    5.0    /* static: supersonic at and below */
-#define AERO_DISP_DYN_MACH_HYP 6.0   /* dynamic derivatives */
+#define AERO_DISP_KN_FM        1000.0 /* free molecular at and above */
+#define AERO_DISP_KN_CONT      1.0e-3 /* continuum at and below */
+#define AERO_DISP_MACH_HYP     10.0   /* static: hypersonic at and above */
+#define AERO_DISP_MACH_SUP     5.0    /* static: supersonic at and below */
+#define AERO_DISP_DYN_MACH_HYP 6.0    /* dynamic derivatives */
 #define AERO_DISP_DYN_MACH_SUP 3.0
 
 typedef struct {
     double xcg_m, ycg_m, zcg_m; /* cg: xcg aft of the reference origin, y right, z down */
     double xcg_offset_m;        /* XCG_OFFSET: reference origin aft of the nose */
-    double shape_length_m;      /* length the tables are made dimensionless with (the D of the shape) */
-    double drefr_m, drefp_m, drefy_m; /* moment reference lengths roll, pitch, yaw */
-    double lref_m;                    /* LREF for the Knudsen number */
-    double molecular_weight_kgmol;    /* MOLECULAR_WEIGHT */
-    double molecule_diameter_m;       /* NOMINAL_MOLECULE_DIAMETER */
+    double shape_length_m; /* length the tables are made dimensionless with (the D of the shape) */
+    double drefr_m, drefp_m, drefy_m;      /* moment reference lengths roll, pitch, yaw */
+    double lref_m;                         /* LREF for the Knudsen number */
+    double molecular_weight_kgmol;         /* MOLECULAR_WEIGHT */
+    double molecule_diameter_m;            /* NOMINAL_MOLECULE_DIAMETER */
     double body_flap_deg, speed_brake_deg; /* ellipsled control deflections */
     aero_disp_t disp;
 } aero_db_config_t;

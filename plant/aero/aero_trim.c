@@ -9,7 +9,7 @@
 
 #define DIFF_RAD   1e-4 /* finite-difference step */
 #define NEWTON_MAX 30
-#define SCAN_STEPS 72   /* bisection search: intervals over the limit range */
+#define SCAN_STEPS 72 /* bisection search: intervals over the limit range */
 #define BISECT_MAX 60
 
 void aero_trim_default_config(aero_trim_config_t *cfg, aero_trim_mode_t mode)

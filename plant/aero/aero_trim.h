@@ -13,10 +13,15 @@
 
 #include "aero_db.h"
 
-typedef enum { AERO_TRIM_OFF = 0, AERO_TRIM_PITCH = 1, AERO_TRIM_YAW = 2, AERO_TRIM_BOTH = 3 } aero_trim_mode_t;
+typedef enum {
+    AERO_TRIM_OFF = 0,
+    AERO_TRIM_PITCH = 1,
+    AERO_TRIM_YAW = 2,
+    AERO_TRIM_BOTH = 3
+} aero_trim_mode_t;
 
 typedef struct {
-    aero_trim_mode_t mode; /* NPC(10) */
+    aero_trim_mode_t mode;                   /* NPC(10) */
     double alpha_lower_rad, alpha_upper_rad; /* TRIM_ALPHA_LOWER/UPPER (default -90/90 deg) */
     double beta_lower_rad, beta_upper_rad;   /* TRIM_BETA_LOWER/UPPER */
 } aero_trim_config_t;
@@ -30,7 +35,7 @@ typedef struct {
     bool stable;
 } aero_trim_result_t;
 
-#define AERO_TRIM_TOL      1e-7               /* |C_m|, |C_n| accepted as trimmed */
+#define AERO_TRIM_TOL      1e-7                         /* |C_m|, |C_n| accepted as trimmed */
 #define AERO_TRIM_STEP_MAX (5.0 * 0.017453292519943295) /* gradient step limit, rad */
 
 void aero_trim_default_config(aero_trim_config_t *cfg, aero_trim_mode_t mode);

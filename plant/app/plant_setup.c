@@ -75,7 +75,8 @@ static int setup_aero_database(plant_setup_t *ps, const char *data_dir, char *er
     cfg.drefp_m = in->drefp_m > 0.0 ? in->drefp_m : len;
     cfg.drefy_m = in->drefy_m > 0.0 ? in->drefy_m : len;
     cfg.lref_m = in->lref_m > 0.0 ? in->lref_m : len;
-    cfg.molecular_weight_kgmol = in->molecular_weight_kgmol > 0.0 ? in->molecular_weight_kgmol : gas_w;
+    cfg.molecular_weight_kgmol =
+        in->molecular_weight_kgmol > 0.0 ? in->molecular_weight_kgmol : gas_w;
     cfg.molecule_diameter_m = in->molecule_diameter_m > 0.0 ? in->molecule_diameter_m : gas_d;
     if (aero_db_load(&ps->aero_db, (aero_db_id_t)s->vehicle.aero_db, data_dir, &cfg, err,
                      err_len) != 0) {
@@ -149,7 +150,8 @@ int plant_setup(plant_setup_t *ps, const scenario_t *scn, const char *data_dir, 
     memset(ps, 0, sizeof *ps);
     ps->scenario = *scn;
     if (planet_load(data_dir, scn->planet, &ps->planet, err, err_len) != 0 ||
-        setup_atmosphere(ps, data_dir, err, err_len) != 0 || setup_aero(ps, data_dir, err, err_len) != 0) {
+        setup_atmosphere(ps, data_dir, err, err_len) != 0 ||
+        setup_aero(ps, data_dir, err, err_len) != 0) {
         return -1;
     }
     dyn_env_t *e = &ps->env;
@@ -164,8 +166,8 @@ int plant_setup(plant_setup_t *ps, const scenario_t *scn, const char *data_dir, 
     if (setup_initial_state(ps, err, err_len) != 0) {
         return -1;
     }
-    if (scn->fsw.use_trim && (scn->vehicle.aero != SCN_AERO_DATABASE ||
-                              scn->vehicle.aero_trim.mode == AERO_TRIM_OFF)) {
+    if (scn->fsw.use_trim &&
+        (scn->vehicle.aero != SCN_AERO_DATABASE || scn->vehicle.aero_trim.mode == AERO_TRIM_OFF)) {
         snprintf(err, err_len,
                  "%s: fsw.guidance.use_trim: needs a database vehicle.aero with trim.mode set",
                  scn->source_path);

@@ -36,8 +36,8 @@ static void aerodynamics(const dyn_env_t *env, const dyn_state_t *s, const dyn_c
         aux->coeffs = (aero_coeffs_t){0.0, 0.0, 0.0, 0.0, 0.0};
         aux->sensed_accel_mps2 = vec3_make(0.0, 0.0, 0.0);
     } else {
-        aero_query_t q = {aux->mach,          v_rel, u->alpha_rad, u->beta_rad, a->density_kgm3,
-                          aux->dynamic_pressure_pa};
+        aero_query_t q = {aux->mach,   v_rel,           u->alpha_rad,
+                          u->beta_rad, a->density_kgm3, aux->dynamic_pressure_pa};
         aero_eval(env->aero, &q, &aux->coeffs);
         vec3_t v_unit = vec3_unit(aux->v_rel_pci_mps);
         double qs_over_m = aux->dynamic_pressure_pa * env->ref_area_m2 / s->mass_kg;

@@ -16,8 +16,8 @@
 
 #include "aero.h"
 
-#define QUERIES 4096
-#define REPEAT  64
+#define QUERIES  4096
+#define REPEAT   64
 #define RUNS_MAX 1001
 
 static double now_s(void)
@@ -64,8 +64,8 @@ int main(int argc, char **argv)
         cfg.disp.mult[1][AERO_UNC_CA] = 0.03;
         cfg.disp.add[2][AERO_UNC_CM] = 0.002;
         char err[512];
-        if (aero_db_load(&db, (aero_db_id_t)id, dir != NULL ? dir : EDL_DEFAULT_DATA_DIR, &cfg,
-                         err, sizeof err) != 0) {
+        if (aero_db_load(&db, (aero_db_id_t)id, dir != NULL ? dir : EDL_DEFAULT_DATA_DIR, &cfg, err,
+                         sizeof err) != 0) {
             fprintf(stderr, "edl-aero-bench: %s\n", err);
             return 1;
         }
@@ -73,8 +73,12 @@ int main(int argc, char **argv)
         uint64_t seed = 12345u;
         for (int i = 0; i < QUERIES; i++) {
             double mach = uniform(&seed, 0.5, mach_max[id]);
-            q[i] = (aero_query_t){mach, mach * 220.0, uniform(&seed, 0.0, alpha_max_deg[id]) * 0.0174533,
-                                  0.0, uniform(&seed, 1e-8, 1e-3), uniform(&seed, 10.0, 5e4)};
+            q[i] = (aero_query_t){mach,
+                                  mach * 220.0,
+                                  uniform(&seed, 0.0, alpha_max_deg[id]) * 0.0174533,
+                                  0.0,
+                                  uniform(&seed, 1e-8, 1e-3),
+                                  uniform(&seed, 10.0, 5e4)};
         }
         double sink = 0.0;
         for (int r = 0; r < runs; r++) {

@@ -77,74 +77,60 @@ typedef struct {
     aero_trim_mode_t trim;
 } aero_args_t;
 
+static int parse_trim(const char *text, aero_trim_mode_t *mode)
+{
+    static const char *const modes[] = {"pitch", "yaw", "both"};
+    for (int i = 0; i < 3; i++) {
+        if (strcmp(text, modes[i]) == 0) {
+            *mode = (aero_trim_mode_t)(i + 1);
+            return 0;
+        }
+    }
+    fprintf(stderr, "edl aero: --trim: '%s' is not pitch, yaw or both\n", text);
+    return -1;
+}
+
 static int parse(int argc, char **argv, aero_args_t *a)
 {
-    static const struct option opts[] = {
-        {"mach", required_argument, NULL, 'm'},         {"alpha-deg", required_argument, NULL, 'a'},
-        {"beta-deg", required_argument, NULL, 'b'},     {"kn", required_argument, NULL, 'k'},
-        {"velocity-mps", required_argument, NULL, 'v'}, {"qbar-pa", required_argument, NULL, 'q'},
-        {"ref-length-m", required_argument, NULL, 'd'}, {"xcg-m", required_argument, NULL, 'x'},
-        {"zcg-m", required_argument, NULL, 'z'},        {"earth", no_argument, NULL, 'e'},
-        {"trim", required_argument, NULL, 't'},         {"info", no_argument, NULL, 'i'},
-        {"help", no_argument, NULL, 'h'},               {NULL, 0, NULL, 0}};
+    /* numeric options: getopt value = index into `values` */
+    static const char *const names[] = {"mach",         "alpha-deg",    "beta-deg",
+                                        "kn",           "velocity-mps", "qbar-pa",
+                                        "ref-length-m", "xcg-m",        "zcg-m"};
+    double *values[] = {&a->mach, &a->alpha_deg, &a->beta_deg, &a->kn, &a->velocity,
+                        &a->qbar, &a->ref_len,   &a->xcg,      &a->zcg};
+    bool *seen[] = {&a->have_mach, &a->have_alpha, NULL, NULL, &a->have_velocity,
+                    NULL,          NULL,           NULL, NULL};
+    enum { N_NUM = 9, OPT_EARTH = 100, OPT_TRIM, OPT_INFO, OPT_HELP };
+    struct option opts[N_NUM + 5];
+    for (int i = 0; i < N_NUM; i++) {
+        opts[i] = (struct option){names[i], required_argument, NULL, i};
+    }
+    opts[N_NUM] = (struct option){"earth", no_argument, NULL, OPT_EARTH};
+    opts[N_NUM + 1] = (struct option){"trim", required_argument, NULL, OPT_TRIM};
+    opts[N_NUM + 2] = (struct option){"info", no_argument, NULL, OPT_INFO};
+    opts[N_NUM + 3] = (struct option){"help", no_argument, NULL, OPT_HELP};
+    opts[N_NUM + 4] = (struct option){NULL, 0, NULL, 0};
     int c, rc = 0;
     optind = 1;
     while (rc == 0 && (c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
-        switch (c) {
-        case 'm':
-            rc = number("--mach", optarg, &a->mach);
-            a->have_mach = true;
-            break;
-        case 'a':
-            rc = number("--alpha-deg", optarg, &a->alpha_deg);
-            a->have_alpha = true;
-            break;
-        case 'b':
-            rc = number("--beta-deg", optarg, &a->beta_deg);
-            break;
-        case 'k':
-            rc = number("--kn", optarg, &a->kn);
-            break;
-        case 'v':
-            rc = number("--velocity-mps", optarg, &a->velocity);
-            a->have_velocity = true;
-            break;
-        case 'q':
-            rc = number("--qbar-pa", optarg, &a->qbar);
-            break;
-        case 'd':
-            rc = number("--ref-length-m", optarg, &a->ref_len);
-            break;
-        case 'x':
-            rc = number("--xcg-m", optarg, &a->xcg);
-            break;
-        case 'z':
-            rc = number("--zcg-m", optarg, &a->zcg);
-            break;
-        case 'e':
+        if (c >= 0 && c < N_NUM) {
+            char opt[32];
+            snprintf(opt, sizeof opt, "--%s", names[c]);
+            rc = number(opt, optarg, values[c]);
+            if (seen[c] != NULL) {
+                *seen[c] = true;
+            }
+        } else if (c == OPT_EARTH) {
             a->earth = true;
-            break;
-        case 'i':
+        } else if (c == OPT_TRIM) {
+            rc = parse_trim(optarg, &a->trim);
+        } else if (c == OPT_INFO) {
             a->info = true;
-            break;
-        case 't': {
-            static const char *const modes[] = {"pitch", "yaw", "both"};
-            a->trim = AERO_TRIM_OFF;
-            for (int i = 0; i < 3; i++) {
-                a->trim = strcmp(optarg, modes[i]) == 0 ? (aero_trim_mode_t)(i + 1) : a->trim;
-            }
-            if (a->trim == AERO_TRIM_OFF) {
-                fprintf(stderr, "edl aero: --trim: '%s' is not pitch, yaw or both\n", optarg);
-                rc = -1;
-            }
-            break;
-        }
-        case 'h':
+        } else if (c == OPT_HELP) {
             usage(stdout);
             exit(0);
-        default:
+        } else {
             rc = -1;
-            break;
         }
     }
     return rc;
@@ -152,16 +138,18 @@ static int parse(int argc, char **argv, aero_args_t *a)
 
 int edl_aero_main(int argc, char **argv, const char *data_dir)
 {
-    aero_args_t a = {0.0, 0.0, 0.0, 1e-6, 0.0, 1e4, 1.0, 0.0, 0.0, false, false, false, false,
-                     false, AERO_TRIM_OFF};
+    aero_args_t a = {0.0, 0.0,   0.0,   1e-6,  0.0,   1e4,   1.0,          0.0,
+                     0.0, false, false, false, false, false, AERO_TRIM_OFF};
     if (argc < 2 || argv[1][0] == '-') {
         usage(stderr);
         return EXIT_BAD_INPUT;
     }
     int id = aero_db_lookup(argv[1]);
     if (id < 0) {
-        fprintf(stderr, "edl aero: unknown model '%s' (available: mer genesis microprobe "
-                        "ellipsled hiad)\n", argv[1]);
+        fprintf(stderr,
+                "edl aero: unknown model '%s' (available: mer genesis microprobe "
+                "ellipsled hiad)\n",
+                argv[1]);
         return EXIT_BAD_INPUT;
     }
     if (parse(argc - 1, argv + 1, &a) != 0 || optind != argc - 1) {
@@ -187,8 +175,12 @@ int edl_aero_main(int argc, char **argv, const char *data_dir)
         fprintf(stderr, "edl aero: %s\n", err);
         return EXIT_BAD_INPUT;
     }
-    aero_db_query_t q = {a.mach, a.have_velocity ? a.velocity : a.mach * 207.65, a.alpha_deg * DEG,
-                         a.beta_deg * DEG, a.kn, a.qbar};
+    aero_db_query_t q = {a.mach,
+                         a.have_velocity ? a.velocity : a.mach * 207.65,
+                         a.alpha_deg * DEG,
+                         a.beta_deg * DEG,
+                         a.kn,
+                         a.qbar};
     if (a.trim != AERO_TRIM_OFF) {
         aero_trim_config_t tc;
         aero_trim_result_t tr;

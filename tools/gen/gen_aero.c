@@ -29,20 +29,20 @@
 
 #include "aero_panels.h"
 
-#define PI  3.14159265358979323846
-#define DEG (PI / 180.0)
+#define PI       3.14159265358979323846
+#define DEG      (PI / 180.0)
 #define NELEM(a) (sizeof(a) / sizeof((a)[0]))
 
 typedef struct {
     panel_set_t body;
     panel_set_t flap_at[8], brake_at[8]; /* ellipsled components per deflection */
     double s_ref, l_ref;
-    double cg[3];                         /* design cg for damping, body axes */
-    int co2;                              /* gas: 1 CO2 (Mars), 0 air */
-    double cp_max_fixed;                  /* > 0: fixed Cp,max (microprobe Newtonian set) */
-    double s_wall;                        /* free-molecular wall speed ratio */
-    double base_ratio;                    /* projected base area / S_ref */
-    double damping_trend;                 /* A of the dynamic-instability trend */
+    double cg[3];         /* design cg for damping, body axes */
+    int co2;              /* gas: 1 CO2 (Mars), 0 air */
+    double cp_max_fixed;  /* > 0: fixed Cp,max (microprobe Newtonian set) */
+    double s_wall;        /* free-molecular wall speed ratio */
+    double base_ratio;    /* projected base area / S_ref */
+    double damping_trend; /* A of the dynamic-instability trend */
     double wetted_area;
 } shape_t;
 
@@ -291,12 +291,13 @@ static int write_microprobe(const char *dir)
     if (axisym(&sh, &m, xcg, 1, 6900.0) != 0) {
         return -1;
     }
-    FILE *f = open_model(dir, "microprobe",
-                         "# Shape: 45 deg sphere-cone, rn/rb 0.5, spherical backshell centred on "
-                         "x_cg/D 0.3; D = 1, S_ref = pi/4.\n"
-                         "# static_low: Mach 0.2-5, Newtonian with the air pitot Cp,max (stands "
-                         "in for the wind-tunnel data); static_newt: Cp,max 1.9.\n"
-                         "# damping_viking (trend A 0.35) and damping_pv (trend A 0.15): x Mach.\n");
+    FILE *f =
+        open_model(dir, "microprobe",
+                   "# Shape: 45 deg sphere-cone, rn/rb 0.5, spherical backshell centred on "
+                   "x_cg/D 0.3; D = 1, S_ref = pi/4.\n"
+                   "# static_low: Mach 0.2-5, Newtonian with the air pitot Cp,max (stands "
+                   "in for the wind-tunnel data); static_newt: Cp,max 1.9.\n"
+                   "# damping_viking (trend A 0.35) and damping_pv (trend A 0.15): x Mach.\n");
     if (f == NULL) {
         return -1;
     }
@@ -392,7 +393,8 @@ static int sled_controls(shape_t *sh)
     for (size_t i = 0; i < NELEM(brake_deg); i++) {
         double d = brake_deg[i] * DEG;
         for (int side = -1; side <= 1; side += 2) {
-            double a[3] = {-ES_L, side * ES_A, -brake_half_h}, b[3] = {-ES_L, side * ES_A, brake_half_h};
+            double a[3] = {-ES_L, side * ES_A, -brake_half_h},
+                   b[3] = {-ES_L, side * ES_A, brake_half_h};
             double e[3] = {-brake_chord * cos(d), side * brake_chord * sin(d), 0.0};
             if (plate(&sh->brake_at[i], a, b, e) != 0) {
                 return -1;
@@ -415,13 +417,14 @@ static int write_ellipsled(const char *dir)
     if (sled_body(&sh.body, &sh.wetted_area) != 0 || sled_controls(&sh) != 0) {
         return -1;
     }
-    FILE *f = open_model(dir, "ellipsled",
-                         "# Shape: elliptic-section sled 30 m x 10 m x 6 m, ellipsoidal nose "
-                         "7.5 m, flat base; S_ref 300 m^2 (length x width), lengths per 30 m.\n"
-                         "# Body flap 6 x 3 m on the lower base edge, speed brakes 3 x 3 m on the "
-                         "sides. Gas CO2. Damping about x_cg/L 0.55.\n"
-                         "# static: x Mach, y alpha deg; viscous: x Mach, y log10(q / 1 bar), "
-                         "dC_A; flap, brake: x deflection deg, y alpha deg, component C_A C_N C_m.\n");
+    FILE *f =
+        open_model(dir, "ellipsled",
+                   "# Shape: elliptic-section sled 30 m x 10 m x 6 m, ellipsoidal nose "
+                   "7.5 m, flat base; S_ref 300 m^2 (length x width), lengths per 30 m.\n"
+                   "# Body flap 6 x 3 m on the lower base edge, speed brakes 3 x 3 m on the "
+                   "sides. Gas CO2. Damping about x_cg/L 0.55.\n"
+                   "# static: x Mach, y alpha deg; viscous: x Mach, y log10(q / 1 bar), "
+                   "dC_A; flap, brake: x deflection deg, y alpha deg, component C_A C_N C_m.\n");
     if (f == NULL) {
         return -1;
     }

@@ -10,11 +10,27 @@
 #include <math.h>
 #include <stdio.h>
 
-const char *const scn_aero_keys[] = {
-    "model",   "cd",      "cl",     "ca",                     "cn",
-    "file",    "xcg_m",   "ycg_m",   "zcg_m",  "xcg_offset_m",           "drefr_m",
-    "drefp_m", "drefy_m", "lref_m", "molecular_weight_kgmol", "molecule_diameter_m",
-    "body_flap_deg", "speed_brake_deg", "dispersions", "trim", NULL};
+const char *const scn_aero_keys[] = {"model",
+                                     "cd",
+                                     "cl",
+                                     "ca",
+                                     "cn",
+                                     "file",
+                                     "xcg_m",
+                                     "ycg_m",
+                                     "zcg_m",
+                                     "xcg_offset_m",
+                                     "drefr_m",
+                                     "drefp_m",
+                                     "drefy_m",
+                                     "lref_m",
+                                     "molecular_weight_kgmol",
+                                     "molecule_diameter_m",
+                                     "body_flap_deg",
+                                     "speed_brake_deg",
+                                     "dispersions",
+                                     "trim",
+                                     NULL};
 
 static const scn_range_t LENGTH = {-1e3, 1e3, false, false};
 static const scn_range_t POS_LENGTH = {0.0, 1e3, true, false};
@@ -139,6 +155,7 @@ void scn_load_aero_db(const scn_map_t *aero, int id, scenario_t *out)
 void scn_reject_aero_db(const scn_map_t *aero)
 {
     for (size_t i = FIRST_DB_KEY; scn_aero_keys[i] != NULL; i++) {
-        scn_only_with(aero, scn_aero_keys[i], "a database model (mer|genesis|microprobe|ellipsled|hiad)");
+        scn_only_with(aero, scn_aero_keys[i],
+                      "a database model (mer|genesis|microprobe|ellipsled|hiad)");
     }
 }

@@ -163,7 +163,7 @@ static void load_vehicle(const scn_map_t *root, scenario_t *out)
 {
     static const char *const keys[] = {"mass_kg",       "ref_area_m2", "ref_length_m",
                                        "nose_radius_m", "aero",        NULL};
-    static const char *const aero_models[] = {"constant", "table",     "mer",  "genesis",
+    static const char *const aero_models[] = {"constant",   "table",     "mer",  "genesis",
                                               "microprobe", "ellipsled", "hiad", NULL};
     scn_map_t v, aero;
     if (scn_get_map(root, "vehicle", true, keys, &v) != SCN_OK) {

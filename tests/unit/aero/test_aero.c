@@ -112,10 +112,8 @@ static void test_table_errors(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_constant_rotation),
-        cmocka_unit_test(test_table_interpolation),
-        cmocka_unit_test(test_table_side_force),
-        cmocka_unit_test(test_table_clips_and_counts),
+        cmocka_unit_test(test_constant_rotation), cmocka_unit_test(test_table_interpolation),
+        cmocka_unit_test(test_table_side_force),  cmocka_unit_test(test_table_clips_and_counts),
         cmocka_unit_test(test_table_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

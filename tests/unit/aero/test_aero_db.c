@@ -219,10 +219,10 @@ static void test_blend_midpoints(void **state)
     /* Microprobe damping at Mach 1.32: mean of the Pioneer-Venus-like and Viking-like sets */
     load_default(AERO_DB_MICROPROBE);
     q = query(1.32, 0.0);
-    double viking = db.grid[3].v[0][0][0] + (db.grid[3].v[1][0][0] - db.grid[3].v[0][0][0]) *
-                                                (1.32 - 1.24) / (1.4 - 1.24);
-    double pv = db.grid[4].v[4][0][0] + (db.grid[4].v[5][0][0] - db.grid[4].v[4][0][0]) *
-                                            (1.32 - 1.24) / (1.4 - 1.24);
+    double viking = db.grid[3].v[0][0][0] +
+                    (db.grid[3].v[1][0][0] - db.grid[3].v[0][0][0]) * (1.32 - 1.24) / (1.4 - 1.24);
+    double pv = db.grid[4].v[4][0][0] +
+                (db.grid[4].v[5][0][0] - db.grid[4].v[4][0][0]) * (1.32 - 1.24) / (1.4 - 1.24);
     assert_true(fabs(eval(&q).nom.cmq - 0.5 * (viking + pv)) < 1e-12);
     /* MER damping below Mach 1 is extrapolated from the first two points */
     load_default(AERO_DB_MER);
@@ -526,22 +526,14 @@ static void test_bad_input(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_sharp_cone_newtonian),
-        cmocka_unit_test(test_blunted_cone_axial),
-        cmocka_unit_test(test_free_molecular_cone),
-        cmocka_unit_test(test_pitot),
-        cmocka_unit_test(test_characteristic_values),
-        cmocka_unit_test(test_blend_continuity),
-        cmocka_unit_test(test_blend_midpoints),
-        cmocka_unit_test(test_knudsen_bridge),
-        cmocka_unit_test(test_knudsen_number),
-        cmocka_unit_test(test_disp_weights),
-        cmocka_unit_test(test_dispersion_modes),
-        cmocka_unit_test(test_ellipsled_clipping),
-        cmocka_unit_test(test_envelope_rules),
-        cmocka_unit_test(test_trim_pitch_independent),
-        cmocka_unit_test(test_trim_yaw_and_both),
-        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_sharp_cone_newtonian),  cmocka_unit_test(test_blunted_cone_axial),
+        cmocka_unit_test(test_free_molecular_cone),   cmocka_unit_test(test_pitot),
+        cmocka_unit_test(test_characteristic_values), cmocka_unit_test(test_blend_continuity),
+        cmocka_unit_test(test_blend_midpoints),       cmocka_unit_test(test_knudsen_bridge),
+        cmocka_unit_test(test_knudsen_number),        cmocka_unit_test(test_disp_weights),
+        cmocka_unit_test(test_dispersion_modes),      cmocka_unit_test(test_ellipsled_clipping),
+        cmocka_unit_test(test_envelope_rules),        cmocka_unit_test(test_trim_pitch_independent),
+        cmocka_unit_test(test_trim_yaw_and_both),     cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -196,7 +196,10 @@ static const bad_case_t BAD_CASES[] = {
      "vehicle, initial, fsw, plant, stop, output, events)",
      1},
     {"unknown_key_nested.yaml",
-     "11:46: vehicle.aero.cm: unknown key (allowed: model, cd, cl, ca, cn, file, xcg_m, ycg_m, zcg_m, xcg_offset_m, drefr_m, drefp_m, drefy_m, lref_m, molecular_weight_kgmol, molecule_diameter_m, body_flap_deg, speed_brake_deg, dispersions, trim)", 1},
+     "11:46: vehicle.aero.cm: unknown key (allowed: model, cd, cl, ca, cn, file, xcg_m, ycg_m, "
+     "zcg_m, xcg_offset_m, drefr_m, drefp_m, drefy_m, lref_m, molecular_weight_kgmol, "
+     "molecule_diameter_m, body_flap_deg, speed_brake_deg, dispersions, trim)",
+     1},
     {"missing_required.yaml", "7:3: vehicle.mass_kg: missing required key", 1},
     {"missing_section.yaml", "2:1: initial: missing required key", 1},
     {"out_of_range.yaml", "15:17: initial.latitude_deg: must be in [-90, 90]", 1},
