@@ -3,7 +3,7 @@
 # `edl aero` through the real executable: --info for every model, a CSV row whose header and
 # values line up and whose C_A and L/D are the database's, trim output, and bad input (unknown
 # model, bad number, missing data folder, use_trim without a trim model) -> exit 2 with a
-# clear message.
+# clear message. Then dispersions in flight (edl run) and their scenario errors.
 # usage: test_aero_cli.sh EDL_BINARY SOURCE_DIR
 set -u
 edl=$1
@@ -65,6 +65,33 @@ sed 's/model: hiad/model: hiad\n    body_flap_deg: 10/' "$src/scenarios/hiad_mar
 check "flap on hiad exit 2" $([ $rc -eq 2 ]; echo $?) "exit $rc"
 grep -q "vehicle.aero.body_flap_deg: only valid with model: ellipsled" "$work/err"
 check "flap on hiad message" $? "$(cat "$work/err")"
+
+# Dispersions in flight: C_A +10 % in every regime decelerates earlier (Mach 1.8 is reached
+# higher); C_A is the same at the nose and at the cg, so IDISP_AERO 1 and 2 fly identically.
+base="$src/scenarios/mer_aero_db.yaml"
+disp="dispersions: {idisp: 2, cat_unc1_mult: 0.1, cat_unc2_mult: 0.1, cat_unc3_mult: 0.1}"
+sed "s/aero: {model: mer, xcg_m: 0.7155}/aero: {model: mer, xcg_m: 0.7155, $disp}/" "$base" >"$work/d2.yaml"
+sed "s/idisp: 2/idisp: 1/" "$work/d2.yaml" >"$work/d1.yaml"
+grep -q "idisp: 2" "$work/d2.yaml"; check "dispersed scenario made" $? "sed did not apply"
+for s in base d1 d2; do
+  f="$work/$s.yaml"; [ $s = base ] && f=$base
+  "$edl" run "$f" --out "$work/run_$s" --quiet >/dev/null 2>&1; rc=$?
+  check "run $s exit" $rc "exit $rc"
+done
+alt() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['final']['altitude_m'])" "$1"; }
+a0=$(alt "$work/run_base/summary.json"); a2=$(alt "$work/run_d2/summary.json")
+check "C_A +10 %: Mach 1.8 higher" $(awk -v a="$a0" -v b="$a2" 'BEGIN{exit !(b > a + 200)}'; echo $?) "$a0 -> $a2 m"
+cmp -s "$work/run_d1/trajectory.csv" "$work/run_d2/trajectory.csv"
+check "IDISP_AERO 1 = 2 for C_A only" $? "trajectories differ"
+sed "s/idisp: 2/idisp: 3/" "$work/d2.yaml" >"$work/bad_idisp.yaml"
+"$edl" validate "$work/bad_idisp.yaml" >/dev/null 2>"$work/err"; rc=$?
+check "idisp 3 exit 2" $([ $rc -eq 2 ]; echo $?) "exit $rc"
+grep -q "vehicle.aero.dispersions.idisp" "$work/err"; check "idisp 3 message" $? "$(cat "$work/err")"
+sed "s/cat_unc1_mult/cat_unc4_mult/" "$work/d2.yaml" >"$work/bad_key.yaml"
+"$edl" validate "$work/bad_key.yaml" >/dev/null 2>"$work/err"; rc=$?
+check "unknown dispersion key exit 2" $([ $rc -eq 2 ]; echo $?) "exit $rc"
+grep -q "vehicle.aero.dispersions.cat_unc4_mult: unknown key" "$work/err"
+check "unknown dispersion key message" $? "$(head -c 200 "$work/err")"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
