@@ -574,9 +574,9 @@ void aero_db_eval_pure(const aero_db_t *db, const aero_db_query_t *q, aero_db_re
     aero_set_t *t = &out->total_nom;
     t->ca = c[0];
     t->cn = c[1] * cz_dir;
-    t->cy = -c[1] * cy_dir;
+    t->cy = -c[1] * cy_dir + 0.0; /* + 0.0: no -0 in the outputs */
     t->cm = c[2] * cz_dir * scale / cfg->drefp_m;
-    t->cw = -c[2] * cy_dir * scale / cfg->drefy_m;
+    t->cw = -c[2] * cy_dir * scale / cfg->drefy_m + 0.0;
     t->cmq = t->cwr = damping(db, q->mach);
     transfer(cfg, t, 1.0, &out->nom);
     const aero_disp_t *d = &cfg->disp;

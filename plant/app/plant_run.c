@@ -17,6 +17,7 @@
 
 #include "aero_trim.h"
 #include "orbit.h"
+#include "run_aero_output.h"
 #include "run_output.h"
 #include "run_summary.h"
 
@@ -219,6 +220,7 @@ static int at_step(run_t *r, const dyn_aux_t *aux, bool record)
     const char *stop = stop_condition(r, aux);
     if (record || stop != NULL) {
         run_output_trajectory(&r->out, &now);
+        run_aero_output_row(&r->out, &r->ps->aero_db, r->t_ns, aux, &r->controls);
     }
     if (stop != NULL) {
         r->summary.completed = true;
@@ -385,7 +387,10 @@ void plant_run(plant_setup_t *ps, bus_t *bus, const plant_run_options_t *opt, pl
     r.summary.run_id = opt->run_id;
     lockstep_plant_init(&r.lockstep, bus, opt->run_id, &opt->timing);
     char err[320];
-    if (run_output_open(&r.out, opt->out_dir, err, sizeof err) != 0) {
+    const aero_db_t *db = ps->aero.kind == AERO_DATABASE ? &ps->aero_db : NULL;
+    if (run_output_open(&r.out, opt->out_dir, err, sizeof err) != 0 ||
+        run_aero_output_open(&r.out, db, err, sizeof err) != 0) {
+        (void)run_output_close(&r.out);
         res->exit_code = 1;
         snprintf(res->stop_reason, sizeof res->stop_reason, "output_error");
         snprintf(res->message, sizeof res->message, "%s", err);
@@ -394,7 +399,7 @@ void plant_run(plant_setup_t *ps, bus_t *bus, const plant_run_options_t *opt, pl
     fly(&r);
     finish_summary(&r);
     if (run_output_close(&r.out) != 0) {
-        fail(&r, "output_error", "writing trajectory.csv or fsw.csv failed");
+        fail(&r, "output_error", "writing trajectory.csv, fsw.csv or aero.csv failed");
     }
     if (run_summary_write(opt->out_dir, &r.summary, err, sizeof err) != 0) {
         fail(&r, "output_error", err);

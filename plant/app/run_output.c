@@ -109,6 +109,18 @@ static void remove_stale(const run_output_t *o, const char *name)
     (void)remove(path); /* absent is fine: this only clears a previous run's file */
 }
 
+int run_output_open_extra(const run_output_t *o, const char *name, bool enabled, FILE **f,
+                          char *err, size_t err_len)
+{
+    if (!enabled) {
+        remove_stale(o, name);
+        *f = NULL;
+        return 0;
+    }
+    *f = open_in(o, name, err, err_len);
+    return *f != NULL ? 0 : -1;
+}
+
 int run_output_open(run_output_t *o, const char *dir, char *err, size_t err_len)
 {
     memset(o, 0, sizeof *o);
@@ -167,5 +179,6 @@ int run_output_close(run_output_t *o)
 {
     int a = close_one(&o->trajectory);
     int b = close_one(&o->fsw);
-    return a != 0 || b != 0 ? -1 : 0;
+    int c = close_one(&o->aero);
+    return a != 0 || b != 0 || c != 0 ? -1 : 0;
 }

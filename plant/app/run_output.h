@@ -7,6 +7,7 @@
 #ifndef EDL_RUN_OUTPUT_H
 #define EDL_RUN_OUTPUT_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "dynamics.h"
@@ -51,6 +52,7 @@ void traj_sample_fill(traj_sample_t *out, int64_t t_ns, const dyn_state_t *s, co
 typedef struct {
     FILE *trajectory;
     FILE *fsw;
+    FILE *aero; /* aero.csv: database runs only (run_aero_output.c) */
     char dir[512];
 } run_output_t;
 
@@ -58,7 +60,11 @@ typedef struct {
 int run_output_open(run_output_t *o, const char *dir, char *err, size_t err_len);
 void run_output_trajectory(run_output_t *o, const traj_sample_t *row);
 void run_output_fsw(run_output_t *o, int64_t t_ns, const fsw_telemetry_t *tlm);
-/* Flushes and closes; 0 ok, -1 if a write failed (disk full ...). */
+/* Opens dir/name for writing into *f (0 ok, -1 with a message), or with enabled false only
+ * removes a previous run's file of that name. */
+int run_output_open_extra(const run_output_t *o, const char *name, bool enabled, FILE **f,
+                          char *err, size_t err_len);
+/* Flushes and closes (aero.csv too); 0 ok, -1 if a write failed (disk full ...). */
 int run_output_close(run_output_t *o);
 
 #endif

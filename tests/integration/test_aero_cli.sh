@@ -83,6 +83,9 @@ a0=$(alt "$work/run_base/summary.json"); a2=$(alt "$work/run_d2/summary.json")
 check "C_A +10 %: Mach 1.8 higher" $(awk -v a="$a0" -v b="$a2" 'BEGIN{exit !(b > a + 200)}'; echo $?) "$a0 -> $a2 m"
 cmp -s "$work/run_d1/trajectory.csv" "$work/run_d2/trajectory.csv"
 check "IDISP_AERO 1 = 2 for C_A only" $? "trajectories differ"
+ratio=$(awk -F, 'NR==1{for(i=1;i<=NF;i++){if($i=="ca_nom")n=i; if($i=="ca_dis")d=i}} NR==2{print $d/$n}' "$work/run_d2/aero.csv")
+check "aero.csv: CA_DIS = 1.1 CA_NOM" $(awk -v r="$ratio" 'BEGIN{exit !(r > 1.0999999 && r < 1.1000001)}'; echo $?) "ratio $ratio"
+[ ! -e "$work/run_base/aero.csv" ] || [ -s "$work/run_base/aero.csv" ]; check "aero.csv written" $? "empty"
 sed "s/idisp: 2/idisp: 3/" "$work/d2.yaml" >"$work/bad_idisp.yaml"
 "$edl" validate "$work/bad_idisp.yaml" >/dev/null 2>"$work/err"; rc=$?
 check "idisp 3 exit 2" $([ $rc -eq 2 ]; echo $?) "exit $rc"
