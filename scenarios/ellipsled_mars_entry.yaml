@@ -5,7 +5,9 @@
 # and the EDL Systems Analysis study (Dwyer Cianciolo et al., NASA TM-2010-216720): ~100 t
 # entry mass, entry from a 1-sol orbit (inertial ~4.7 km/s at the 125 km interface: vis-viva
 # for a 250 x 33,800 km orbit). cg 0.6 L aft of the nose (chosen so that this project's
-# engineering database trims near 56 deg; the study's cg is not public).
+# engineering database trims near 56 deg; the study's cg is not public). That trim is
+# statically unstable in this engineering model (its Newtonian centre of pressure moves forward
+# with alpha); a 3-DoF trim trajectory flies it regardless.
 # Approximations: representative entry point and flight-path angle; Mars mean atmosphere.
 scenario: ellipsled_mars_entry
 planet: mars

@@ -24,7 +24,8 @@ static void usage(FILE *f)
 {
     fputs("usage: edl aero MODEL --mach M --alpha-deg A [--beta-deg B] [--kn KN]\n"
           "                [--velocity-mps V] [--qbar-pa Q] [--ref-length-m D]\n"
-          "                [--xcg-m X] [--zcg-m Z] [--earth] [--trim pitch|yaw|both]\n"
+          "                [--xcg-m X] [--zcg-m Z] [--body-flap-deg F] [--speed-brake-deg B]\n"
+          "                [--earth] [--trim pitch|yaw|both]\n"
           "       edl aero MODEL --info\n"
           "  MODEL: mer genesis microprobe ellipsled hiad\n"
           "  --kn        Knudsen number (default 1e-6: continuum)\n"
@@ -72,7 +73,7 @@ static void print_set(const char *suffix, const aero_set_t *s, const aero_set_t 
 }
 
 typedef struct {
-    double mach, alpha_deg, beta_deg, kn, velocity, qbar, ref_len, xcg, zcg;
+    double mach, alpha_deg, beta_deg, kn, velocity, qbar, ref_len, xcg, zcg, flap, brake;
     bool earth, info, have_mach, have_alpha, have_velocity;
     aero_trim_mode_t trim;
 } aero_args_t;
@@ -93,14 +94,14 @@ static int parse_trim(const char *text, aero_trim_mode_t *mode)
 static int parse(int argc, char **argv, aero_args_t *a)
 {
     /* numeric options: getopt value = index into `values` */
-    static const char *const names[] = {"mach",         "alpha-deg",    "beta-deg",
-                                        "kn",           "velocity-mps", "qbar-pa",
-                                        "ref-length-m", "xcg-m",        "zcg-m"};
-    double *values[] = {&a->mach, &a->alpha_deg, &a->beta_deg, &a->kn, &a->velocity,
-                        &a->qbar, &a->ref_len,   &a->xcg,      &a->zcg};
-    bool *seen[] = {&a->have_mach, &a->have_alpha, NULL, NULL, &a->have_velocity,
+    static const char *const names[] = {"mach",         "alpha-deg",     "beta-deg",       "kn",
+                                        "velocity-mps", "qbar-pa",       "ref-length-m",   "xcg-m",
+                                        "zcg-m",        "body-flap-deg", "speed-brake-deg"};
+    double *values[] = {&a->mach,    &a->alpha_deg, &a->beta_deg, &a->kn,   &a->velocity, &a->qbar,
+                        &a->ref_len, &a->xcg,       &a->zcg,      &a->flap, &a->brake};
+    bool *seen[] = {&a->have_mach, &a->have_alpha, NULL, NULL, &a->have_velocity, NULL, NULL,
                     NULL,          NULL,           NULL, NULL};
-    enum { N_NUM = 9, OPT_EARTH = 100, OPT_TRIM, OPT_INFO, OPT_HELP };
+    enum { N_NUM = sizeof names / sizeof names[0], OPT_EARTH = 100, OPT_TRIM, OPT_INFO, OPT_HELP };
     struct option opts[N_NUM + 5];
     for (int i = 0; i < N_NUM; i++) {
         opts[i] = (struct option){names[i], required_argument, NULL, i};
@@ -138,8 +139,7 @@ static int parse(int argc, char **argv, aero_args_t *a)
 
 int edl_aero_main(int argc, char **argv, const char *data_dir)
 {
-    aero_args_t a = {0.0, 0.0,   0.0,   1e-6,  0.0,   1e4,   1.0,          0.0,
-                     0.0, false, false, false, false, false, AERO_TRIM_OFF};
+    aero_args_t a = {.kn = 1e-6, .qbar = 1e4, .ref_len = 1.0, .trim = AERO_TRIM_OFF};
     if (argc < 2 || argv[1][0] == '-') {
         usage(stderr);
         return EXIT_BAD_INPUT;
@@ -170,6 +170,8 @@ int edl_aero_main(int argc, char **argv, const char *data_dir)
     aero_db_default_config(&cfg, a.ref_len, !a.earth);
     cfg.xcg_m = a.xcg;
     cfg.zcg_m = a.zcg;
+    cfg.body_flap_deg = a.flap;
+    cfg.speed_brake_deg = a.brake;
     char err[512];
     if (aero_db_load(&db, (aero_db_id_t)id, data_dir, &cfg, err, sizeof err) != 0) {
         fprintf(stderr, "edl aero: %s\n", err);
