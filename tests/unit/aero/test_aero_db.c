@@ -464,6 +464,37 @@ static void test_trim_pitch_independent(void **state)
     assert_true(far.alpha_rad == 20.0 * DEG);
 }
 
+static void test_trim_prefers_stable_root(void **state)
+{
+    (void)state;
+    /* Microprobe, Newtonian 180 deg sweep, cg 0.3 D: stable roots (alpha 0, and near-neutral
+     * ones on the backshell side, whose sphere is centred on the cg) and an unstable one near
+     * 135 deg. Started on the unstable root, the gradient search converges there; the solver
+     * must fall back to the bisection search and return a stable root instead. */
+    aero_db_config_t cfg;
+    aero_db_default_config(&cfg, 1.0, true);
+    cfg.xcg_m = 0.3;
+    load(AERO_DB_MICROPROBE, &cfg);
+    aero_db_query_t q = query(20.0, 0.0);
+    double unstable = NAN;
+    for (double a = 90.0; a < 175.0; a += 0.05) {
+        if (cm_at(&q, a * DEG) < 0.0 && cm_at(&q, (a + 0.05) * DEG) >= 0.0) {
+            unstable = a;
+            break;
+        }
+    }
+    assert_true(isfinite(unstable));
+    aero_trim_config_t tc = {AERO_TRIM_PITCH, -10.0 * DEG, 175.0 * DEG, -DEG, DEG};
+    q.alpha_rad = unstable * DEG;
+    aero_trim_result_t t;
+    aero_trim_solve(&db, &tc, &q, &t);
+    assert_true(t.stable);
+    assert_int_equal(t.method, AERO_TRIM_BISECTION);
+    assert_true(fabs(t.alpha_rad / DEG - unstable) > 1.0 && fabs(t.cm) < AERO_TRIM_TOL);
+    /* independently: C_m falls through the returned root */
+    assert_true(cm_at(&q, t.alpha_rad - 0.01 * DEG) > cm_at(&q, t.alpha_rad + 0.01 * DEG));
+}
+
 static void test_trim_yaw_and_both(void **state)
 {
     (void)state;
@@ -526,14 +557,23 @@ static void test_bad_input(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_sharp_cone_newtonian),  cmocka_unit_test(test_blunted_cone_axial),
-        cmocka_unit_test(test_free_molecular_cone),   cmocka_unit_test(test_pitot),
-        cmocka_unit_test(test_characteristic_values), cmocka_unit_test(test_blend_continuity),
-        cmocka_unit_test(test_blend_midpoints),       cmocka_unit_test(test_knudsen_bridge),
-        cmocka_unit_test(test_knudsen_number),        cmocka_unit_test(test_disp_weights),
-        cmocka_unit_test(test_dispersion_modes),      cmocka_unit_test(test_ellipsled_clipping),
-        cmocka_unit_test(test_envelope_rules),        cmocka_unit_test(test_trim_pitch_independent),
-        cmocka_unit_test(test_trim_yaw_and_both),     cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_sharp_cone_newtonian),
+        cmocka_unit_test(test_blunted_cone_axial),
+        cmocka_unit_test(test_free_molecular_cone),
+        cmocka_unit_test(test_pitot),
+        cmocka_unit_test(test_characteristic_values),
+        cmocka_unit_test(test_blend_continuity),
+        cmocka_unit_test(test_blend_midpoints),
+        cmocka_unit_test(test_knudsen_bridge),
+        cmocka_unit_test(test_knudsen_number),
+        cmocka_unit_test(test_disp_weights),
+        cmocka_unit_test(test_dispersion_modes),
+        cmocka_unit_test(test_ellipsled_clipping),
+        cmocka_unit_test(test_envelope_rules),
+        cmocka_unit_test(test_trim_pitch_independent),
+        cmocka_unit_test(test_trim_prefers_stable_root),
+        cmocka_unit_test(test_trim_yaw_and_both),
+        cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
