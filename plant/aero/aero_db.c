@@ -70,7 +70,8 @@ static const aero_db_info_t infos[AERO_DB_COUNT] = {
     {"hiad", "hiad.txt",
      "23 m Apollo-like heat shield (spherical segment R/D 1.2), 33 deg "
      "backshell",
-     "Mach 0.3-50, total alpha 0-33 deg, dynamic pressure 1e-7-0.75 bar",
+     "Mach 0.3-50, total alpha 0-33 deg, dynamic pressure 1e-7-0.75 bar (checked by the "
+     "envelope monitor; the data do not depend on it)",
      "low-speed set Mach 0.3-0.95, supersonic/hypersonic set from Mach 1.3, linear blend "
      "0.95-1.3",
      "report §5.1.5 (CEV-derived database, not public)",
@@ -400,6 +401,12 @@ static const aero_grid_t *fm_grid(const aero_db_t *db)
 
 /* ---------------------------------------------------------------- envelope */
 
+/* Ellipsled and HIAD dynamic-pressure range, 1e-7 .. 0.75 bar. */
+static unsigned qbar_outside(double q_pa)
+{
+    return (q_pa < 1e-2 || q_pa > 7.5e4) ? 1u << AERO_ENV_DYNAMIC_PRESSURE : 0u;
+}
+
 unsigned aero_db_check_envelope(aero_db_t *db, const aero_db_query_t *q)
 {
     double m = q->mach;
@@ -426,8 +433,7 @@ unsigned aero_db_check_envelope(aero_db_t *db, const aero_db_query_t *q)
         m_min = 1.3;
         m_max = 50.0;
         at = q->alpha_rad / DEG;
-        double qb = q->dynamic_pressure_pa; /* 1e-7 .. 0.75 bar */
-        bad |= (qb < 1e-2 || qb > 7.5e4) ? 1u << AERO_ENV_DYNAMIC_PRESSURE : 0u;
+        bad |= qbar_outside(q->dynamic_pressure_pa);
         bad |= (at < 0.0) ? 1u << AERO_ENV_ALPHA : 0u;
         double fl = db->cfg.body_flap_deg, sb = db->cfg.speed_brake_deg;
         bad |= (fl < -10.0 || fl > 50.0 || sb < 0.0 || sb > 60.0) ? 1u << AERO_ENV_DEFLECTION : 0u;
@@ -437,6 +443,7 @@ unsigned aero_db_check_envelope(aero_db_t *db, const aero_db_query_t *q)
         m_min = 0.3;
         m_max = 50.0;
         a_max = 33.0;
+        bad |= qbar_outside(q->dynamic_pressure_pa);
         break;
     case AERO_DB_COUNT:
         break;

@@ -410,6 +410,11 @@ static void test_envelope_rules(void **state)
     assert_true(aero_db_check_envelope(&db, &q) == (1u << AERO_ENV_ALPHA));
     q = query(12.0, 170.0); /* Newtonian set: 180 deg sweep */
     assert_true(aero_db_check_envelope(&db, &q) == 0u);
+    load_default(AERO_DB_HIAD);
+    q = query(0.2, 35.0);
+    q.dynamic_pressure_pa = 1e5; /* 1 bar */
+    assert_true(aero_db_check_envelope(&db, &q) == ((1u << AERO_ENV_MACH) | (1u << AERO_ENV_ALPHA) |
+                                                    (1u << AERO_ENV_DYNAMIC_PRESSURE)));
 }
 
 /* ------------------------------------------------------------- trim */
