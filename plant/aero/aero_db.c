@@ -211,7 +211,16 @@ static int read_grid(FILE *f, reader_t *r, const char *header, const char *want,
     g->nx = nx;
     g->ny = ny;
     g->nc = nc;
-    return read_grid_rows(f, r, g);
+    if (read_grid_rows(f, r, g) != 0) {
+        return -1;
+    }
+    double step = g->ny > 1u ? (g->y[g->ny - 1u] - g->y[0]) / (double)(g->ny - 1u) : 0.0;
+    bool uniform = g->ny > 1u;
+    for (size_t j = 1; j < g->ny; j++) {
+        uniform = uniform && fabs(g->y[j] - (g->y[0] + step * (double)j)) < 1e-9 * fabs(step);
+    }
+    g->y_step_inv = uniform ? 1.0 / step : 0.0;
+    return 0;
 }
 
 int aero_db_load_file(aero_db_t *db, aero_db_id_t id, const char *path, char *err, size_t err_len)
@@ -262,6 +271,11 @@ int aero_db_load(aero_db_t *db, aero_db_id_t id, const char *data_dir, const aer
 
 /* ---------------------------------------------------------------- interpolation */
 
+static double clampd(double x, double lo, double hi)
+{
+    return x < lo ? lo : (x > hi ? hi : x); /* inline, unlike the NaN-aware fmin/fmax calls */
+}
+
 /* Index i and weight w of x on an ascending axis; clipped (w in [0,1]) unless extrapolate. */
 static size_t bracket(const double *a, size_t n, double x, bool extrapolate, double *w)
 {
@@ -285,7 +299,7 @@ static size_t bracket(const double *a, size_t n, double x, bool extrapolate, dou
         }
     }
     double t = (x - a[lo]) / (a[lo + 1u] - a[lo]);
-    *w = extrapolate ? t : fmin(1.0, fmax(0.0, t));
+    *w = extrapolate ? t : clampd(t, 0.0, 1.0);
     return lo;
 }
 
@@ -294,7 +308,14 @@ static void grid_at(const aero_grid_t *g, double x, double y, bool extrapolate_x
 {
     double wx, wy;
     size_t i = bracket(g->x, g->nx, x, extrapolate_x, &wx);
-    size_t j = bracket(g->y, g->ny, y, false, &wy);
+    size_t j;
+    if (g->y_step_inv > 0.0) { /* uniform axis: clipped direct index */
+        double t = clampd((y - g->y[0]) * g->y_step_inv, 0.0, (double)(g->ny - 1u));
+        j = (size_t)t < g->ny - 1u ? (size_t)t : g->ny - 2u;
+        wy = t - (double)j;
+    } else {
+        j = bracket(g->y, g->ny, y, false, &wy);
+    }
     size_t i1 = g->nx > 1u ? i + 1u : i;
     size_t j1 = g->ny > 1u ? j + 1u : j;
     for (size_t k = 0; k < g->nc; k++) {
@@ -306,7 +327,7 @@ static void grid_at(const aero_grid_t *g, double x, double y, bool extrapolate_x
 
 static double clamp01(double x)
 {
-    return fmin(1.0, fmax(0.0, x));
+    return clampd(x, 0.0, 1.0);
 }
 
 static void blend3(double *out, const double *lo, const double *hi, double w)
@@ -564,11 +585,17 @@ void aero_db_eval_pure(const aero_db_t *db, const aero_db_query_t *q, aero_db_re
     const aero_db_config_t *cfg = &db->cfg;
     bool axisym = db->id != AERO_DB_ELLIPSLED;
     /* Total angle of attack and the unit crossflow direction (c_y, c_z) in the body y-z plane. */
-    double vy = sin(q->beta_rad), vz = sin(q->alpha_rad) * cos(q->beta_rad);
-    double s_at = sqrt(vy * vy + vz * vz);
-    double at = axisym ? atan2(s_at, cos(q->alpha_rad) * cos(q->beta_rad)) : q->alpha_rad;
-    double cy_dir = axisym && s_at > 1e-12 ? vy / s_at : 0.0;
-    double cz_dir = axisym && s_at > 1e-12 ? vz / s_at : 1.0;
+    double at = q->alpha_rad, cy_dir = 0.0, cz_dir = 1.0;
+    if (axisym && q->beta_rad == 0.0 && fabs(q->alpha_rad) <= PI) { /* pitch plane only */
+        at = fabs(q->alpha_rad);
+        cz_dir = q->alpha_rad < 0.0 ? -1.0 : 1.0;
+    } else if (axisym) {
+        double vy = sin(q->beta_rad), vz = sin(q->alpha_rad) * cos(q->beta_rad);
+        double s_at = sqrt(vy * vy + vz * vz);
+        at = atan2(s_at, cos(q->alpha_rad) * cos(q->beta_rad));
+        cy_dir = s_at > 1e-12 ? vy / s_at : 0.0;
+        cz_dir = s_at > 1e-12 ? vz / s_at : 1.0;
+    }
     double at_deg = at / DEG;
     double cont[3], fm[3];
     continuum_static(db, q, at_deg, cont);

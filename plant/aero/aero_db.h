@@ -65,6 +65,7 @@ typedef struct {
     size_t nx, ny, nc;
     double x[AERO_GRID_X_MAX];
     double y[AERO_GRID_Y_MAX];
+    double y_step_inv; /* > 0 when y is uniformly spaced: direct indexing instead of a search */
     double v[AERO_GRID_X_MAX][AERO_GRID_Y_MAX][AERO_GRID_C_MAX];
 } aero_grid_t;
 
