@@ -5,3 +5,4 @@ edl_unit_test(test_scenario
   SOURCES test_scenario.c
   LIBS edl_scenario)
 target_include_directories(test_scenario PRIVATE ${PROJECT_SOURCE_DIR}/fsw/lib)
+edl_unit_test(test_scenario_aero SOURCES test_scenario_aero.c LIBS edl_scenario)
