@@ -96,5 +96,14 @@ check "unknown dispersion key exit 2" $([ $rc -eq 2 ]; echo $?) "exit $rc"
 grep -q "vehicle.aero.dispersions.cat_unc4_mult: unknown key" "$work/err"
 check "unknown dispersion key message" $? "$(head -c 200 "$work/err")"
 
+# Trim in flight: at every frame-start sample in the continuum (Kn < 1e-3) the dispersed
+# pitching moment at the cg of the flown alpha is zero (solver tolerance 1e-7; the final
+# row is the mid-frame stop state and is left out).
+"$edl" run "$src/scenarios/msl_trim_lifting.yaml" --out "$work/msl" --quiet >/dev/null 2>&1
+worst=$(awk -F, 'NR==1{for(i=1;i<=NF;i++){if($i=="cm_dis")c=i; if($i=="knudsen")k=i}}
+  NR>1{if(prev_ok){v=pc<0?-pc:pc; if(v>m)m=v; n++} prev_ok=($k<1e-3); pc=$c}
+  END{printf "%d %.3g", n, m}' "$work/msl/aero.csv")
+check "trim flown: |C_m,cg| < 1e-7 ($worst)" $(echo "$worst" | awk '{exit !($1 > 1000 && $2 < 1e-7)}'; echo $?) "rows/worst $worst"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
