@@ -40,6 +40,7 @@ check "trim exit" $rc "exit $rc"
 a=$(col "$work/trim.csv" alpha_deg); ld=$(col "$work/trim.csv" L_over_D)
 check "trim alpha ~16" $(awk -v a="$a" 'BEGIN{exit !(a > 15 && a < 17)}'; echo $?) "alpha $a"
 check "trim L/D ~0.24" $(awk -v l="$ld" 'BEGIN{l = l < 0 ? -l : l; exit !(l > 0.22 && l < 0.26)}'; echo $?) "L/D $ld"
+check "trim stable" $([ "$(col "$work/trim.csv" trim)" = "gradient stable" ]; echo $?) "$(col "$work/trim.csv" trim)"
 
 "$edl" aero ellipsled --mach 80 --alpha-deg 100 --ref-length-m 30 >"$work/clip.csv"
 env=$(col "$work/clip.csv" envelope)

@@ -34,7 +34,8 @@ static void usage(FILE *f)
           "  --xcg-m, --zcg-m  cg aft of the nose and below the axis (default 0)\n"
           "  --trim      alpha and/or beta from the trim solver (start: --alpha-deg/--beta-deg)\n"
           "Prints a CSV header and one row: nominal and dispersed coefficients (report Table\n"
-          "5.1.6.2 names), Knudsen number, XCG_OVER_D, envelope flags.\n",
+          "5.1.6.2 names), Knudsen number, XCG_OVER_D, C_D, C_L, L/D, the trim solution's\n"
+          "method and static stability, envelope flags.\n",
           f);
 }
 
@@ -183,6 +184,8 @@ int edl_aero_main(int argc, char **argv, const char *data_dir)
                          a.beta_deg * DEG,
                          a.kn,
                          a.qbar};
+    static const char *const methods[] = {"gradient", "bisection", "limit"};
+    const char *trim_text = "off";
     if (a.trim != AERO_TRIM_OFF) {
         aero_trim_config_t tc;
         aero_trim_result_t tr;
@@ -190,6 +193,9 @@ int edl_aero_main(int argc, char **argv, const char *data_dir)
         aero_trim_solve(&db, &tc, &q, &tr);
         q.alpha_rad = tr.alpha_rad;
         q.beta_rad = tr.beta_rad;
+        static char text[48];
+        snprintf(text, sizeof text, "%s %s", methods[tr.method], tr.stable ? "stable" : "unstable");
+        trim_text = text;
     }
     aero_db_result_t r;
     unsigned outside = aero_db_check_envelope(&db, &q);
@@ -199,12 +205,12 @@ int edl_aero_main(int argc, char **argv, const char *data_dir)
     printf("model,mach,velocity_mps,alpha_deg,beta_deg,alpha_total_deg,KNUDSEN,XCG_OVER_D,");
     print_set("NOM", NULL, NULL, true);
     print_set("DIS", NULL, NULL, true);
-    printf("CD,CL,L_over_D,envelope\n");
+    printf("CD,CL,L_over_D,trim,envelope\n");
     printf("%s,%.6g,%.6g,%.6f,%.6f,%.6f,%.6g,%.6f,", argv[1], q.mach, q.velocity_mps, al / DEG,
            q.beta_rad / DEG, r.alpha_total_rad / DEG, r.knudsen, r.xcg_over_d);
     print_set("NOM", &r.nom, &r.total_nom, false);
     print_set("DIS", &r.dis, &r.total_dis, false);
-    printf("%.6f,%.6f,%.6f,", cd, cl, cd != 0.0 ? cl / cd : 0.0);
+    printf("%.6f,%.6f,%.6f,%s,", cd, cl, cd != 0.0 ? cl / cd : 0.0, trim_text);
     bool first = true;
     for (int v = 0; v < AERO_ENV_COUNT; v++) {
         if ((outside >> v) & 1u) {
