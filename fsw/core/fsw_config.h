@@ -13,11 +13,9 @@
 #include <stdint.h>
 
 #define FSW_CONFIG_MAGIC     0x434C4445u /* bytes "EDLC" in little-endian order */
-#define FSW_CONFIG_VERSION   2u
-#define FSW_CONFIG_IMAGE_MAX 1024u
-#define FSW_CTRL_SUBSTEPS_MAX                                                                      \
-    1000u /* controller steps per base frame (loop bound) */ /* bytes; the encoded image is        \
-                                                                smaller, checked at encode */
+#define FSW_CONFIG_VERSION    3u    /* 2: controller, theoretical and gravity turn; 3: use_trim */
+#define FSW_CONFIG_IMAGE_MAX  1024u /* bytes; the encoded image is smaller, checked at encode */
+#define FSW_CTRL_SUBSTEPS_MAX 1000u /* controller steps per base frame (loop bound) */
 
 typedef enum {
     FSW_GUIDANCE_NONE = 0,
@@ -53,6 +51,7 @@ typedef struct {
     double polar_radius_m;
     double omega_radps; /* planet rotation rate used by navigation (0 when off) */
     double g0_mps2;     /* standard gravity for g-load telemetry */
+    uint32_t use_trim;  /* constant_bank: 1 asks the plant to fly its aerodynamic trim */
 
     /* Bank pseudo-controller (report Table 5.4.1.1). */
     int64_t ctrl_dt_ns; /* CTRL_DT: step of the controller's own states; divides the frame */

@@ -25,6 +25,7 @@ typedef struct {
 typedef struct {
     fsw_guidance_mode_t mode;
     constant_bank_state_t constant_bank;
+    uint32_t use_trim; /* constant_bank: from the table */
     theoretical_state_t theoretical;
 } guidance_state_t;
 

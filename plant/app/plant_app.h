@@ -27,6 +27,7 @@ typedef struct {
     atmos_model_t atmos;
     atmos_pert_t atmos_pert; /* restarted from the seed by every plant_run */
     aero_model_t aero;
+    aero_db_t aero_db; /* vehicle.aero is a database: the model aero points at */
     dyn_env_t env;
     dyn_state_t initial;
     fsw_config_t fsw_config;

@@ -18,7 +18,7 @@
 #include "scenario.h"
 #include "timing_hist.h"
 
-#define RUN_SUMMARY_EVENTS_MAX (SCENARIO_EVENTS_MAX + 1)
+#define RUN_SUMMARY_EVENTS_MAX (SCENARIO_EVENTS_MAX + 1 + AERO_ENV_COUNT) /* + stop + envelope */
 
 typedef struct {
     char name[SCENARIO_NAME_MAX];
@@ -50,6 +50,8 @@ typedef struct {
     double phase_start_alt_m[FSW_PHASE_COUNT];
     double phase_start_vel_mps[FSW_PHASE_COUNT];
     uint64_t envelope_violations;
+    bool have_aero_envelope;                /* vehicle.aero is a database */
+    uint64_t aero_envelope[AERO_ENV_COUNT]; /* its envelope counts per variable */
     lockstep_counters_t counters;
     const timing_hist_t *frame_round_trip; /* wall time from Sensors(k) out to frame k complete */
     bool have_can;                         /* a CAN run: frame and reject counters below */

@@ -56,6 +56,7 @@ typedef struct {
     bool engine_on;
     double throttle;        /* as commanded; clamped to the engines' range when on */
     vec3_t thrust_dir_pcpf; /* unit vector, planet-fixed axes */
+    double beta_rad; /* sideslip (aerodynamic trim in yaw); side force is not flown in 3-DoF */
 } dyn_controls_t;
 
 /* Everything derived at one state: what the outputs, stop conditions and Sensors need. */

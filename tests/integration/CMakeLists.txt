@@ -37,3 +37,9 @@ add_test(NAME integration_entry_to_touchdown
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_entry_to_touchdown PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+add_test(NAME integration_aero_gen
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_aero_gen.sh $<TARGET_FILE:edl-gen-aero> ${CMAKE_SOURCE_DIR})
+add_test(NAME integration_aero_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_aero_cli.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(integration_aero_cli PROPERTIES ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data")

@@ -16,7 +16,9 @@ PATHS = ["final.time_s", "final.altitude_m", "final.velocity_mps", "final.mach",
          "orbit.apoapsis_alt_m", "orbit.periapsis_alt_m", "orbit.inclination_deg",
          "propellant_used_kg", "touchdown.speed_mps", "target.miss_distance_m",
          "phases.decel_hold.start_time_s", "phases.powered_descent.start_time_s",
-         "phases.powered_descent.altitude_m", "phases.terminal_hold.start_time_s"]
+         "phases.powered_descent.altitude_m", "phases.terminal_hold.start_time_s",
+         "envelope_violations", "aero_envelope.mach", "aero_envelope.velocity",
+         "aero_envelope.alpha", "aero_envelope.dynamic_pressure", "aero_envelope.deflection"]
 
 
 def main():

@@ -17,7 +17,9 @@
 # Debugging (environment): EDL_VCAN_KEEP=1 keeps the work dir (initramfs, console log);
 # EDL_VCAN_SHELL=1 gives an interactive busybox shell on the console after the script;
 # EDL_VCAN_VERBOSE=1 prints the whole console (kernel messages too); EDL_VCAN_FORCE_VM=1 ignores
-# --host-native; EDL_VCAN_KERNEL=<ver> picks the kernel.
+# --host-native; EDL_VCAN_KERNEL=<ver> picks the kernel; EDL_VCAN_QEMU_EXTRA adds QEMU options;
+# EDL_VCAN_BZIMAGE=1 boots the vmlinuz instead of the extracted vmlinux, cached in
+# EDL_VCAN_CACHE (default ~/.cache/edl-vcan).
 set -euo pipefail
 
 prog=run_in_vm
@@ -78,13 +80,12 @@ now() { echo "${EPOCHREALTIME/,/.}"; }
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", b - a }'; }
 t_start=$(now)
 
-# The environment the guest script sees (same in the VM and natively; vcan_out added per mode).
+# The environment the guest script sees (both modes; then per mode EDL_VCAN_MODE, EDL_VCAN_OUT,
+# EDL_VCAN_IFS, PATH in the VM; then the --env settings, which win).
 guest_env=(
-  "PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin" "HOME=/tmp" "TMPDIR=/tmp"
-  "LC_ALL=C" "EDL_DATA_DIR=$src/data" "EDL_SOURCE_DIR=$src" "EDL_VCAN_IFS=vcan0 vcan1"
+  "HOME=/tmp" "TMPDIR=/tmp" "LC_ALL=C" "EDL_DATA_DIR=$src/data" "EDL_SOURCE_DIR=$src"
   "ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}" "UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}"
 )
-guest_env+=(${envs[@]+"${envs[@]}"})
 
 # ---------------------------------------------------------------- host-native mode
 # vcan usable on the host: vcan0 exists and is up (prepared by an administrator), or we may create
@@ -116,8 +117,12 @@ if [ "$host_native" = 1 ] && [ "${EDL_VCAN_FORCE_VM:-0}" != 1 ] && host_vcan_rea
   vcan_out=${out_dir:-$scratch/out}
   mkdir -p "$vcan_out"
   set +e
-  (cd "$src" && exec env "${guest_env[@]/#TMPDIR=\/tmp/TMPDIR=$scratch}" HOME="$scratch" \
-    EDL_VCAN_MODE=native EDL_VCAN_OUT="$vcan_out" sh "$guest" ${guest_args[@]+"${guest_args[@]}"} < /dev/null)
+  ifs=""
+  for i in vcan0 vcan1; do
+    if ip link show dev "$i" 2> /dev/null | grep -q '[<,]UP[,>]'; then ifs="$ifs${ifs:+ }$i"; fi
+  done
+  (cd "$src" && exec env "${guest_env[@]}" HOME="$scratch" TMPDIR="$scratch" EDL_VCAN_IFS="$ifs" \
+    EDL_VCAN_MODE=native EDL_VCAN_OUT="$vcan_out" ${envs[@]+"${envs[@]}"} sh "$guest" ${guest_args[@]+"${guest_args[@]}"} < /dev/null)
   status=$?
   set -e
   rm -rf "$scratch"
@@ -134,7 +139,7 @@ if [ -n "${EDL_VCAN_KERNEL:-}" ]; then
   kver_has_vcan "$kver" || die "EDL_VCAN_KERNEL=$kver: need readable /boot/vmlinuz-$kver and vcan.ko in /lib/modules/$kver"
 else
   kver=""
-  for k in $(ls /boot/vmlinuz-* 2> /dev/null | sed 's|^/boot/vmlinuz-||' | sort -rV); do
+  for k in $(for f in /boot/vmlinuz-*; do [ -e "$f" ] && echo "${f#/boot/vmlinuz-}"; done | sort -rV); do
     if kver_has_vcan "$k"; then kver=$k; break; fi
   done
   [ -n "$kver" ] || die "no /boot/vmlinuz-<ver> with vcan.ko under /lib/modules/<ver> (install linux-image-amd64: scripts/bootstrap)"
@@ -161,91 +166,80 @@ trap 'exit 143' TERM INT
 root=$work/root
 mkdir -p "$root"/{bin,sbin,usr/bin,usr/sbin,proc,sys,dev,tmp,run,etc,vcan/modules}
 
-declare -A copied=()
-add_file() { # add_file HOST_PATH: copy (dereferenced) to the same path in the initramfs
-  local f=$1
-  [ -z "${copied[$f]:-}" ] || return 0
-  copied[$f]=1
-  mkdir -p "$root$(dirname "$f")"
-  cp -L "$f" "$root$f"
-}
-add_elf() { # add_elf HOST_PATH: the file plus every shared library ldd resolves (and the loader)
-  local f=$1 out lib
-  add_file "$f"
-  if ! out=$(ldd "$f" 2>&1); then
-    [[ $out == *"not a dynamic executable"* ]] || die "ldd $f: $out"
-    return 0
-  fi
-  if grep -q 'not found' <<< "$out"; then die "$f: missing libraries: $(grep 'not found' <<< "$out" | tr -s ' \t\n' ' ')"; fi
-  while read -r lib; do add_file "$lib"; done < <(awk '$2 == "=>" && $3 ~ /^\// { print $3 } $1 ~ /^\// { print $1 }' <<< "$out")
-}
-
 cp "$busybox_bin" "$root/bin/busybox"
 # Guest scripts run under dash (Debian's /bin/sh) as natively: busybox ash would run its own
 # applets (ip, timeout, ...) even where PATH has the real tools. Fallback: busybox sh.
+# The other applet links are made by /init (busybox --install -s keeps existing files).
+elfs=()
 dash_bin=$(command -v dash 2> /dev/null || true)
 if [ -n "$dash_bin" ]; then
-  add_elf "$dash_bin"
+  elfs+=("$dash_bin")
   [ "$dash_bin" = /bin/dash ] || ln -s "$dash_bin" "$root/bin/dash"
   ln -s dash "$root/bin/sh"
 else
   echo "$prog: warning: no dash on the host; guest scripts run under busybox sh" >&2
   ln -s busybox "$root/bin/sh"
 fi
-# The other applet links are made by /init (busybox --install -s keeps existing files).
 # iproute2 (busybox ip can create vcan but has no -details/-statistics) and can-utils
 for t in ip candump cansend canplayer cangen canbusload cansequence canfdtest cangw log2asc; do
-  p=$(PATH=$PATH:/usr/sbin:/sbin command -v "$t" 2> /dev/null) && add_elf "$p"
+  for d in /usr/sbin /usr/bin /sbin /bin; do
+    if [ -x "$d/$t" ]; then elfs+=("$d/$t"); break; fi
+  done
 done
-for b in ${bins[@]+"${bins[@]}"}; do add_elf "$b"; done
+elfs+=(${bins[@]+"${bins[@]}"})
+# Their shared libraries and the dynamic loader, per ldd (one call for all files).
+ldd_out=$(LC_ALL=C ldd "${elfs[@]}" 2>&1) || true
+missing=$(awk '/=> not found/ { print $1 }' <<< "$ldd_out" | sort -u | tr '\n' ' ')
+[ -z "$missing" ] || die "shared libraries not found on the host (ldd): $missing"
+mapfile -t libs < <(awk '$2 == "=>" && $3 ~ /^\// { print $3 } $1 ~ /^\// && $1 !~ /:$/ { print $1 }' <<< "$ldd_out" | sort -u)
+# Everything at its host path (dereferenced); the source tree's fixtures; extra files.
+cp -L --parents "${elfs[@]}" ${libs[@]+"${libs[@]}"} "$guest" "$root"
+# (cp -a --parents fails on coreutils 9.1 when the parent folders are new: one cp per item)
+mkdir -p "$root$src"
+for d in scenarios data tests; do
+  if [ -d "$src/$d" ]; then cp -a "$src/$d" "$root$src/"; fi
+done
 for f in ${files[@]+"${files[@]}"}; do
   mkdir -p "$root$(dirname "$f")"
   cp -aL "$f" "$root$f"
 done
-for d in scenarios data tests; do
-  if [ -d "$src/$d" ]; then
-    mkdir -p "$root$src"
-    cp -a "$src/$d" "$root$src/"
-  fi
-done
-add_file "$guest" # at its host path, so that $0 and its directory work as on the host
 
 # Kernel modules in dependency order (modules.dep lists each module's dependencies).
 moddir=/lib/modules/$kver
-declare -A mod_done=()
-mod_order=()
-mod_path() { grep -oE "^[^:]*/$1\.ko(\.xz|\.zst|\.gz)?:" "$moddir/modules.dep" | head -1 | tr -d ':'; }
-mod_add() { # mod_add REL_PATH: dependencies first, then the module
-  local rel=$1 dep
-  [ -z "${mod_done[$rel]:-}" ] || return 0
-  mod_done[$rel]=1
-  for dep in $(grep -E "^$rel:" "$moddir/modules.dep" | cut -d: -f2-); do mod_add "$dep"; done
-  local base dst
+mapfile -t mods < <(awk -F': *' -v want="${modules_wanted[*]}" -v opt="${modules_optional[*]}" '
+  { n = $1; sub(/.*\//, "", n); sub(/\.ko(\.xz|\.zst|\.gz)?$/, "", n); path[n] = $1; deps[$1] = $2 }
+  function visit(p, a, i, k) {
+    if (p in seen) return
+    seen[p] = 1
+    k = split(deps[p], a, " ")
+    for (i = 1; i <= k; i++) visit(a[i])
+    print p
+  }
+  END {
+    k = split(want, w, " ")
+    for (i = 1; i <= k; i++) if (w[i] in path) visit(path[w[i]]); else print "MISSING " w[i]
+    k = split(opt, o, " ")
+    for (i = 1; i <= k; i++) if (o[i] in path) visit(path[o[i]])
+  }' "$moddir/modules.dep")
+: > "$root/vcan/modules.order"
+for rel in "${mods[@]}"; do
+  [[ $rel != MISSING* ]] || die "kernel $kver has no module ${rel#MISSING }.ko in $moddir/modules.dep"
   base=$(basename "$rel")
-  dst=$root/vcan/modules/${base%.ko*}.ko
+  base=${base%.ko*}.ko
   case "$rel" in
-  *.ko.xz) xz -dc "$moddir/$rel" > "$dst" ;;
-  *.ko.zst) zstd -qdc "$moddir/$rel" > "$dst" ;;
-  *.ko.gz) gzip -dc "$moddir/$rel" > "$dst" ;;
-  *) cp "$moddir/$rel" "$dst" ;;
+  *.ko.xz) xz -dc "$moddir/$rel" > "$root/vcan/modules/$base" ;;
+  *.ko.zst) zstd -qdc "$moddir/$rel" > "$root/vcan/modules/$base" ;;
+  *.ko.gz) gzip -dc "$moddir/$rel" > "$root/vcan/modules/$base" ;;
+  *) cp "$moddir/$rel" "$root/vcan/modules/$base" ;;
   esac
-  mod_order+=("${base%.ko*}.ko")
-}
-for m in "${modules_wanted[@]}"; do
-  rel=$(mod_path "$m")
-  [ -n "$rel" ] || die "kernel $kver has no module $m.ko in $moddir/modules.dep"
-  mod_add "$rel"
+  echo "$base" >> "$root/vcan/modules.order"
 done
-for m in "${modules_optional[@]}"; do
-  rel=$(mod_path "$m")
-  [ -z "$rel" ] || mod_add "$rel"
-done
-printf '%s\n' "${mod_order[@]}" > "$root/vcan/modules.order"
 
 # Guest configuration: environment, working directory, arguments (shell-quoted), debug switches.
 {
-  for e in "${guest_env[@]}"; do printf 'export %q\n' "$e"; done
-  printf 'export EDL_VCAN_MODE=vm EDL_VCAN_OUT=/tmp/edl-vcan-out\n'
+  printf 'export PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin\n'
+  printf 'export EDL_VCAN_MODE=vm EDL_VCAN_OUT=/tmp/edl-vcan-out EDL_VCAN_IFS="vcan0 vcan1"\n'
+  for e in "${guest_env[@]}" ${envs[@]+"${envs[@]}"}; do printf 'export %q\n' "$e"; done
   printf 'vcan_src=%q\n' "$src"
   printf 'vcan_guest=%q\n' "$guest"
   printf 'vcan_ro_dirs=%q\n' "$(for d in scenarios data tests; do [ -d "$src/$d" ] && printf '%s ' "$src/$d"; done)"
@@ -284,9 +278,20 @@ for d in $vcan_ro_dirs; do mount --bind "$d" "$d" && mount -o remount,bind,ro "$
 mkdir -p "$EDL_VCAN_OUT"
 cd "$vcan_src" || setup_fail "no $vcan_src"
 echo "EDL-VCAN-READY $(cut -d' ' -f1 /proc/uptime)"
-{ /bin/sh "$vcan_guest" "$@" < /dev/null; echo $? > /tmp/.edl-vcan-status; } 2>&1 |
-  while IFS= read -r l || [ -n "$l" ]; do printf 'EDL-VCAN| %s\n' "$l"; done
-status=$(cat /tmp/.edl-vcan-status 2>/dev/null || echo 1)
+mkfifo /tmp/.edl-vcan-output
+(while IFS= read -r l || [ -n "$l" ]; do printf 'EDL-VCAN| %s\n' "$l"; done < /tmp/.edl-vcan-output) &
+reader=$!
+/bin/sh "$vcan_guest" "$@" < /dev/null > /tmp/.edl-vcan-output 2>&1
+status=$?
+# Processes the script left running keep the output pipe open: name them, then end them.
+n=0
+while kill -0 "$reader" 2>/dev/null && [ "$n" -lt 20 ]; do sleep 0.1; n=$((n + 1)); done
+if kill -0 "$reader" 2>/dev/null; then
+  echo "EDL-VCAN| [run_in_vm] the script left processes running; killing them:"
+  ps -o pid,args | grep -vE '^ *(PID|1) |\[| /init$|ps -o|grep -vE' | sed 's/^/EDL-VCAN| [run_in_vm]   /'
+  kill -TERM -1 2>/dev/null; sleep 1; kill -KILL -1 2>/dev/null
+fi
+wait
 if [ "$status" != 0 ]; then
   dmesg | grep -E '[Oo]ut of memory|oom-kill|segfault|general protection|BUG|WARNING|Call Trace|Kernel panic' |
     tail -n 40 | sed 's/^/EDL-VCAN-KMSG|/'

@@ -9,3 +9,5 @@ endif()
 # edl-atmos-bench: ns per atmosphere evaluation per body (mean, perturbed, perturbation step).
 add_executable(edl-atmos-bench atmos_bench.c)
 target_link_libraries(edl-atmos-bench PRIVATE edl_atmos)
+add_executable(edl-aero-bench edl_aero_bench.c)
+target_link_libraries(edl-aero-bench PRIVATE edl_aero)

@@ -15,6 +15,7 @@
 #include "bus.h"
 #include "cli_bus.h"
 #include "edl_atmos.h"
+#include "edl_aero.h"
 #include "inproc_run.h"
 #include "run_common.h"
 #include "two_process_run.h"
@@ -31,6 +32,7 @@ static void usage(FILE *f)
           "                [--can-if IF] [--can-classic] [--can-log FILE] [--quiet]\n"
           "       edl validate SCENARIO\n"
           "       edl atmos BODY --alt-km FROM:TO:STEP [options] (edl atmos --help)\n"
+          "       edl aero MODEL --mach M --alpha-deg A [...] | --info   (edl aero --help)\n"
           "       edl --help | --version\n\n"
           "  run       fly the scenario: plant and flight software in lockstep, outputs\n"
           "            trajectory.csv, fsw.csv, summary.json in DIR (default out/<scenario>)\n"
@@ -130,6 +132,9 @@ int main(int argc, char **argv)
     int c;
     if (argc >= 2 && strcmp(argv[1], "atmos") == 0) {
         return edl_atmos_main(argc - 1, argv + 1, run_data_dir());
+    }
+    if (argc >= 2 && strcmp(argv[1], "aero") == 0) {
+        return edl_aero_main(argc - 1, argv + 1, run_data_dir());
     }
     while ((c = getopt_long(argc, argv, "ho:qV", longopts, NULL)) != -1) {
         switch (c) {

@@ -21,9 +21,9 @@
 #define PI 3.14159265358979323846
 
 /* 12 header bytes + body + 4 CRC bytes. Body: core i64 + 3 u32 + 2 f64 + u32 + 4 f64 (72);
- * pseudo-controller i64 + 2 f64 + 2 u32 (32); theoretical 16 f64 + 5 u32 (148); gravity
- * turn 9 f64 + 5 u32 (92). */
-#define IMAGE_BYTES 360u
+ * use_trim u32 (4); pseudo-controller i64 + 2 f64 + 2 u32 (32); theoretical 16 f64 + 5 u32
+ * (148); gravity turn 9 f64 + 5 u32 (92). */
+#define IMAGE_BYTES 364u
 
 static fsw_config_t mars_config(void)
 {
@@ -40,6 +40,7 @@ static fsw_config_t mars_config(void)
     c.polar_radius_m = 3376200.0;
     c.omega_radps = 7.088218e-5;
     c.g0_mps2 = 9.80665;
+    c.use_trim = 1u;
     return c;
 }
 
@@ -104,6 +105,7 @@ static void test_round_trip_bit_exact(void **state)
     assert_true(same_bits(out.polar_radius_m, in.polar_radius_m));
     assert_true(same_bits(out.omega_radps, in.omega_radps));
     assert_true(same_bits(out.g0_mps2, in.g0_mps2));
+    assert_int_equal(out.use_trim, in.use_trim);
 }
 
 static void test_negative_zero_survives(void **state)
