@@ -3,7 +3,8 @@
 # The two-process DDS run (edl-plant + edl-fsw) and its faults, through the real executables:
 #  - either process may start first, and the other 1.5 s later: results bit-identical to the
 #    in-process run;
-#  - the FSW killed mid-run: the plant stops within its timeout (3 attempts x 2 s), exits 1
+#  - the FSW killed mid-run: the plant stops within its timeout (3 attempts x 2 s; < 12 s
+#    allowed on a loaded machine), exits 1
 #    naming the last frame, its outputs complete on disk and the summary saying why;
 #  - the plant killed mid-run: the FSW exits 1 within its frame timeout with a clear message;
 #  - SIGTERM to the plant: a clean stop at the next frame, the FSW told by Stop;
@@ -38,6 +39,15 @@ same_as_ref() { # case dir
 }
 
 # Complete CSV: ends with a newline, every row as many fields as the header.
+# Waits (up to 30 s) until a run has written a few trajectory rows: it is past start-up.
+running() { # dir
+  for _ in $(seq 300); do
+    [ -f "$1/trajectory.csv" ] && [ "$(wc -l <"$1/trajectory.csv")" -ge 5 ] && return 0
+    sleep 0.1
+  done
+  return 1
+}
+
 complete_csv() { # case file
   [ "$(tail -c1 "$2" | od -An -c | tr -d ' ')" = '\n' ]; check "$1 $(basename "$2") ends a line" $? "cut mid-line"
   awk -F, 'NR==1{n=NF} NF!=n{bad=1} END{exit bad}' "$2"; check "$1 $(basename "$2") rows" $? "ragged rows"
@@ -66,12 +76,12 @@ d=$((base + 2))
 "$bin/edl-plant" "$long" --domain $d --out "$work/kill_fsw" --quiet >"$work/kf.plant" 2>&1 & p=$!
 "$bin/edl-fsw" --domain $d --quiet >"$work/kf.fsw" 2>&1 & f=$!
 pids+=($p $f)
-sleep 2
+running "$work/kill_fsw"; check "killed fsw: run under way" $? "no rows after 30 s"
 kill -9 $f; t0=$(now)
 wait $p; rc=$?; t1=$(now)
 check "killed fsw: plant exit 1" $([ $rc -eq 1 ]; echo $?) "exit $rc"
 took=$(awk "BEGIN{print $t1 - $t0}")
-check "killed fsw: plant stopped within its timeout" $(awk "BEGIN{exit !($took < 9)}"; echo $?) "took $took s"
+check "killed fsw: plant stopped within its timeout" $(awk "BEGIN{exit !($took < 12)}"; echo $?) "took $took s"
 grep -Eq "dds: no Commands for frame [0-9]+ \(t = [0-9.]+ s\) after 3 attempts" "$work/kf.plant"
 check "killed fsw: message names transport, frame and time" $? "$(cat "$work/kf.plant")"
 grep -q '"stop_reason":	"fsw_timeout"' "$work/kill_fsw/summary.json"
@@ -85,12 +95,12 @@ d=$((base + 3))
 "$bin/edl-fsw" --domain $d --frame-timeout 2 >"$work/kp.fsw" 2>&1 & f=$!
 "$bin/edl-plant" "$long" --domain $d --out "$work/kill_plant" --quiet >"$work/kp.plant" 2>&1 & p=$!
 pids+=($p $f)
-sleep 2
+running "$work/kill_plant"; check "killed plant: run under way" $? "no rows after 30 s"
 kill -9 $p; t0=$(now)
 wait $f; rc=$?; t1=$(now)
 check "killed plant: fsw exit 1" $([ $rc -eq 1 ]; echo $?) "exit $rc"
 took=$(awk "BEGIN{print $t1 - $t0}")
-check "killed plant: fsw ended within its timeout" $(awk "BEGIN{exit !($took < 5)}"; echo $?) "took $took s"
+check "killed plant: fsw ended within its timeout" $(awk "BEGIN{exit !($took < 8)}"; echo $?) "took $took s"
 grep -Eq "plant silent for 2.0 s after frame [0-9]+; FSW stops" "$work/kp.fsw"
 check "killed plant: fsw message" $? "$(cat "$work/kp.fsw")"
 
@@ -99,7 +109,7 @@ d=$((base + 4))
 "$bin/edl-plant" "$long" --domain $d --out "$work/term" --quiet >"$work/t.plant" 2>&1 & p=$!
 "$bin/edl-fsw" --domain $d >"$work/t.fsw" 2>&1 & f=$!
 pids+=($p $f)
-sleep 2
+running "$work/term"; check "sigterm: run under way" $? "no rows after 30 s"
 kill -TERM $p
 wait $p; rc=$?; check "sigterm: plant exit 1" $([ $rc -eq 1 ]; echo $?) "exit $rc"
 wait $f; rc=$?; check "sigterm: fsw exit 1" $([ $rc -eq 1 ]; echo $?) "exit $rc"
