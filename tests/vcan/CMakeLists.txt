@@ -12,6 +12,8 @@ set(EDL_VCAN_RUNNER ${CMAKE_CURRENT_SOURCE_DIR}/run_in_vm.sh)
 # read-only at their host paths, ARGS as its arguments and the source tree as working directory.
 # OUT_DIR receives what the script writes to $EDL_VCAN_OUT. TIMEOUT (default 240 s) is the
 # CTest limit; the VM gets 20 s less so that the harness, not CTest, reports a hang.
+# ENV entries are set for the guest script (in the VM it sees only the documented variables,
+# ASAN_OPTIONS/UBSAN_OPTIONS from the host, and these).
 function(edl_vcan_test)
   cmake_parse_arguments(V "" "NAME;GUEST_SCRIPT;OUT_DIR;TIMEOUT;MEM;SMP" "BINS;FILES;ARGS;ENV"
     ${ARGN})
@@ -46,8 +48,21 @@ function(edl_vcan_test)
     list(APPEND cmd -- ${V_ARGS})
   endif()
   add_test(NAME ${V_NAME} COMMAND ${cmd} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(${V_NAME} PROPERTIES LABELS vcan TIMEOUT ${V_TIMEOUT})
+  # The extracted kernel (see README.md) is cached in the build tree.
+  set_tests_properties(${V_NAME} PROPERTIES LABELS vcan TIMEOUT ${V_TIMEOUT}
+    ENVIRONMENT "EDL_VCAN_CACHE=${CMAKE_BINARY_DIR}/vcan-cache")
 endfunction()
 
 # The harness itself: CAN raw sockets, CAN FD, separate buses, candump/canplayer record/replay.
 edl_vcan_test(NAME vcan_smoke GUEST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/guest_smoke.sh)
+
+# The CAN transport (issue 4) inside the VM: CAN FD and classic runs bit-identical to inproc,
+# injected bad frames rejected and counted, a killed FSW, candump log replay, benchmark figures.
+if(EDL_WITH_CAN)
+  edl_vcan_test(NAME vcan_can_transport GUEST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/guest_can.sh
+    BINS $<TARGET_FILE:edl> $<TARGET_FILE:edl-plant> $<TARGET_FILE:edl-fsw>
+         $<TARGET_FILE:edl-candecode> $<TARGET_FILE:edl-can-pingpong>
+    ARGS ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:edl> $<TARGET_FILE:edl-candecode>
+         $<TARGET_FILE:edl-can-pingpong>
+    TIMEOUT 600)
+endif()

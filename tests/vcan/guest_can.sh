@@ -1,7 +1,7 @@
 #!/bin/sh
 # SPDX-License-Identifier: Apache-2.0
 # The CAN transport tests, run inside the vcan VM (tests/vcan/run_in_vm.sh) or natively on a
-# host with vcan0 and vcan1. POSIX sh (busybox ash). Checks, with outputs compared byte for byte
+# host with vcan0 and vcan1. POSIX sh. Checks, with outputs compared byte for byte
 # against the in-process run of the same scenario:
 #  1. CAN FD and 2. classic CAN runs (edl run --transport can) are bit-identical to inproc;
 #  3. frames injected on our identifiers with a bad CRC, a broken sequence and a wrong length
@@ -13,6 +13,7 @@
 #     sizes, and the bus time per FSW frame at 1 Mbit/s (classic) and 1/5 Mbit/s (FD).
 # Scenarios: tests/integration/fixtures/mer_short.yaml (2000 frames) and can_light.yaml, so the
 # emulated VM stays quick.
+# Runs under dash in the VM (tests/vcan/README.md).
 # usage: guest_can.sh SOURCE_DIR EDL_BIN_DIR EDL_CANDECODE EDL_CAN_PINGPONG
 #        (EDL_BIN_DIR holds edl, edl-plant and edl-fsw)
 src=$1
@@ -62,29 +63,38 @@ check "classic CAN run" $? "$(tail -3 "$work/classic.out")"
 same_as "classic CAN" "$work/ref" "$work/classic"
 grep -q '"frame_format":	"classic"' "$work/classic/summary.json"; check "classic summary" $? "no can section"
 
-# 3: corrupted frames on our identifiers: whole transfers with a bad CRC before the run
-# starts (a transfer of separate cansend calls could not stay whole among the run's frames),
-# then single bad frames while it goes on.
+# 3: corrupted frames on our identifiers. Whole transfers with a bad CRC reach a side while it
+# is idle (a transfer made of separate cansend calls cannot stay whole among a running
+# exchange's frames): an FSW alone, then a plant waiting for its FSW; single bad frames
+# (sequence, length) go in while the run goes on.
 section "injected bad frames"
+bad_sensors() { # a whole Sensors transfer (0x180..0x182: 64 + 64 + 48 bytes), wrong CRC
+  c=$(hex 1)
+  cansend vcan0 "180##1${c}$(hex 63)"; cansend vcan0 "181##1${c}$(hex 63)"; cansend vcan0 "182##1${c}$(hex 34)$(zeros 13)"
+}
+bad_commands() { # a whole Commands transfer (0x100..0x101: 64 + 48 bytes), wrong CRC
+  c=$(hex 1)
+  cansend vcan0 "100##1${c}$(hex 63)"; cansend vcan0 "101##1${c}$(hex 45)$(zeros 2)"
+}
+"$bin/edl-fsw" --transport can --can-if vcan0 --startup-timeout 3 >"$work/idle.fsw" 2>&1 &
+fsw=$!
+sleep 0.5
+bad_sensors; bad_sensors; bad_sensors
+wait $fsw
+grep -q "rejected 3 CRC" "$work/idle.fsw"; check "injection: an idle FSW rejects 3 bad-CRC transfers" $? "$(cat "$work/idle.fsw")"
+
+"$bin/edl-plant" "$mer" --transport can --can-if vcan0 --reply-timeout 0.2 --out "$work/inj" --quiet >"$work/inj.plant" 2>&1 &
+plant=$!
+sleep 0.5
+bad_commands; bad_commands; bad_commands
 "$bin/edl-fsw" --transport can --can-if vcan0 >"$work/inj.fsw" 2>&1 &
 fsw=$!
 sleep 0.3
-for i in 1 2 3; do
-  # to the FSW (Sensors 0x180..0x182: 64 + 64 + 48 bytes): a whole transfer, wrong CRC
-  c=$(hex 1)
-  cansend vcan0 "180##1${c}$(hex 63)"; cansend vcan0 "181##1${c}$(hex 63)"; cansend vcan0 "182##1${c}$(hex 34)$(zeros 13)"
-done
-"$bin/edl-plant" "$mer" --transport can --can-if vcan0 --reply-timeout 0.2 --out "$work/inj" --quiet >"$work/inj.plant" 2>&1 &
-plant=$!
-sleep 0.3
 i=0
 while [ $i -lt 8 ]; do
-  cansend vcan0 "181##1$(hex 64)"            # a middle frame alone: sequence
-  cansend vcan0 "180#0102030405060708"       # a classic frame on the FD link: length
-  # to the plant (Commands 0x100..0x101: 64 + 48 bytes): wrong CRC, wrong length
-  c=$(hex 1)
-  cansend vcan0 "100##1${c}$(hex 63)"; cansend vcan0 "101##1${c}$(hex 45)$(zeros 2)"
-  cansend vcan0 "101##1$(hex 8)"             # wrong length for the last frame
+  cansend vcan0 "181##1$(hex 64)"      # to the FSW: a middle frame alone (sequence)
+  cansend vcan0 "180#0102030405060708" # to the FSW: a classic frame on the FD link (length)
+  cansend vcan0 "101##1$(hex 8)"       # to the plant: a last frame of the wrong length
   sleep 0.05
   i=$((i + 1))
 done
@@ -93,14 +103,13 @@ wait $fsw; rc=$?; check "injection: fsw completes" $rc "exit $rc: $(tail -3 "$wo
 same_as "injection" "$work/ref" "$work/inj"
 p_crc=$(json_num "$work/inj/summary.json" crc)
 p_len=$(json_num "$work/inj/summary.json" length)
-check "injection: plant counted CRC rejects" $([ "${p_crc:-0}" -gt 0 ]; echo $?) "crc=$p_crc"
+check "injection: plant counted the 3 bad-CRC transfers" $([ "${p_crc:-0}" -ge 3 ]; echo $?) "crc=$p_crc"
 check "injection: plant counted length rejects" $([ "${p_len:-0}" -gt 0 ]; echo $?) "length=$p_len"
 f_line=$(grep "edl-fsw: can:" "$work/inj.fsw")
-f_crc=$(echo "$f_line" | sed -n 's/.*rejected \([0-9]*\) CRC.*/\1/p')
 f_seq=$(echo "$f_line" | sed -n 's/.* \([0-9]*\) sequence.*/\1/p')
 f_len=$(echo "$f_line" | sed -n 's/.* \([0-9]*\) length.*/\1/p')
-check "injection: fsw counted CRC, sequence and length rejects" \
-  $([ "${f_crc:-0}" -gt 0 ] && [ "${f_seq:-0}" -gt 0 ] && [ "${f_len:-0}" -gt 0 ]; echo $?) "$f_line"
+check "injection: fsw counted sequence and length rejects" \
+  $([ "${f_seq:-0}" -gt 0 ] && [ "${f_len:-0}" -gt 0 ]; echo $?) "$f_line"
 
 # 4: the FSW killed mid-run.
 section "killed FSW"
@@ -149,7 +158,7 @@ for mode in fd classic; do
   bus_us=$(json_num "$work/bench_$mode/summary.json" bus_time_per_fsw_frame_us)
   raw=$("$pingpong" vcan0 1000 $opt)
   raw_rate=$(echo "$raw" | awk '{for (i = 1; i <= NF; i++) if ($i == "trips/s") {print $(i-2); exit}}')
-  echo "bench: $mode lockstep $fps frames/s (round trip p50 $p50 us); $raw"
+  echo "bench: $mode lockstep $fps frames/s (round trip p50 $p50 us); $raw (emulated VM: figures vary several-fold with host load)"
   awk -v a="$fps" -v b="$raw_rate" -v m=$mode -v u="$bus_us" 'BEGIN{printf "bench: %s ratio %.0f %% of the raw round-trip rate; bus time %.1f us per FSW frame (%s)\n", m, 100*a/b, u, m=="fd" ? "1 Mbit/s arbitration, 5 Mbit/s data" : "1 Mbit/s"}'
 done
 
