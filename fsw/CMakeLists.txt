@@ -12,6 +12,7 @@ add_library(edl_fsw STATIC
   guidance/constant_bank/constant_bank.c
   guidance/theoretical/theoretical.c
   guidance/gravity_turn/gravity_turn.c
+  guidance/hypas/hypas.c
   control/bank_controller.c)
 target_include_directories(edl_fsw PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/core
@@ -20,6 +21,7 @@ target_include_directories(edl_fsw PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/guidance/constant_bank
   ${CMAKE_CURRENT_SOURCE_DIR}/guidance/theoretical
   ${CMAKE_CURRENT_SOURCE_DIR}/guidance/gravity_turn
+  ${CMAKE_CURRENT_SOURCE_DIR}/guidance/hypas
   ${CMAKE_CURRENT_SOURCE_DIR}/control)
 target_link_libraries(edl_fsw PUBLIC edl_fswlib ${MATH_LIB})
 

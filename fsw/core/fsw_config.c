@@ -100,6 +100,60 @@ static void decode_gravity_turn(byte_reader_t *c, fsw_config_t *cfg)
     cfg->gt_staging_mask = byte_get_u32(c);
 }
 
+static void encode_hypas(byte_writer_t *c, const fsw_config_t *cfg)
+{
+    byte_put_u32(c, cfg->hp_ac_phase);
+    byte_put_u32(c, cfg->hp_flag1);
+    byte_put_u32(c, cfg->hp_iflag_rev);
+    byte_put_u32(c, (uint32_t)cfg->hp_bnkdir);
+    byte_put_f64(c, cfg->hp_phi_no_wedge_rad);
+    byte_put_f64(c, cfg->hp_hsguid_m);
+    byte_put_f64(c, cfg->hp_lift_drag);
+    byte_put_f64(c, cfg->hp_beta_kgm2);
+    byte_put_f64(c, cfg->hp_gm_m3s2);
+    byte_put_f64(c, cfg->hp_target_apo_radius_m);
+    byte_put_f64(c, cfg->hp_target_inc_rad);
+    byte_put_f64(c, cfg->hp_capture_decel_mps2);
+    byte_put_f64(c, cfg->hp_cos_ref);
+    byte_put_f64(c, cfg->hp_gain_drag);
+    byte_put_f64(c, cfg->hp_gain_hdot);
+    byte_put_f64(c, cfg->hp_gain_hdot_exit);
+    byte_put_f64(c, cfg->hp_hdot_min_mps);
+    byte_put_f64(c, cfg->hp_rho_gain);
+    byte_put_f64(c, cfg->hp_hs_dh_min_m);
+    byte_put_f64(c, cfg->hp_bank_min_rad);
+    byte_put_f64(c, cfg->hp_bank_max_rad);
+    byte_put_f64(c, cfg->hp_corridor_c0_rad);
+    byte_put_f64(c, cfg->hp_corridor_c1_radpmps);
+}
+
+static void decode_hypas(byte_reader_t *c, fsw_config_t *cfg)
+{
+    cfg->hp_ac_phase = byte_get_u32(c);
+    cfg->hp_flag1 = byte_get_u32(c);
+    cfg->hp_iflag_rev = byte_get_u32(c);
+    cfg->hp_bnkdir = (int32_t)byte_get_u32(c);
+    cfg->hp_phi_no_wedge_rad = byte_get_f64(c);
+    cfg->hp_hsguid_m = byte_get_f64(c);
+    cfg->hp_lift_drag = byte_get_f64(c);
+    cfg->hp_beta_kgm2 = byte_get_f64(c);
+    cfg->hp_gm_m3s2 = byte_get_f64(c);
+    cfg->hp_target_apo_radius_m = byte_get_f64(c);
+    cfg->hp_target_inc_rad = byte_get_f64(c);
+    cfg->hp_capture_decel_mps2 = byte_get_f64(c);
+    cfg->hp_cos_ref = byte_get_f64(c);
+    cfg->hp_gain_drag = byte_get_f64(c);
+    cfg->hp_gain_hdot = byte_get_f64(c);
+    cfg->hp_gain_hdot_exit = byte_get_f64(c);
+    cfg->hp_hdot_min_mps = byte_get_f64(c);
+    cfg->hp_rho_gain = byte_get_f64(c);
+    cfg->hp_hs_dh_min_m = byte_get_f64(c);
+    cfg->hp_bank_min_rad = byte_get_f64(c);
+    cfg->hp_bank_max_rad = byte_get_f64(c);
+    cfg->hp_corridor_c0_rad = byte_get_f64(c);
+    cfg->hp_corridor_c1_radpmps = byte_get_f64(c);
+}
+
 static void encode_body(byte_writer_t *c, const fsw_config_t *cfg)
 {
     byte_put_i64(c, cfg->frame_period_ns);
@@ -121,6 +175,7 @@ static void encode_body(byte_writer_t *c, const fsw_config_t *cfg)
     byte_put_u32(c, (uint32_t)cfg->ctrl_idir);
     encode_theoretical(c, cfg);
     encode_gravity_turn(c, cfg);
+    encode_hypas(c, cfg);
 }
 
 static void decode_body(byte_reader_t *c, fsw_config_t *cfg)
@@ -144,6 +199,7 @@ static void decode_body(byte_reader_t *c, fsw_config_t *cfg)
     cfg->ctrl_idir = (int32_t)byte_get_u32(c);
     decode_theoretical(c, cfg);
     decode_gravity_turn(c, cfg);
+    decode_hypas(c, cfg);
 }
 
 size_t fsw_config_encode(const fsw_config_t *cfg, uint8_t *image, size_t cap)
@@ -258,13 +314,36 @@ static int gravity_turn_valid(const fsw_config_t *cfg)
            finite_in(cfg->gt_arm_velocity_mps, 0.0, 1e5);
 }
 
+static int hypas_valid(const fsw_config_t *cfg)
+{
+    const double pi = 3.14159265358979323846;
+    if (cfg->guidance_mode != (uint32_t)FSW_GUIDANCE_HYPAS) {
+        return 1;
+    }
+    return cfg->hp_ac_phase <= 2u && cfg->hp_flag1 <= 1u && cfg->hp_iflag_rev <= 1u &&
+           (cfg->hp_bnkdir == 1 || cfg->hp_bnkdir == -1) &&
+           finite_in(cfg->hp_phi_no_wedge_rad, 0.0, pi) && finite_in(cfg->hp_hsguid_m, 10.0, 1e6) &&
+           finite_in(cfg->hp_lift_drag, 0.01, 5.0) && finite_in(cfg->hp_beta_kgm2, 0.1, 1e5) &&
+           finite_in(cfg->hp_gm_m3s2, 1e3, 1e20) &&
+           finite_in(cfg->hp_target_apo_radius_m, cfg->eq_radius_m, 1e12) &&
+           finite_in(cfg->hp_target_inc_rad, 0.0, pi) &&
+           finite_in(cfg->hp_capture_decel_mps2, 1e-4, 1000.0) &&
+           finite_in(cfg->hp_cos_ref, -1.0, 1.0) && finite_in(cfg->hp_gain_drag, 0.0, 1e3) &&
+           finite_in(cfg->hp_gain_hdot, 0.0, 1e6) && finite_in(cfg->hp_gain_hdot_exit, 0.0, 1e6) &&
+           finite_in(cfg->hp_hdot_min_mps, 0.1, 1e4) && finite_in(cfg->hp_rho_gain, 1e-6, 1.0) &&
+           finite_in(cfg->hp_hs_dh_min_m, 1.0, 1e5) && finite_in(cfg->hp_bank_min_rad, 0.0, pi) &&
+           finite_in(cfg->hp_bank_max_rad, cfg->hp_bank_min_rad, pi) &&
+           finite_in(cfg->hp_corridor_c0_rad, 0.0, pi) &&
+           finite_in(cfg->hp_corridor_c1_radpmps, 0.0, 1.0);
+}
+
 fsw_config_status_t fsw_config_validate(const fsw_config_t *cfg)
 {
     const double pi = 3.14159265358979323846;
     int ok = controller_valid(cfg) && theoretical_valid(cfg) && gravity_turn_valid(cfg) &&
-             cfg->frame_period_ns > 0 && cfg->frame_period_ns <= 1000000000 &&
+             hypas_valid(cfg) && cfg->frame_period_ns > 0 && cfg->frame_period_ns <= 1000000000 &&
              cfg->telemetry_divisor >= 1u && cfg->guidance_divisor >= 1u &&
-             cfg->guidance_mode <= (uint32_t)FSW_GUIDANCE_THEORETICAL &&
+             cfg->guidance_mode <= (uint32_t)FSW_GUIDANCE_HYPAS &&
              finite_in(cfg->bank_cmd_rad, -pi, pi) &&
              finite_in(cfg->alpha_cmd_rad, -pi / 2, pi / 2) &&
              finite_in(cfg->eq_radius_m, 1.0e3, 1.0e9) &&

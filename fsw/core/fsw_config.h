@@ -12,15 +12,17 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define FSW_CONFIG_MAGIC     0x434C4445u /* bytes "EDLC" in little-endian order */
-#define FSW_CONFIG_VERSION    3u    /* 2: controller, theoretical and gravity turn; 3: use_trim */
+#define FSW_CONFIG_MAGIC   0x434C4445u /* bytes "EDLC" in little-endian order */
+#define FSW_CONFIG_VERSION 4u /* 2: controller, theoretical, gravity turn; 3: use_trim; 4: HYPAS   \
+                               */
 #define FSW_CONFIG_IMAGE_MAX  1024u /* bytes; the encoded image is smaller, checked at encode */
 #define FSW_CTRL_SUBSTEPS_MAX 1000u /* controller steps per base frame (loop bound) */
 
 typedef enum {
     FSW_GUIDANCE_NONE = 0,
     FSW_GUIDANCE_CONSTANT_BANK = 1,
-    FSW_GUIDANCE_THEORETICAL = 2 /* report §5.2.3 */
+    FSW_GUIDANCE_THEORETICAL = 2, /* report §5.2.3 */
+    FSW_GUIDANCE_HYPAS = 3        /* report §5.2.1 */
 } fsw_guidance_mode_t;
 typedef enum {
     FSW_CONTROLLER_PERFECT = 0,
@@ -98,6 +100,31 @@ typedef struct {
     double gt_profile_c1;       /* linear profile slope [per s] */
     double gt_arm_velocity_mps; /* the predictor runs below this speed */
     uint32_t gt_staging_mask;   /* staging requests raised at ignition */
+
+    /* ---- HYPAS aerocapture guidance (report Table 5.2.1.1, guidance notes §1) ---- */
+    uint32_t hp_ac_phase;          /* HP_AC_PHASE at start: 0 entry, 1 capture, 2 exit */
+    uint32_t hp_flag1;             /* HP_FLAG1 input: 1 limits the bank to [min, max] */
+    uint32_t hp_iflag_rev;         /* HP_IFLAG_REV at start (1: a reversal is in progress) */
+    int32_t hp_bnkdir;             /* initial bank side: 1 right, -1 left */
+    double hp_phi_no_wedge_rad;    /* HP_PHI_NO_WEDGE: bank flown in the entry phase */
+    double hp_hsguid_m;            /* HP_HSGUID: a-priori density scale height */
+    double hp_lift_drag;           /* C_L/C_D known to guidance */
+    double hp_beta_kgm2;           /* m/(C_D S) known to guidance (density estimator) */
+    double hp_gm_m3s2;             /* planet GM */
+    double hp_target_apo_radius_m; /* exit-orbit apoapsis radius to reach */
+    double hp_target_inc_rad;      /* target orbit inclination */
+    double hp_capture_decel_mps2;  /* entry -> capture when the drag exceeds this */
+    double hp_cos_ref;             /* cos(bank) of equilibrium glide at the reference drag */
+    double hp_gain_drag;           /* K_D: drag-error gain, dimensionless */
+    double hp_gain_hdot;           /* K_hdot capture [Pa s/m] */
+    double hp_gain_hdot_exit;      /* K_hdot exit [Pa s/m] */
+    double hp_hdot_min_mps;        /* floor of the climb rate in the exit drag-loss estimate */
+    double hp_rho_gain;            /* density filter gain (0, 1] */
+    double hp_hs_dh_min_m;         /* altitude change between scale-height updates */
+    double hp_bank_min_rad;        /* bank limits when HP_FLAG1 */
+    double hp_bank_max_rad;
+    double hp_corridor_c0_rad;     /* HP_AIMAX = c0 + c1 V, HP_AIMIN = -HP_AIMAX */
+    double hp_corridor_c1_radpmps; /* [rad/(m/s)] */
 } fsw_config_t;
 
 typedef enum {

@@ -94,6 +94,31 @@ static void fill_gravity_turn(const fsw_partition_t *p, const fsw_sensors_t *in,
     memcpy(tlm->gt_asmx_mps2, in->sensed_accel_pci_mps2, sizeof tlm->gt_asmx_mps2);
 }
 
+static void fill_hypas(const fsw_partition_t *p, fsw_telemetry_t *tlm)
+{
+    const hypas_output_t *hp = &p->guidance_out.hp;
+    tlm->hp_ac_phase = hp->ac_phase;
+    tlm->hp_flag1 = hp->flag1;
+    tlm->hp_iflag_rev = hp->iflag_rev;
+    tlm->hp_ibnknum = hp->ibnknum;
+    tlm->hp_bnk_sum = hp->bnk_sum;
+    tlm->hp_bnkcmd_rad = hp->bank_cmd_rad;
+    tlm->hp_cos_phi_cmd = hp->cos_phi_cmd;
+    tlm->hp_bnk_rate_radps = hp->bnk_rate_radps;
+    tlm->hp_phi_no_wedge_rad = hp->phi_no_wedge_rad;
+    tlm->hp_drag_ref_n = hp->drag_ref_n;
+    tlm->hp_rdot_ref_mps = hp->rdot_ref_mps;
+    tlm->hp_wedge_rad = hp->wedge_rad;
+    tlm->hp_cp1 = hp->cp1;
+    tlm->hp_cp2 = hp->cp2;
+    tlm->hp_cp3 = hp->cp3;
+    tlm->hp_aimin_rad = hp->aimin_rad;
+    tlm->hp_aimax_rad = hp->aimax_rad;
+    tlm->hp_rho_est_kgm3 = hp->rho_est_kgm3;
+    tlm->hp_hs_est_m = hp->hs_est_m;
+    tlm->hp_href_est_m = hp->href_est_m;
+}
+
 static void fill_telemetry(const fsw_partition_t *p, const fsw_sensors_t *in, fsw_telemetry_t *tlm)
 {
     memset(tlm, 0, sizeof *tlm);
@@ -112,6 +137,9 @@ static void fill_telemetry(const fsw_partition_t *p, const fsw_sensors_t *in, fs
     }
     if (p->cfg.terminal_mode == (uint32_t)FSW_TERMINAL_GRAVITY_TURN) {
         fill_gravity_turn(p, in, tlm);
+    }
+    if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_HYPAS) {
+        fill_hypas(p, tlm);
     }
 }
 

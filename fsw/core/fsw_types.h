@@ -95,6 +95,27 @@ typedef struct {
     double gt_velr_mps;       /* GT_VELR */
     double gt_mass_kg;        /* GT_MASS */
     double gt_asmx_mps2[3];   /* GT_ASMX1..3: sensed acceleration used (PCI) */
+    /* ---- HYPAS aerocapture guidance (report Table 5.2.1.2) ---- */
+    uint32_t hp_ac_phase;       /* HP_AC_PHASE: 0 entry, 1 capture, 2 exit */
+    uint32_t hp_flag1;          /* HP_FLAG1: bank limit acted */
+    uint32_t hp_iflag_rev;      /* HP_IFLAG_REV: reversal in progress */
+    uint32_t hp_ibnknum;        /* HP_IBNKNUM: reversal in progress (0: none) */
+    uint32_t hp_bnk_sum;        /* HP_BNK_SUM: reversals so far */
+    double hp_bnkcmd_rad;       /* HP_BNKCMD */
+    double hp_cos_phi_cmd;      /* HP_COS_PHI_CMD */
+    double hp_bnk_rate_radps;   /* HP_BNK_RATE */
+    double hp_phi_no_wedge_rad; /* HP_PHI_NO_WEDGE */
+    double hp_drag_ref_n;       /* HP_DRAG_REF */
+    double hp_rdot_ref_mps;     /* HP_RDOT_REF */
+    double hp_wedge_rad;        /* HP_WEDGE: inclination error */
+    double hp_cp1;              /* HP_CP1: equilibrium-glide cos(bank) term */
+    double hp_cp2;              /* HP_CP2: drag-error term */
+    double hp_cp3;              /* HP_CP3: radial-rate-error term */
+    double hp_aimin_rad;        /* HP_AIMIN */
+    double hp_aimax_rad;        /* HP_AIMAX */
+    double hp_rho_est_kgm3;     /* HP_RHO_EST */
+    double hp_hs_est_m;         /* HP_HS_EST */
+    double hp_href_est_m;       /* HP_HREF_EST */
 } fsw_telemetry_t;
 
 #endif

@@ -22,6 +22,8 @@ guidance_status_t guidance_init(guidance_state_t *st, const fsw_config_t *cfg)
     }
     case FSW_GUIDANCE_THEORETICAL:
         return theoretical_init(&st->theoretical, cfg) == 0 ? GUIDANCE_OK : GUIDANCE_E_CONFIG;
+    case FSW_GUIDANCE_HYPAS:
+        return hypas_init(&st->hypas, cfg) == 0 ? GUIDANCE_OK : GUIDANCE_E_CONFIG;
     }
     return GUIDANCE_E_MODE;
 }
@@ -45,6 +47,12 @@ guidance_status_t guidance_step(guidance_state_t *st, const nav_state_t *nav, fs
     case FSW_GUIDANCE_THEORETICAL:
         theoretical_step(&st->theoretical, nav, phase, &out->th);
         out->bank_cmd_rad = out->th.bank_cmd_rad;
+        out->alpha_cmd_rad = 0.0;
+        out->use_trim = 1u;
+        return GUIDANCE_OK;
+    case FSW_GUIDANCE_HYPAS:
+        hypas_step(&st->hypas, nav, &out->hp);
+        out->bank_cmd_rad = out->hp.bank_cmd_rad;
         out->alpha_cmd_rad = 0.0;
         out->use_trim = 1u;
         return GUIDANCE_OK;

@@ -4,7 +4,7 @@
  * enum selecting the active one (no function pointers inside the partition, STYLE P10-9).
  * Modes: none (wings level, zero alpha), constant_bank (report §5.2: the open-loop reference
  * every guidance is compared against) and theoretical (report §5.2.3), which follows the
- * sequencer's phase.
+ * sequencer's phase, and HYPAS aerocapture (report §5.2.1) with its own phases.
  */
 #ifndef EDL_GUIDANCE_H
 #define EDL_GUIDANCE_H
@@ -14,12 +14,14 @@
 #include "fsw_types.h"
 #include "nav.h"
 #include "theoretical.h"
+#include "hypas.h"
 
 typedef struct {
     double bank_cmd_rad;     /* bank angle asked of the controller */
     double alpha_cmd_rad;    /* angle of attack command */
     uint32_t use_trim;       /* 1: let the plant fly its trim alpha */
     theoretical_output_t th; /* theoretical mode internals (zero otherwise) */
+    hypas_output_t hp;       /* HYPAS internals (zero otherwise) */
 } guidance_output_t;
 
 typedef struct {
@@ -27,6 +29,7 @@ typedef struct {
     constant_bank_state_t constant_bank;
     uint32_t use_trim; /* constant_bank: from the table */
     theoretical_state_t theoretical;
+    hypas_state_t hypas;
 } guidance_state_t;
 
 typedef enum { GUIDANCE_OK = 0, GUIDANCE_E_MODE, GUIDANCE_E_CONFIG } guidance_status_t;

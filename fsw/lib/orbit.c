@@ -29,3 +29,29 @@ int orbit_from_state(double mu_m3s2, vec3_t r_m, vec3_t v_mps, orbit_elements_t 
     out->apoapsis_radius_m = e < 1.0 ? p / (1.0 - e) : INFINITY;
     return 0;
 }
+
+/* Vis-viva speed at radius r on an orbit of semi-major axis a. */
+static double vis_viva(double mu, double r, double a)
+{
+    return sqrt(fmax(mu * (2.0 / r - 1.0 / a), 0.0));
+}
+
+int orbit_correction_dv(double mu_m3s2, const orbit_elements_t *o, double ra_target_m,
+                        double rp_target_m, double di_rad, orbit_correction_t *out)
+{
+    if (o == NULL || out == NULL || !(mu_m3s2 > 0.0) || !(o->eccentricity < 1.0) ||
+        !(o->periapsis_radius_m > 0.0) || !(ra_target_m > 0.0) || !(rp_target_m > 0.0)) {
+        return -1;
+    }
+    double ra = o->apoapsis_radius_m;
+    double a1 = 0.5 * (ra + rp_target_m); /* after the apoapsis burn */
+    double a2 = 0.5 * (rp_target_m + ra_target_m);
+    double va1 = vis_viva(mu_m3s2, ra, a1);
+    out->periapsis_raise_mps = fabs(va1 - vis_viva(mu_m3s2, ra, o->semi_major_axis_m));
+    out->apoapsis_correction_mps =
+        fabs(vis_viva(mu_m3s2, rp_target_m, a2) - vis_viva(mu_m3s2, rp_target_m, a1));
+    out->plane_change_mps = 2.0 * va1 * sin(0.5 * fabs(di_rad));
+    out->total_mps =
+        out->periapsis_raise_mps + out->apoapsis_correction_mps + out->plane_change_mps;
+    return 0;
+}

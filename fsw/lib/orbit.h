@@ -22,4 +22,19 @@ typedef struct {
 /* 0 ok; -1 for a degenerate state (r = 0, mu <= 0, rectilinear h = 0). */
 int orbit_from_state(double mu_m3s2, vec3_t r_m, vec3_t v_mps, orbit_elements_t *out);
 
+/* Impulsive corrections from an elliptic orbit to a target (guidance notes §1, vis-viva):
+ * raise (or lower) the periapsis to rp* with a burn at the apoapsis, then correct the
+ * apoapsis to ra* with a burn at the new periapsis, and change the plane by di at the apoapsis
+ * after the first burn (2 v sin(di/2), not combined with the in-plane burns). */
+typedef struct {
+    double periapsis_raise_mps;
+    double apoapsis_correction_mps;
+    double plane_change_mps;
+    double total_mps;
+} orbit_correction_t;
+
+/* 0 ok; -1 if the orbit is not elliptic or a radius is not positive. */
+int orbit_correction_dv(double mu_m3s2, const orbit_elements_t *o, double ra_target_m,
+                        double rp_target_m, double di_rad, orbit_correction_t *out);
+
 #endif

@@ -38,8 +38,8 @@ typedef struct {
     double last_bank_sign;
     double wall_start_s, last_progress_s;
     timing_hist_t frame_round_trip;
-    uint32_t staging_request; /* latest Commands.staging_request */
-    double pending_drop_kg;   /* mass of staging events fired in this step */
+    uint32_t staging_request;            /* latest Commands.staging_request */
+    double pending_drop_kg;              /* mass of staging events fired in this step */
     bool envelope_fired[AERO_ENV_COUNT]; /* database envelope: first occurrence recorded */
     bool have_trim;                      /* trim_alpha/beta hold a solution */
     double trim_alpha_rad, trim_beta_rad;
@@ -408,6 +408,13 @@ static void finish_summary(run_t *r)
     s->have_orbit = (vacuum || exited) && orbit_from_state(ps->planet.gm_m3s2, r->state.r_m,
                                                            r->state.v_mps, &s->orbit) == 0;
     s->orbit_ref_radius_m = ps->planet.eq_radius_m;
+    const scenario_hypas_t *h = &ps->scenario.hypas;
+    s->have_correction =
+        h->active && s->have_orbit &&
+        orbit_correction_dv(ps->planet.gm_m3s2, &s->orbit,
+                            s->orbit_ref_radius_m + h->target_apo_alt_m,
+                            s->orbit_ref_radius_m + h->target_peri_alt_m,
+                            s->orbit.inclination_rad - h->target_inc_rad, &s->correction) == 0;
     s->ellipsoid = ps->env.ellipsoid;
     s->envelope_violations = aero_envelope_total(&ps->aero);
     s->have_aero_envelope = ps->aero.kind == AERO_DATABASE;

@@ -145,6 +145,35 @@ static void build_fsw_entry(const scenario_t *s, const planet_t *planet, fsw_con
     c->th_set_delaz_past_targ = g->set_delaz_past_targ ? 1u : 0u;
 }
 
+/* HYPAS aerocapture fields (report Table 5.2.1.1). */
+static void build_fsw_hypas(const scenario_t *s, const planet_t *planet, fsw_config_t *c)
+{
+    const scenario_hypas_t *h = &s->hypas;
+    c->hp_ac_phase = h->initial_phase;
+    c->hp_flag1 = h->limit_bank ? 1u : 0u;
+    c->hp_iflag_rev = h->iflag_rev ? 1u : 0u;
+    c->hp_bnkdir = h->bnkdir;
+    c->hp_phi_no_wedge_rad = h->phi_no_wedge_rad;
+    c->hp_hsguid_m = h->hsguid_m;
+    c->hp_lift_drag = h->lift_drag;
+    c->hp_beta_kgm2 = h->beta_kgm2;
+    c->hp_gm_m3s2 = planet->gm_m3s2;
+    c->hp_target_apo_radius_m = planet->eq_radius_m + h->target_apo_alt_m;
+    c->hp_target_inc_rad = h->target_inc_rad;
+    c->hp_capture_decel_mps2 = h->capture_decel_mps2;
+    c->hp_cos_ref = h->cos_ref;
+    c->hp_gain_drag = h->gain_drag;
+    c->hp_gain_hdot = h->gain_hdot;
+    c->hp_gain_hdot_exit = h->gain_hdot_exit;
+    c->hp_hdot_min_mps = h->hdot_min_mps;
+    c->hp_rho_gain = h->rho_gain;
+    c->hp_hs_dh_min_m = h->hs_dh_min_m;
+    c->hp_bank_min_rad = h->bank_min_rad;
+    c->hp_bank_max_rad = h->bank_max_rad;
+    c->hp_corridor_c0_rad = h->corridor_c0_rad;
+    c->hp_corridor_c1_radpmps = h->corridor_c1_radpmps;
+}
+
 /* Gravity-turn fields (report Table 5.2.3.3); defaults from the planet and the engines. */
 static void build_fsw_terminal(const scenario_t *s, const planet_t *planet, fsw_config_t *c)
 {
@@ -175,12 +204,15 @@ static void build_fsw_config(plant_setup_t *ps)
     c->telemetry_divisor = (uint32_t)s->output.frames_per_sample;
     c->guidance_divisor = 1u;
     static const fsw_guidance_mode_t modes[] = {FSW_GUIDANCE_NONE, FSW_GUIDANCE_CONSTANT_BANK,
-                                                FSW_GUIDANCE_THEORETICAL};
+                                                FSW_GUIDANCE_THEORETICAL, FSW_GUIDANCE_HYPAS};
     c->guidance_mode = (uint32_t)modes[s->fsw.guidance];
     c->bank_cmd_rad = s->fsw.bank_rad;
     c->alpha_cmd_rad = s->fsw.alpha_rad;
     build_fsw_entry(s, &ps->planet, c);
     build_fsw_terminal(s, &ps->planet, c);
+    if (s->hypas.active) {
+        build_fsw_hypas(s, &ps->planet, c);
+    }
     c->use_trim = s->fsw.use_trim ? 1u : 0u;
     c->eq_radius_m = ps->planet.eq_radius_m;
     c->polar_radius_m = ps->planet.polar_radius_m;

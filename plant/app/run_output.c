@@ -160,7 +160,10 @@ int run_output_open(run_output_t *o, const char *dir, char *err, size_t err_len)
           "th_guid_delaz_deg,th_bnkcmd_deg,th_lat_guid_init_deg,th_lon_guid_init_deg,"
           "th_drag_mps2,th_drag_ref_mps2,th_reversals,gt_mode,eta,gt_accel_cmd_mps2,"
           "gt_thrust_cmd_n,gt_alt_loss_m,gt_time_to_go_s,gt_prop_pred_kg,gt_altitude_m,"
-          "gt_velr_mps,gt_mass_kg,gt_asmx1_mps2,gt_asmx2_mps2,gt_asmx3_mps2\n",
+          "gt_velr_mps,gt_mass_kg,gt_asmx1_mps2,gt_asmx2_mps2,gt_asmx3_mps2,"
+          "hp_ac_phase,hp_flag1,hp_iflag_rev,hp_ibnknum,hp_bnk_sum,hp_bnkcmd_deg,hp_cos_phi_cmd,hp_"
+          "bnk_rate_dps,hp_phi_no_wedge_deg,hp_drag_ref_n,hp_rdot_ref_mps,hp_wedge_deg,hp_cp1,hp_"
+          "cp2,hp_cp3,hp_aimin_deg,hp_aimax_deg,hp_rho_est_kgm3,hp_hs_est_m,hp_href_est_m\n",
           o->fsw);
     return 0;
 }
@@ -189,10 +192,19 @@ void run_output_fsw(run_output_t *o, int64_t t_ns, const fsw_telemetry_t *t)
             t->th_guid_delaz_rad * RAD_TO_DEG, t->th_bnkcmd_rad * RAD_TO_DEG,
             t->th_lat_guid_init_rad * RAD_TO_DEG, t->th_lon_guid_init_rad * RAD_TO_DEG,
             t->th_drag_mps2, t->th_drag_ref_mps2, t->th_reversals);
-    fprintf(o->fsw, "%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+    fprintf(o->fsw, "%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,",
             t->gt_mode, t->eta, t->gt_accel_cmd_mps2, t->gt_thrust_cmd_n, t->gt_alt_loss_m,
             t->gt_time_to_go_s, t->gt_prop_pred_kg, t->gt_altitude_m, t->gt_velr_mps, t->gt_mass_kg,
             t->gt_asmx_mps2[0], t->gt_asmx_mps2[1], t->gt_asmx_mps2[2]);
+    fprintf(o->fsw,
+            "%u,%u,%u,%u,%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%."
+            "10g,%.10g,%.10g,%.10g\n",
+            t->hp_ac_phase, t->hp_flag1, t->hp_iflag_rev, t->hp_ibnknum, t->hp_bnk_sum,
+            t->hp_bnkcmd_rad * RAD_TO_DEG, t->hp_cos_phi_cmd, t->hp_bnk_rate_radps * RAD_TO_DEG,
+            t->hp_phi_no_wedge_rad * RAD_TO_DEG, t->hp_drag_ref_n, t->hp_rdot_ref_mps,
+            t->hp_wedge_rad * RAD_TO_DEG, t->hp_cp1, t->hp_cp2, t->hp_cp3,
+            t->hp_aimin_rad * RAD_TO_DEG, t->hp_aimax_rad * RAD_TO_DEG, t->hp_rho_est_kgm3,
+            t->hp_hs_est_m, t->hp_href_est_m);
 }
 
 static int close_one(FILE **f)

@@ -70,6 +70,38 @@ static void add_orbit(cJSON *root, const run_summary_t *s)
     cJSON_AddNumberToObject(j, "specific_energy_jkg", o->specific_energy_jkg);
 }
 
+/* HYPAS: outcome against the target orbit (captured, escape, impact or neither) and the
+ * corrections to reach it. */
+static void add_aerocapture(cJSON *root, const run_summary_t *s)
+{
+    const scenario_hypas_t *h = &s->scenario->hypas;
+    const double rad_to_deg = 180.0 / 3.14159265358979323846;
+    cJSON *j = cJSON_AddObjectToObject(root, "aerocapture");
+    const char *outcome = "in_atmosphere";
+    if (s->have_orbit) {
+        outcome = isfinite(s->orbit.apoapsis_radius_m) ? "captured" : "escape";
+    } else if (strcmp(s->stop_reason, "altitude_m") == 0) {
+        outcome = "impact";
+    }
+    cJSON_AddStringToObject(j, "outcome", outcome);
+    cJSON_AddNumberToObject(j, "target_apoapsis_alt_m", h->target_apo_alt_m);
+    cJSON_AddNumberToObject(j, "target_periapsis_alt_m", h->target_peri_alt_m);
+    cJSON_AddNumberToObject(j, "target_inclination_deg", h->target_inc_rad * rad_to_deg);
+    if (!s->have_correction) {
+        return;
+    }
+    double apo = s->orbit.apoapsis_radius_m - s->orbit_ref_radius_m;
+    cJSON_AddNumberToObject(j, "apoapsis_error_m", apo - h->target_apo_alt_m);
+    cJSON_AddNumberToObject(j, "apoapsis_error_pct",
+                            100.0 * (apo - h->target_apo_alt_m) / h->target_apo_alt_m);
+    cJSON_AddNumberToObject(j, "plane_error_deg",
+                            (s->orbit.inclination_rad - h->target_inc_rad) * rad_to_deg);
+    cJSON_AddNumberToObject(j, "dv_periapsis_raise_mps", s->correction.periapsis_raise_mps);
+    cJSON_AddNumberToObject(j, "dv_apoapsis_correction_mps", s->correction.apoapsis_correction_mps);
+    cJSON_AddNumberToObject(j, "dv_plane_change_mps", s->correction.plane_change_mps);
+    cJSON_AddNumberToObject(j, "dv_total_mps", s->correction.total_mps);
+}
+
 static void add_counters(cJSON *root, const run_summary_t *s)
 {
     cJSON_AddNumberToObject(root, "bank_reversals", s->bank_reversals);
@@ -236,6 +268,9 @@ static cJSON *build(const run_summary_t *s)
     }
     add_counters(root, s);
     add_gnc(root, s);
+    if (s->scenario->hypas.active) {
+        add_aerocapture(root, s);
+    }
     if (s->have_final && s->scenario->fsw.guidance == SCN_GUIDANCE_THEORETICAL) {
         add_target(root, s);
     }

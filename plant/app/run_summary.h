@@ -40,7 +40,9 @@ typedef struct {
     bool have_orbit;
     orbit_elements_t orbit;
     double orbit_ref_radius_m; /* altitudes of apsides above this radius */
-    ellipsoid_t ellipsoid;     /* for the target miss distance */
+    bool have_correction;      /* HYPAS: an elliptic exit scored against the target orbit */
+    orbit_correction_t correction;
+    ellipsoid_t ellipsoid; /* for the target miss distance */
     uint32_t bank_reversals;
     double propellant_used_kg;          /* mass the engines burned (state mass change) */
     double propellant_flow_integral_kg; /* sum of T dt / (g0 Isp): the bookkeeping check */

@@ -115,6 +115,7 @@ const char *const SCN_GNC_GUIDANCE_KEYS[] = {"mode",
                                              "target",
                                              "crossrange_offset_m",
                                              "delaz_deadband_deg",
+                                             "hypas",
                                              NULL};
 
 void scn_gnc_not_theoretical(const scn_map_t *g)

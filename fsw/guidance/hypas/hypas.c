@@ -1,0 +1,192 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * HYPAS aerocapture guidance (see hypas.h for the law and its sources). Embedded-safe.
+ */
+#include "hypas.h"
+
+#include <math.h>
+#include <stddef.h>
+
+static double clip(double x, double lo, double hi)
+{
+    return fmax(lo, fmin(hi, x));
+}
+
+int hypas_init(hypas_state_t *st, const fsw_config_t *cfg)
+{
+    if (st == NULL || cfg == NULL || cfg->guidance_mode != (uint32_t)FSW_GUIDANCE_HYPAS) {
+        return -1;
+    }
+    st->cfg = *cfg;
+    st->phase = cfg->hp_ac_phase;
+    st->bank_sign = cfg->hp_bnkdir < 0 ? -1.0 : 1.0;
+    st->iflag_rev = cfg->hp_iflag_rev;
+    st->ibnknum = 0u;
+    st->bnk_sum = 0u;
+    st->rdot_ref_mps = 0.0;
+    st->bank_cmd_rad = st->bank_sign * cfg->hp_phi_no_wedge_rad;
+    st->density.rho_kgm3 = 0.0;
+    st->density.hs_m = cfg->hp_hsguid_m;
+    st->density.h_last_m = 0.0;
+    st->density.rho_last_kgm3 = 0.0;
+    st->density.valid = false;
+    return 0;
+}
+
+double hypas_eq_glide_cos(double lift_drag, double g_mps2, double v_mps, double r_m, double d_mps2)
+{
+    return (g_mps2 - v_mps * v_mps / r_m) / (lift_drag * fmax(d_mps2, 1e-9));
+}
+
+double hypas_exit_rdot_ref(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
+                           double d_mps2, double hs_m, bool *feasible)
+{
+    double mu = cfg->hp_gm_m3s2, ra = cfg->hp_target_apo_radius_m;
+    double v = fmax(v_mps - d_mps2 * hs_m / fmax(rdot_mps, cfg->hp_hdot_min_mps), 0.0);
+    double inv_a = 2.0 / r_m - v * v / mu;
+    bool ok = inv_a > 0.0 && 2.0 / inv_a - r_m <= ra;
+    if (feasible != NULL) {
+        *feasible = ok;
+    }
+    if (!ok) {
+        return 0.0;
+    }
+    double a = 1.0 / inv_a;
+    double e = ra / a - 1.0;
+    double h = sqrt(fmax(mu * a * (1.0 - e * e), 0.0));
+    double cos_gamma = clip(h / (r_m * fmax(v, 1.0)), -1.0, 1.0);
+    return v * sin(acos(cos_gamma));
+}
+
+void hypas_density_update(const fsw_config_t *cfg, hypas_density_t *est, double d_mps2,
+                          double v_rel_mps, double alt_m)
+{
+    double rho = 2.0 * cfg->hp_beta_kgm2 * d_mps2 / fmax(v_rel_mps * v_rel_mps, 1.0);
+    if (!est->valid) {
+        est->rho_kgm3 = rho;
+        est->rho_last_kgm3 = rho;
+        est->h_last_m = alt_m;
+        est->valid = true;
+        return;
+    }
+    est->rho_kgm3 += cfg->hp_rho_gain * (rho - est->rho_kgm3);
+    double dh = alt_m - est->h_last_m;
+    if (fabs(dh) >= cfg->hp_hs_dh_min_m && est->rho_kgm3 > 0.0 && est->rho_last_kgm3 > 0.0) {
+        double ratio = log(est->rho_kgm3 / est->rho_last_kgm3);
+        if (fabs(ratio) > 1e-9) {
+            double hs = -dh / ratio;
+            if (hs >= 0.25 * cfg->hp_hsguid_m && hs <= 4.0 * cfg->hp_hsguid_m) {
+                est->hs_m = hs;
+            }
+        }
+        est->h_last_m = alt_m;
+        est->rho_last_kgm3 = est->rho_kgm3;
+    }
+}
+
+void hypas_lateral(hypas_state_t *st, double wedge_rad, double aimax_rad, double vz_mps)
+{
+    bool outside = fabs(wedge_rad) > aimax_rad;
+    if (!outside) {
+        st->iflag_rev = 0u;
+        st->ibnknum = 0u;
+        return;
+    }
+    double di_sign = -st->bank_sign * vz_mps; /* sign of di/dt on the current side */
+    if (st->iflag_rev == 0u && wedge_rad * di_sign > 0.0) {
+        st->bank_sign = -st->bank_sign;
+        st->bnk_sum++;
+        st->ibnknum = st->bnk_sum;
+        st->iflag_rev = 1u;
+    }
+}
+
+/* Vertical channel: cos(bank) of the active phase; fills CP1..3 and the references. */
+static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypas_output_t *out)
+{
+    const fsw_config_t *c = &st->cfg;
+    double r = nav->radius_m, v = vec3_norm(nav->vel_pci_mps);
+    double rdot = vec3_dot(nav->pos_pci_m, nav->vel_pci_mps) / r;
+    double g = c->hp_gm_m3s2 / (r * r);
+    double q = fmax(c->hp_beta_kgm2 * d, 1e-6); /* q = beta D */
+    double d_ref = fmax((g - v * v / r) / (c->hp_lift_drag * c->hp_cos_ref), 0.0);
+    bool feasible = false;
+    double climb = fmax(rdot, st->rdot_ref_mps);
+    double rdot_ref = hypas_exit_rdot_ref(c, r, v, climb, d, st->density.hs_m, &feasible);
+    st->rdot_ref_mps = rdot_ref;
+    if (st->phase == (uint32_t)HYPAS_CAPTURE && feasible) {
+        st->phase = (uint32_t)HYPAS_EXIT;
+    }
+    out->cp1 = hypas_eq_glide_cos(c->hp_lift_drag, g, v, r, d);
+    out->drag_ref_n = d_ref * nav->mass_kg;
+    if (st->phase == (uint32_t)HYPAS_CAPTURE) {
+        out->rdot_ref_mps = 0.0;
+        out->cp2 = c->hp_gain_drag * (d - d_ref) / fmax(d, 1e-9);
+        out->cp3 = -c->hp_gain_hdot * rdot / q;
+    } else {
+        out->rdot_ref_mps = rdot_ref;
+        out->cp2 = 0.0;
+        out->cp3 = -c->hp_gain_hdot_exit * (rdot - rdot_ref) / q;
+    }
+    if (st->density.valid && d_ref > 0.0) {
+        double v_rel = fmax(nav->velocity_mps, 1.0);
+        double rho_ref = 2.0 * c->hp_beta_kgm2 * d_ref / (v_rel * v_rel);
+        out->href_est_m =
+            nav->geodetic.alt_m + st->density.hs_m * log(st->density.rho_kgm3 / rho_ref);
+    }
+    return clip(out->cp1 + out->cp2 + out->cp3, -1.0, 1.0);
+}
+
+/* Bank magnitude from cos(bank), limited when HP_FLAG1. */
+static double limited_bank(const fsw_config_t *c, double cos_cmd, uint32_t *flag1)
+{
+    double bank = acos(cos_cmd);
+    *flag1 = 0u;
+    if (c->hp_flag1 != 0u && (bank < c->hp_bank_min_rad || bank > c->hp_bank_max_rad)) {
+        bank = clip(bank, c->hp_bank_min_rad, c->hp_bank_max_rad);
+        *flag1 = 1u;
+    }
+    return bank;
+}
+
+void hypas_step(hypas_state_t *st, const nav_state_t *nav, hypas_output_t *out)
+{
+    const fsw_config_t *c = &st->cfg;
+    double cycle_s = (double)c->frame_period_ns * 1e-9 * (double)c->guidance_divisor;
+    double d = nav->sensed_accel_mps2 / sqrt(1.0 + c->hp_lift_drag * c->hp_lift_drag);
+    bool in_atmosphere = d >= c->hp_capture_decel_mps2;
+    double prev = st->bank_cmd_rad;
+    hypas_output_t o = {0};
+    if (in_atmosphere) {
+        hypas_density_update(c, &st->density, d, nav->velocity_mps, nav->geodetic.alt_m);
+        if (st->phase == (uint32_t)HYPAS_ENTRY) {
+            st->phase = (uint32_t)HYPAS_CAPTURE;
+        }
+    }
+    vec3_t h = vec3_cross(nav->pos_pci_m, nav->vel_pci_mps);
+    double inc = acos(clip(h.z / fmax(vec3_norm(h), 1e-9), -1.0, 1.0));
+    o.wedge_rad = inc - c->hp_target_inc_rad;
+    o.aimax_rad = c->hp_corridor_c0_rad + c->hp_corridor_c1_radpmps * nav->velocity_mps;
+    o.aimin_rad = -o.aimax_rad;
+    double mag = c->hp_phi_no_wedge_rad;
+    if (in_atmosphere && st->phase != (uint32_t)HYPAS_ENTRY) {
+        mag = limited_bank(c, vertical(st, nav, d, &o), &o.flag1);
+        hypas_lateral(st, o.wedge_rad, o.aimax_rad, nav->vel_pci_mps.z);
+        st->bank_cmd_rad = st->bank_sign * mag;
+    } else if (st->phase == (uint32_t)HYPAS_ENTRY) {
+        st->bank_cmd_rad = st->bank_sign * mag;
+    } else {
+        mag = fabs(st->bank_cmd_rad); /* out of the sensible atmosphere: hold */
+    }
+    o.ac_phase = st->phase;
+    o.iflag_rev = st->iflag_rev;
+    o.ibnknum = st->ibnknum;
+    o.bnk_sum = st->bnk_sum;
+    o.phi_no_wedge_rad = mag;
+    o.bank_cmd_rad = st->bank_cmd_rad;
+    o.cos_phi_cmd = cos(st->bank_cmd_rad);
+    o.bnk_rate_radps = (st->bank_cmd_rad - prev) / cycle_s;
+    o.rho_est_kgm3 = st->density.rho_kgm3;
+    o.hs_est_m = st->density.hs_m;
+    *out = o;
+}

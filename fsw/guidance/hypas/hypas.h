@@ -1,0 +1,111 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * HYPAS, the Hybrid Predictor-corrector Aerocapture Scheme (report §5.2.1, Tables 5.2.1.1-2;
+ * Cerimele & Gamble, AIAA 85-0348). Analytic and non-iterative; one pass per guidance cycle.
+ *
+ * Phases (HP_AC_PHASE): 0 entry (fly HP_PHI_NO_WEDGE until the drag exceeds the capture
+ * level), 1 capture, 2 exit. Vertical channel, with D the drag acceleration from the sensed
+ * acceleration, D = |a_s| / sqrt(1 + (L/D)^2), V and r inertial:
+ *   capture: cos(bank) = CP1 + CP2 + CP3,
+ *     CP1 = cos(bank_eq) = (g - V^2/r) / ((L/D) D)           equilibrium glide
+ *     CP2 = K_D (D - D_ref) / D                              drag error (= K_q (q - q_ref)/q)
+ *     CP3 = -K_hdot (rdot - rdot_ref) / q, rdot_ref = 0      radial-rate error
+ *     D_ref = (g - V^2/r) / ((L/D) cos_ref)                  updated every cycle: the drag
+ *       at which equilibrium glide needs cos(bank) = cos_ref (e.g. -0.75, 75 % lift down).
+ *   capture -> exit once a level exit now would leave with an apoapsis at or below target,
+ *     2 a - r <= r_at, a from vis-viva with the speed less the drag still to come.
+ *   exit: cos(bank) = CP1 - K_hdot,exit (rdot - rdot_ref) / q, the reference radial rate
+ *     from Kepler at the current radius (guidance notes §1, reconstruction): speed after the
+ *     remaining drag loss V' = V - D H / max(rdot, rdot_ref,prev, rdot_min) (exponential atmosphere,
+  *     constant climb at the larger of the current and last reference rates), a = 1 / (2/r - V'^2/mu), e = r_at/a - 1, h = sqrt(mu a (1 - e^2)),
+ *     gamma = acos(h / (r V')), rdot_ref = V' sin(gamma). Below the capture drag level on the
+ *     way out the last command is held.
+ * Density and scale height on board: rho = 2 beta D / V_rel^2 filtered with gain k, H from
+ * two estimates at least dh_min apart, H = -dh / ln(rho2/rho1) (kept within 1/4..4 HP_HSGUID);
+ * HP_HREF_EST = h + H ln(rho / rho_ref), the altitude of the reference drag.
+ * Lateral channel: wedge = i - i_t (signed inclination error); corridor HP_AIMAX = c0 + c1 V_rel,
+ * HP_AIMIN = -HP_AIMAX; the bank side reverses when the wedge is outside the corridor and the
+ * current side drives it further out (a bank to the right changes cos i as +v_z). HP_IFLAG_REV
+ * is 1 from a reversal until the wedge is back in the corridor. With HP_FLAG1 the bank
+ * magnitude is limited to [bank_min, bank_max] to keep lateral authority.
+ * The POST2 source was not available: this is a reconstruction from the report and the
+ * public descriptions; the exit-phase targeting is ours.
+ */
+#ifndef EDL_HYPAS_H
+#define EDL_HYPAS_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "fsw_config.h"
+#include "nav.h"
+
+typedef enum { HYPAS_ENTRY = 0, HYPAS_CAPTURE = 1, HYPAS_EXIT = 2 } hypas_phase_t;
+
+typedef struct {
+    double rho_kgm3; /* HP_RHO_EST */
+    double hs_m;     /* HP_HS_EST */
+    double h_last_m; /* altitude of the last scale-height update */
+    double rho_last_kgm3;
+    bool valid; /* at least one density measurement */
+} hypas_density_t;
+
+typedef struct {
+    fsw_config_t cfg;
+    uint32_t phase;   /* HP_AC_PHASE */
+    double bank_sign; /* +1 right, -1 left */
+    uint32_t iflag_rev;
+    uint32_t ibnknum;
+    uint32_t bnk_sum;
+    double bank_cmd_rad; /* last command (held on the way out) */
+    double rdot_ref_mps; /* last exit reference: the climb rate of the drag-loss estimate */
+    hypas_density_t density;
+} hypas_state_t;
+
+typedef struct {
+    uint32_t ac_phase;       /* HP_AC_PHASE */
+    uint32_t flag1;          /* HP_FLAG1: 1 when the bank limit acted this cycle */
+    uint32_t iflag_rev;      /* HP_IFLAG_REV */
+    uint32_t ibnknum;        /* HP_IBNKNUM: number of the reversal in progress (0: none) */
+    uint32_t bnk_sum;        /* HP_BNK_SUM */
+    double bank_cmd_rad;     /* HP_BNKCMD */
+    double cos_phi_cmd;      /* HP_COS_PHI_CMD */
+    double bnk_rate_radps;   /* HP_BNK_RATE: change of the command over the cycle */
+    double phi_no_wedge_rad; /* HP_PHI_NO_WEDGE: bank magnitude before the lateral logic */
+    double drag_ref_n;       /* HP_DRAG_REF */
+    double rdot_ref_mps;     /* HP_RDOT_REF */
+    double wedge_rad;        /* HP_WEDGE */
+    double cp1, cp2, cp3;    /* HP_CP1..3 (cos(bank) terms) */
+    double aimin_rad;        /* HP_AIMIN */
+    double aimax_rad;        /* HP_AIMAX */
+    double rho_est_kgm3;     /* HP_RHO_EST */
+    double hs_est_m;         /* HP_HS_EST */
+    double href_est_m;       /* HP_HREF_EST */
+} hypas_output_t;
+
+/* 0 ok; -1 on bad configuration (not HYPAS mode). */
+int hypas_init(hypas_state_t *st, const fsw_config_t *cfg);
+
+/* Equilibrium-glide cos(bank) for drag acceleration d, gravity g, inertial speed v at
+ * radius r (not clipped). */
+double hypas_eq_glide_cos(double lift_drag, double g_mps2, double v_mps, double r_m,
+                          double d_mps2);
+
+/* Exit-phase reference radial rate for target apoapsis radius ra at radius r, inertial speed v,
+ * drag d, scale height hs and radial rate rdot; 0 when even a level exit overshoots the
+ * target. *feasible (may be NULL) tells whether 2a - r <= ra. */
+double hypas_exit_rdot_ref(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
+                           double d_mps2, double hs_m, bool *feasible);
+
+/* One density / scale-height measurement (drag d, relative speed v, altitude h). */
+void hypas_density_update(const fsw_config_t *cfg, hypas_density_t *est, double d_mps2,
+                          double v_rel_mps, double alt_m);
+
+/* Lateral logic: reverses st->bank_sign when the wedge leaves [aimin, aimax] with the bank
+ * driving it out; vz_mps is the inertial velocity's polar component. */
+void hypas_lateral(hypas_state_t *st, double wedge_rad, double aimax_rad, double vz_mps);
+
+/* One guidance cycle. */
+void hypas_step(hypas_state_t *st, const nav_state_t *nav, hypas_output_t *out);
+
+#endif
