@@ -1,0 +1,195 @@
+/* SPDX-License-Identifier: Apache-2.0
+ * test_hypas.c - cmocka tests of HYPAS aerocapture guidance (report §5.2.1, guidance notes §1)
+ * and of the orbit tools it relies on: the equilibrium-glide bank against the force balance;
+ * orbit elements from a state vector against Kepler; the exit-phase reference radial rate
+ * against the orbit it should produce; the density / scale-height estimator on sensed
+ * accelerations synthesised from an exponential atmosphere; the bank reversal triggered on the
+ * cycle the wedge leaves the corridor; the correction dV against a Hohmann transfer.
+ */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "hypas.h"
+#include "orbit.h"
+
+#define PI       3.14159265358979323846
+#define D2R      (PI / 180.0)
+#define GM_TITAN 8.978e12 /* m^3/s^2 */
+#define R_TITAN  2575000.0
+
+static fsw_config_t hp_table(void)
+{
+    fsw_config_t c;
+    memset(&c, 0, sizeof c);
+    c.frame_period_ns = 100000000;
+    c.guidance_divisor = 1u;
+    c.guidance_mode = (uint32_t)FSW_GUIDANCE_HYPAS;
+    c.eq_radius_m = R_TITAN;
+    c.polar_radius_m = R_TITAN;
+    c.hp_bnkdir = 1;
+    c.hp_hsguid_m = 40000.0;
+    c.hp_lift_drag = 0.25;
+    c.hp_beta_kgm2 = 90.0;
+    c.hp_gm_m3s2 = GM_TITAN;
+    c.hp_target_apo_radius_m = R_TITAN + 1.7e6;
+    c.hp_capture_decel_mps2 = 0.05;
+    c.hp_cos_ref = -0.75;
+    c.hp_gain_drag = 3.0;
+    c.hp_gain_hdot = 30.0;
+    c.hp_gain_hdot_exit = 30.0;
+    c.hp_hdot_min_mps = 400.0;
+    c.hp_rho_gain = 1.0;
+    c.hp_hs_dh_min_m = 1000.0;
+    c.hp_bank_max_rad = PI;
+    c.hp_corridor_c0_rad = 0.5 * D2R;
+    c.hp_corridor_c1_radpmps = 0.3 * D2R / 1000.0;
+    return c;
+}
+
+/* Level flight: the lift's vertical component (L/D) D cos(bank) balances gravity less the
+ * centrifugal relief, so the vertical acceleration from gravity, centrifugal and lift is 0. */
+static void test_equilibrium_glide_bank(void **state)
+{
+    (void)state;
+    double g = 1.35, v = 6000.0, r = R_TITAN + 300e3, d = 12.0, ld = 0.25;
+    double c = hypas_eq_glide_cos(ld, g, v, r, d);
+    double vertical = -g + v * v / r + ld * d * c;
+    print_message("  cos(bank_eq) %.6f, vertical residual %.3e m/s^2\n", c, vertical);
+    assert_true(fabs(vertical) < 1e-12);
+    assert_true(c < 0.0); /* super-circular: lift down */
+    /* sub-circular speed needs lift up */
+    assert_true(hypas_eq_glide_cos(ld, g, 1000.0, r, d) > 0.0);
+}
+
+/* A state at periapsis of a known ellipse: elements back, and the apsides by Kepler. */
+static void test_orbit_elements_vs_kepler(void **state)
+{
+    (void)state;
+    double rp = R_TITAN + 300e3, ra = R_TITAN + 1.7e6, a = 0.5 * (rp + ra);
+    double vp = sqrt(GM_TITAN * (2.0 / rp - 1.0 / a));
+    double inc = 30.0 * D2R;
+    vec3_t r = {rp, 0.0, 0.0}, v = {0.0, vp * cos(inc), vp * sin(inc)};
+    orbit_elements_t o;
+    assert_int_equal(orbit_from_state(GM_TITAN, r, v, &o), 0);
+    print_message("  a %.3f m (%.3f), ra %.3f m (%.3f), i %.9f deg\n", o.semi_major_axis_m, a,
+                  o.apoapsis_radius_m, ra, o.inclination_rad / D2R);
+    assert_true(fabs(o.semi_major_axis_m - a) < 1e-6 * a);
+    assert_true(fabs(o.apoapsis_radius_m - ra) < 1e-6 * ra);
+    assert_true(fabs(o.periapsis_radius_m - rp) < 1e-6 * rp);
+    assert_true(fabs(o.inclination_rad - inc) < 1e-12);
+    assert_true(fabs(o.eccentricity - (ra - rp) / (ra + rp)) < 1e-9);
+}
+
+/* Exit phase: without drag (d = 0) the reference radial rate must put the vehicle on an orbit
+ * whose apoapsis is the target: flying rdot_ref at that speed and radius reproduces it. */
+static void test_exit_rdot_ref_hits_target(void **state)
+{
+    (void)state;
+    fsw_config_t c = hp_table();
+    double r = R_TITAN + 400e3, v = 1700.0;
+    bool feasible = false;
+    double rdot = hypas_exit_rdot_ref(&c, r, v, 0.0, 0.0, 40000.0, &feasible);
+    assert_true(feasible);
+    double vt = sqrt(v * v - rdot * rdot);
+    vec3_t rv = {r, 0.0, 0.0}, vv = {rdot, vt, 0.0};
+    orbit_elements_t o;
+    assert_int_equal(orbit_from_state(GM_TITAN, rv, vv, &o), 0);
+    print_message("  rdot_ref %.3f m/s -> apoapsis %.3f m (target %.3f m)\n", rdot,
+                  o.apoapsis_radius_m, c.hp_target_apo_radius_m);
+    assert_true(fabs(o.apoapsis_radius_m - c.hp_target_apo_radius_m) < 1e-6 * r);
+    /* Too energetic for the target even when level: infeasible, reference 0 */
+    rdot = hypas_exit_rdot_ref(&c, r, 2300.0, 0.0, 0.0, 40000.0, &feasible);
+    assert_false(feasible);
+    assert_true(rdot == 0.0);
+    /* Drag still to come lowers the exit speed, so a steeper climb is asked for */
+    double with_drag = hypas_exit_rdot_ref(&c, r, v + 50.0, 0.0, 1.0, 40000.0, &feasible);
+    double no_drag = hypas_exit_rdot_ref(&c, r, v + 50.0, 0.0, 0.0, 40000.0, &feasible);
+    assert_true(with_drag > no_drag);
+}
+
+/* Density estimator: sensed drag synthesised from rho = rho0 exp(-h/H) at a known beta gives
+ * back rho (exactly with gain 1) and the scale height after the first dh_min of descent. */
+static void test_density_estimator(void **state)
+{
+    (void)state;
+    fsw_config_t c = hp_table();
+    hypas_density_t est = {0};
+    est.hs_m = c.hp_hsguid_m;
+    const double rho0 = 5.0, hs = 47000.0, v = 6000.0;
+    double rho = 0.0;
+    for (int i = 0; i <= 60; i++) {
+        double h = 500e3 - 100.0 * i;
+        rho = rho0 * exp(-h / hs);
+        double d = 0.5 * rho * v * v / c.hp_beta_kgm2; /* drag acceleration */
+        hypas_density_update(&c, &est, d, v, h);
+    }
+    print_message("  rho %.6e (%.6e), H %.3f m (%.1f)\n", est.rho_kgm3, rho, est.hs_m, hs);
+    assert_true(fabs(est.rho_kgm3 / rho - 1.0) < 1e-12);
+    assert_true(fabs(est.hs_m / hs - 1.0) < 1e-9);
+}
+
+/* Lateral logic: no reversal while the wedge is inside the corridor, a reversal on the first
+ * call outside with the bank driving it out, none while it is outside but closing, and the
+ * reversal flag cleared when it is back inside. */
+static void test_reversal_at_corridor_edge(void **state)
+{
+    (void)state;
+    fsw_config_t c = hp_table();
+    hypas_state_t st;
+    assert_int_equal(hypas_init(&st, &c), 0);
+    double aimax = 0.5 * D2R, vz = 1000.0; /* right bank with v_z > 0 lowers i */
+    st.bank_sign = -1.0;                   /* left: raises i */
+    hypas_lateral(&st, aimax - 1e-9, aimax, vz);
+    assert_int_equal(st.bnk_sum, 0);
+    hypas_lateral(&st, aimax + 1e-9, aimax, vz);
+    assert_int_equal(st.bnk_sum, 1);
+    assert_true(st.bank_sign > 0.0);
+    assert_int_equal(st.iflag_rev, 1);
+    assert_int_equal(st.ibnknum, 1);
+    hypas_lateral(&st, aimax + 2e-9, aimax, vz); /* still out, now closing: no reversal */
+    assert_int_equal(st.bnk_sum, 1);
+    hypas_lateral(&st, 0.0, aimax, vz);
+    assert_int_equal(st.iflag_rev, 0);
+    hypas_lateral(&st, -aimax - 1e-9, aimax, vz); /* lower edge, right bank drives i down */
+    assert_int_equal(st.bnk_sum, 2);
+    assert_true(st.bank_sign < 0.0);
+}
+
+/* Correction dV: from a 300 x 1700 km orbit to 1700 km circular is the second Hohmann burn;
+ * a plane change alone is 2 v sin(di/2). */
+static void test_correction_dv_hohmann(void **state)
+{
+    (void)state;
+    double rp = R_TITAN + 300e3, ra = R_TITAN + 1.7e6, a = 0.5 * (rp + ra);
+    orbit_elements_t o = {a, (ra - rp) / (ra + rp), 0.0, rp, ra, -GM_TITAN / (2.0 * a)};
+    orbit_correction_t dv;
+    assert_int_equal(orbit_correction_dv(GM_TITAN, &o, ra, ra, 0.0, &dv), 0);
+    double hohmann = sqrt(GM_TITAN / ra) - sqrt(GM_TITAN * (2.0 / ra - 1.0 / a));
+    print_message("  periapsis raise %.6f m/s (Hohmann %.6f), apoapsis %.3e\n",
+                  dv.periapsis_raise_mps, hohmann, dv.apoapsis_correction_mps);
+    assert_true(fabs(dv.periapsis_raise_mps - hohmann) < 1e-9);
+    assert_true(dv.apoapsis_correction_mps < 1e-9);
+    orbit_elements_t circ = {ra, 0.0, 0.0, ra, ra, -GM_TITAN / (2.0 * ra)};
+    assert_int_equal(orbit_correction_dv(GM_TITAN, &circ, ra, ra, 1.0 * D2R, &dv), 0);
+    assert_true(fabs(dv.plane_change_mps - 2.0 * sqrt(GM_TITAN / ra) * sin(0.5 * D2R)) < 1e-9);
+    assert_true(fabs(dv.total_mps - dv.plane_change_mps) < 1e-9);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_equilibrium_glide_bank),
+        cmocka_unit_test(test_orbit_elements_vs_kepler),
+        cmocka_unit_test(test_exit_rdot_ref_hits_target),
+        cmocka_unit_test(test_density_estimator),
+        cmocka_unit_test(test_reversal_at_corridor_edge),
+        cmocka_unit_test(test_correction_dv_hohmann),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
