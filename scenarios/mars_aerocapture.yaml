@@ -23,7 +23,7 @@ initial:
   latitude_deg: 0
   longitude_deg: 0
   velocity_mps: 5700
-  fpa_deg: -11.0
+  fpa_deg: -9.6
   azimuth_deg: 45
 fsw:
   frame_hz: 10
@@ -36,7 +36,7 @@ fsw:
       capture_decel_g: 0.02
       hdot_gain_pa_s_per_m: 30
       exit_hdot_gain_pa_s_per_m: 30
-      exit_rdot_min_mps: 100
+      exit_rdot_min_mps: 170
       limit_bank: true
       bank_min_deg: 15
       bank_max_deg: 165

@@ -24,8 +24,8 @@ initial:
   latitude_deg: 0
   longitude_deg: 0
   velocity_mps: 29000
-  fpa_deg: -12.8
-  azimuth_deg: 90
+  fpa_deg: -12.2
+  azimuth_deg: 70
 fsw:
   frame_hz: 10
   guidance:
@@ -37,7 +37,7 @@ fsw:
       capture_decel_g: 0.02
       hdot_gain_pa_s_per_m: 30
       exit_hdot_gain_pa_s_per_m: 30
-      exit_rdot_min_mps: 400
+      exit_rdot_min_mps: 200
       limit_bank: true
       bank_min_deg: 15
       bank_max_deg: 165

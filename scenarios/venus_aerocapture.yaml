@@ -5,7 +5,7 @@
 #   ~11.25 km/s inertial at 150 km, 300 km circular polar science orbit; published result
 #   100 % captured, 99.87 % within a 90 m/s correction budget.
 # Approximations: constant C_D, C_L (2.65 m diameter, mass 917 kg, C_D 1.458 give beta 114);
-#   entry flight-path angle and gains ours (tuned for the mean atmosphere); the mean Venus
+#   entry flight-path angle, gains and exit_rdot_min_mps ours (tuned on the mean atmosphere); the mean Venus
 #   profile of data/atmos/venus_mean.txt, no winds.
 scenario: venus_aerocapture
 planet: venus
@@ -25,20 +25,20 @@ initial:
   latitude_deg: 0
   longitude_deg: 0
   velocity_mps: 11250
-  fpa_deg: -6.9
+  fpa_deg: -5.5
   azimuth_deg: 0
 fsw:
   frame_hz: 10
   guidance:
     mode: hypas
     hypas:
-      scale_height_m: 15900
+      scale_height_m: 4500
       lift_drag: 0.25
       ballistic_coeff_kgm2: 114
       capture_decel_g: 0.02
       hdot_gain_pa_s_per_m: 30
       exit_hdot_gain_pa_s_per_m: 30
-      exit_rdot_min_mps: 150
+      exit_rdot_min_mps: 100
       limit_bank: true
       bank_min_deg: 15
       bank_max_deg: 165

@@ -18,7 +18,8 @@ PATHS = ["final.time_s", "final.altitude_m", "final.velocity_mps", "final.mach",
          "phases.decel_hold.start_time_s", "phases.powered_descent.start_time_s",
          "phases.powered_descent.altitude_m", "phases.terminal_hold.start_time_s",
          "envelope_violations", "aero_envelope.mach", "aero_envelope.velocity",
-         "aero_envelope.alpha", "aero_envelope.dynamic_pressure", "aero_envelope.deflection"]
+         "aero_envelope.alpha", "aero_envelope.dynamic_pressure", "aero_envelope.deflection",
+         "aerocapture.plane_error_deg", "aerocapture.dv_total_mps"]
 
 
 def main():

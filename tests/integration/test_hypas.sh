@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# HYPAS aerocapture (issue 9) through the real CLI: each of the five aerocapture scenarios
+# leaves the atmosphere captured, with summary.json's aerocapture block (outcome, apoapsis
+# error, plane error, correction dV) and the HP_* columns in fsw.csv; the exit apoapsis error
+# within the bound this reconstruction reaches on the mean atmosphere (README "HYPAS"); and
+# the sweep script prints its table and summary lines.
+# usage: test_hypas.sh EDL_BINARY SOURCE_DIR
+set -u
+edl=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failed=0
+fail() { failed=1; echo "FAIL: $*"; }
+
+# scenario  |apoapsis error| bound in %
+bounds="titan 3 earth 1 mars 13 neptune 18 venus 43"
+set -- $bounds
+while [ $# -ge 2 ]; do
+  name=${1}_aerocapture; bound=$2; shift 2
+  "$edl" run "$src/scenarios/$name.yaml" --transport inproc --out "$work/$name" --quiet \
+    >"$work/$name.log" 2>&1 || { fail "$name: exit $?: $(tail -2 "$work/$name.log")"; continue; }
+  for col in hp_ac_phase hp_bnkcmd_deg hp_cos_phi_cmd hp_ibnknum hp_bnk_sum hp_bnk_rate_dps \
+    hp_phi_no_wedge_deg hp_drag_ref_n hp_rdot_ref_mps hp_wedge_deg hp_cp1 hp_cp2 hp_cp3 \
+    hp_aimin_deg hp_aimax_deg hp_rho_est_kgm3 hp_hs_est_m hp_href_est_m hp_flag1 hp_iflag_rev; do
+    head -1 "$work/$name/fsw.csv" | tr ',' '\n' | grep -qx "$col" || fail "$name: no fsw.csv column $col"
+  done
+  /usr/bin/python3 - "$work/$name/summary.json" "$bound" <<'PY' || fail "$name: aerocapture block"
+import json, sys
+s = json.load(open(sys.argv[1]))
+a = s["aerocapture"]
+bound = float(sys.argv[2])
+print("  %s: %s, apoapsis %.1f km (error %.2f %%), plane %.3f deg, dV %.1f m/s" % (
+    s["scenario"], a["outcome"], s["orbit"]["apoapsis_alt_m"] / 1e3, a["apoapsis_error_pct"],
+    a["plane_error_deg"], a["dv_total_mps"]))
+assert s["stop_reason"] == "exit_altitude_m"
+assert a["outcome"] == "captured"
+assert abs(a["apoapsis_error_pct"]) <= bound, "apoapsis error above %g %%" % bound
+parts = a["dv_periapsis_raise_mps"] + a["dv_apoapsis_correction_mps"] + a["dv_plane_change_mps"]
+assert abs(parts - a["dv_total_mps"]) < 1e-6
+PY
+done
+
+out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/earth_aerocapture.yaml" \
+  --edl "$edl" --fpa-deg=-4.4,-4.6 --atmos mean,high3)
+echo "$out"
+[ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 4 ] || fail "sweep: not 4 captured rows"
+echo "$out" | grep -q '^captured 100.00 %' || fail "sweep: summary line"
+[ $failed -eq 0 ] && echo "hypas: all passed"
+exit $failed
