@@ -12,9 +12,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define FSW_CONFIG_MAGIC   0x434C4445u /* bytes "EDLC" in little-endian order */
-#define FSW_CONFIG_VERSION 4u /* 2: controller, theoretical, gravity turn; 3: use_trim; 4: HYPAS   \
-                               */
+#define FSW_CONFIG_MAGIC 0x434C4445u /* bytes "EDLC" in little-endian order */
+/* Version 2: controller, theoretical, gravity turn; 3: use_trim; 4: HYPAS. */
+#define FSW_CONFIG_VERSION    4u
 #define FSW_CONFIG_IMAGE_MAX  1024u /* bytes; the encoded image is smaller, checked at encode */
 #define FSW_CTRL_SUBSTEPS_MAX 1000u /* controller steps per base frame (loop bound) */
 

@@ -16,10 +16,12 @@
  *     2 a - r <= r_at, a from vis-viva with the speed less the drag still to come.
  *   exit: cos(bank) = CP1 - K_hdot,exit (rdot - rdot_ref) / q, the reference radial rate
  *     from Kepler at the current radius (guidance notes §1, reconstruction): speed after the
- *     remaining drag loss V' = V - D H / max(rdot, rdot_ref,prev, rdot_min) (exponential atmosphere,
-  *     constant climb at the larger of the current and last reference rates), a = 1 / (2/r - V'^2/mu), e = r_at/a - 1, h = sqrt(mu a (1 - e^2)),
+ *     remaining drag loss, V' = max(V - D H / c, 0), c = max(rdot, rdot_ref of the last
+ *     cycle, rdot_min) (exponential atmosphere crossed at the constant climb rate c),
+ *     a = 1 / (2/r - V'^2/mu), e = r_at/a - 1, h = sqrt(mu a (1 - e^2)),
  *     gamma = acos(h / (r V')), rdot_ref = V' sin(gamma). Below the capture drag level on the
- *     way out the last command is held.
+ *     way out the last command is held. r_at is the target apoapsis radius, i_t the target
+ *     inclination.
  * Density and scale height on board: rho = 2 beta D / V_rel^2 filtered with gain k, H from
  * two estimates at least dh_min apart, H = -dh / ln(rho2/rho1) (kept within 1/4..4 HP_HSGUID);
  * HP_HREF_EST = h + H ln(rho / rho_ref), the altitude of the reference drag.
@@ -88,8 +90,7 @@ int hypas_init(hypas_state_t *st, const fsw_config_t *cfg);
 
 /* Equilibrium-glide cos(bank) for drag acceleration d, gravity g, inertial speed v at
  * radius r (not clipped). */
-double hypas_eq_glide_cos(double lift_drag, double g_mps2, double v_mps, double r_m,
-                          double d_mps2);
+double hypas_eq_glide_cos(double lift_drag, double g_mps2, double v_mps, double r_m, double d_mps2);
 
 /* Exit-phase reference radial rate for target apoapsis radius ra at radius r, inertial speed v,
  * drag d, scale height hs and radial rate rdot; 0 when even a level exit overshoots the
