@@ -131,6 +131,14 @@ int can_socket_read(int fd, int timeout_ms, can_wire_frame_t *f, can_rx_info_t *
     return 1;
 }
 
+int can_socket_set_rcvbuf(int fd, int bytes)
+{
+    if (setsockopt(fd, SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof bytes) == 0) {
+        return 0;
+    }
+    return setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes);
+}
+
 int can_socket_write(int fd, const can_wire_frame_t *f)
 {
     struct canfd_frame cf;

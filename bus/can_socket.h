@@ -28,6 +28,10 @@ typedef struct {
  * info), 0 nothing, -1 a socket error. Frames of an unexpected size are returned with len 0. */
 int can_socket_read(int fd, int timeout_ms, can_wire_frame_t *f, can_rx_info_t *info);
 
+/* Asks for a receive buffer of `bytes` (SO_RCVBUFFORCE when privileged, else SO_RCVBUF up to
+ * the system limit), for readers that must not drop a burst. 0 ok, -1 with errno. */
+int can_socket_set_rcvbuf(int fd, int bytes);
+
 /* 0 written; -1 with errno (ENOBUFS: the transmit queue is full). */
 int can_socket_write(int fd, const can_wire_frame_t *f);
 

@@ -23,6 +23,7 @@
 typedef struct {
     can_reassembler_t from_plant, from_fsw;
     uint64_t frames, messages;
+    uint32_t kernel_drops; /* frames the kernel dropped before we read them (live only) */
 } decoder_t;
 
 static void print_msg(const bus_msg_t *m, bus_role_t sender)
@@ -84,6 +85,7 @@ static int from_interface(decoder_t *d, const char *ifname, bool fd, int64_t idl
         fprintf(stderr, "edl-candecode: %s\n", err);
         return 1;
     }
+    (void)can_socket_set_rcvbuf(s, 8 << 20); /* a replayed log comes in bursts */
     int idle_ms = (int)(idle_ns / 1000000LL);
     for (;;) {
         can_wire_frame_t f;
@@ -93,10 +95,10 @@ static int from_interface(decoder_t *d, const char *ifname, bool fd, int64_t idl
             close(s);
             return r < 0 ? 1 : 0; /* quiet for the idle time: done */
         }
+        d->kernel_drops = info.rx_drops;
         if (!info.error_frame) {
             take(d, &f);
         }
-        fflush(stdout);
     }
 }
 
@@ -105,12 +107,12 @@ static void report(const decoder_t *d)
     const can_rx_counters_t *a = &d->from_plant.counters, *b = &d->from_fsw.counters;
     fprintf(stderr,
             "edl-candecode: %llu frames, %llu messages; rejected %llu CRC, %llu sequence, %llu "
-            "length, %llu unknown id\n",
+            "length, %llu unknown id; %u dropped by the kernel\n",
             (unsigned long long)d->frames, (unsigned long long)d->messages,
             (unsigned long long)(a->rejected_crc + b->rejected_crc),
             (unsigned long long)(a->rejected_sequence + b->rejected_sequence),
             (unsigned long long)(a->rejected_length + b->rejected_length),
-            (unsigned long long)(a->unknown_id + b->unknown_id));
+            (unsigned long long)(a->unknown_id + b->unknown_id), d->kernel_drops);
 }
 
 int main(int argc, char **argv)
