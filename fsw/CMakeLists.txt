@@ -12,6 +12,8 @@ add_library(edl_fsw STATIC
   guidance/constant_bank/constant_bank.c
   guidance/theoretical/theoretical.c
   guidance/gravity_turn/gravity_turn.c
+  guidance/npc/npc.c
+  core/fsw_config_npc.c
   control/bank_controller.c)
 target_include_directories(edl_fsw PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/core
@@ -20,6 +22,7 @@ target_include_directories(edl_fsw PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/guidance/constant_bank
   ${CMAKE_CURRENT_SOURCE_DIR}/guidance/theoretical
   ${CMAKE_CURRENT_SOURCE_DIR}/guidance/gravity_turn
+  ${CMAKE_CURRENT_SOURCE_DIR}/guidance/npc
   ${CMAKE_CURRENT_SOURCE_DIR}/control)
 target_link_libraries(edl_fsw PUBLIC edl_fswlib ${MATH_LIB})
 

@@ -10,6 +10,7 @@
 
 #include "byte_codec.h"
 #include "crc32.h"
+#include "fsw_config_npc.h"
 
 #define CONFIG_HEADER_BYTES 12u
 #define CONFIG_CRC_BYTES    4u
@@ -121,6 +122,7 @@ static void encode_body(byte_writer_t *c, const fsw_config_t *cfg)
     byte_put_u32(c, (uint32_t)cfg->ctrl_idir);
     encode_theoretical(c, cfg);
     encode_gravity_turn(c, cfg);
+    fsw_config_npc_encode(c, &cfg->npc); /* NPC block, last */
 }
 
 static void decode_body(byte_reader_t *c, fsw_config_t *cfg)
@@ -144,6 +146,7 @@ static void decode_body(byte_reader_t *c, fsw_config_t *cfg)
     cfg->ctrl_idir = (int32_t)byte_get_u32(c);
     decode_theoretical(c, cfg);
     decode_gravity_turn(c, cfg);
+    fsw_config_npc_decode(c, &cfg->npc); /* NPC block, last */
 }
 
 size_t fsw_config_encode(const fsw_config_t *cfg, uint8_t *image, size_t cap)
@@ -262,9 +265,9 @@ fsw_config_status_t fsw_config_validate(const fsw_config_t *cfg)
 {
     const double pi = 3.14159265358979323846;
     int ok = controller_valid(cfg) && theoretical_valid(cfg) && gravity_turn_valid(cfg) &&
-             cfg->frame_period_ns > 0 && cfg->frame_period_ns <= 1000000000 &&
-             cfg->telemetry_divisor >= 1u && cfg->guidance_divisor >= 1u &&
-             cfg->guidance_mode <= (uint32_t)FSW_GUIDANCE_THEORETICAL &&
+             fsw_config_npc_valid(cfg) && cfg->frame_period_ns > 0 &&
+             cfg->frame_period_ns <= 1000000000 && cfg->telemetry_divisor >= 1u &&
+             cfg->guidance_divisor >= 1u && cfg->guidance_mode <= (uint32_t)FSW_GUIDANCE_NPC &&
              finite_in(cfg->bank_cmd_rad, -pi, pi) &&
              finite_in(cfg->alpha_cmd_rad, -pi / 2, pi / 2) &&
              finite_in(cfg->eq_radius_m, 1.0e3, 1.0e9) &&

@@ -12,15 +12,17 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define FSW_CONFIG_MAGIC     0x434C4445u /* bytes "EDLC" in little-endian order */
-#define FSW_CONFIG_VERSION    3u    /* 2: controller, theoretical and gravity turn; 3: use_trim */
-#define FSW_CONFIG_IMAGE_MAX  1024u /* bytes; the encoded image is smaller, checked at encode */
+#define FSW_CONFIG_MAGIC   0x434C4445u /* bytes "EDLC" in little-endian order */
+#define FSW_CONFIG_VERSION 4u /* 2: controller, theoretical and gravity turn; 3: use_trim; 4: NPC  \
+                               */
+#define FSW_CONFIG_IMAGE_MAX  1536u /* bytes; the encoded image is smaller, checked at encode */
 #define FSW_CTRL_SUBSTEPS_MAX 1000u /* controller steps per base frame (loop bound) */
 
 typedef enum {
     FSW_GUIDANCE_NONE = 0,
     FSW_GUIDANCE_CONSTANT_BANK = 1,
-    FSW_GUIDANCE_THEORETICAL = 2 /* report §5.2.3 */
+    FSW_GUIDANCE_THEORETICAL = 2, /* report §5.2.3 */
+    FSW_GUIDANCE_NPC = 3          /* numerical predictor-corrector, report §5.2.2 */
 } fsw_guidance_mode_t;
 typedef enum {
     FSW_CONTROLLER_PERFECT = 0,
@@ -38,6 +40,65 @@ typedef enum { FSW_TERMINAL_NONE = 0, FSW_TERMINAL_GRAVITY_TURN = 1 } fsw_termin
 typedef enum { FSW_GT_PREDICT = 0, FSW_GT_EXECUTE = 1, FSW_GT_HOLD = 2 } fsw_gt_mode_t;
 typedef enum { FSW_GT_PROFILE_CONSTANT = 0, FSW_GT_PROFILE_LINEAR = 1 } fsw_gt_profile_t;
 typedef enum { FSW_GT_TYPE_THRUST_TO_MASS = 0, FSW_GT_TYPE_THRUST_TO_WEIGHT = 1 } fsw_gt_type_t;
+
+/* ---- NPC block (numerical predictor-corrector, report §5.2.2): keep at the end. ---- */
+#define FSW_NPC_MACH_MAX  8u   /* aero table rows (PC_CAT, PC_CNT, PC_CLT, PC_CDT vs Mach) */
+#define FSW_NPC_ATMOS_MAX 16u  /* atmosphere table rows (altitude, ln density, sound speed) */
+#define FSW_NPC_ENG_MAX   10u  /* NGMXS engine segments (PC_GTVAC, PC_GISPV, PC_GAEXIT) */
+#define FSW_NPC_ITER_MAX  8u   /* corrector iterations per guidance call (loop bound) */
+#define FSW_NPC_STEPS_MAX 600u /* predictor RK4 steps per prediction (loop bound) */
+
+typedef struct {
+    /* Planet (PC_GRE, PC_GRP, PC_GMU, PC_GJ2-4, PC_GOMEGA, PC_GGO). */
+    double gre_m, grp_m, gmu_m3s2, gj2, gj3, gj4, gomega_radps, ggo_mps2;
+    /* Vehicle: nominal mass, PC_GSREF. */
+    double mass_kg, gsref_m2;
+    /* Target (GVRC(3) geocentric latitude, GVRC(4) longitude). */
+    double target_lat_rad, target_lon_rad;
+    /* Segments. */
+    double seg1_accel_g;      /* segment 1 ends when |sensed accel| reaches this (1.25 g) */
+    double seg3_velocity_mps; /* segment 3 below this speed (2000 m/s) */
+    double bank_nominal_rad;  /* bank held below seg3_velocity during segment 2 */
+    double bank_min_rad;      /* corrector bounds on the bank magnitude */
+    double bank_max_rad;
+    double gvrc1_bank_rate_radps; /* GVRC(1): max bank change rate between calls (0: none) */
+    double dalt_m;                /* PC_DALT: engine-initiation (predictor end) altitude */
+    double daltd_mps;             /* PC_DALTD: desired altitude rate there (reported only) */
+    double dveltd_mps;            /* PC_DVELTD: predictor also stops below this speed */
+    double eng_start_m;           /* PC_ENG_START: range to go at engine start */
+    double eng_mult;              /* PC_ENG_MULT: throttle in terminal descent */
+    double galpha_rad;            /* PC_GALPHA: alpha authority in terminal descent */
+    double rng_res_m;             /* PC_RNG_RES: range tolerance (corrector deadband) */
+    double azi_res_gain;          /* PC_AZI_RES_GAIN: heading alignment bank/azimuth error */
+    double bcontrol;              /* PC_BCONTROL: sideslip multiplier of the bank command */
+    double delzt_rad;     /* PC_DELZT: reversal when |pred. crossrange| > tan(DELZT)*range */
+    double dusttau;       /* PC_DUSTTAU: dust opacity, scales the table (npc.h) */
+    double gjdate_days;   /* PC_GJDATE: carried for telemetry (the table is mean) */
+    double alpha_nom_rad; /* angle of attack the aero table was sampled at */
+    /* Predictor / corrector / estimator. */
+    double step_s;             /* RK4 step */
+    double trust_rad;          /* corrector trust region per iteration */
+    double tol_m;              /* corrector convergence tolerance on the range miss */
+    double est_gain;           /* first-order filter gain of the estimators, (0, 1] */
+    double est_min, est_max;   /* bounds of the density and L/D scale factors */
+    double est_accel_min_mps2; /* estimators update above this sensed acceleration */
+    /* Bank pseudo-controller inside NPC (BNKMODE_PC, PSEUDO_CTRL_PC, MAXRATE_PC, MAXACCEL_PC). */
+    double maxrate_pc_radps, maxaccel_pc_radps2;
+    int32_t bnkmode_pc;                           /* -2..2 as CTRL_IDIR_FLAG */
+    int32_t pseudo_ctrl_pc;                       /* -1 perfect, 0/1/2 as CTRL_OSMODE */
+    uint32_t iter_max;                            /* corrector iterations, 1..FSW_NPC_ITER_MAX */
+    uint32_t flgvelr, profile_alt_vel, rcalc_set; /* PC_FLGVELR, PC_PROFILE_ALT_VEL, PC_RCALC_SET */
+    int32_t bank_sign_init;                       /* +1 right, -1 left */
+    /* Tables. */
+    uint32_t n_mach;
+    float mach[FSW_NPC_MACH_MAX], cat[FSW_NPC_MACH_MAX], cnt[FSW_NPC_MACH_MAX];
+    float clt[FSW_NPC_MACH_MAX], cdt[FSW_NPC_MACH_MAX];
+    uint32_t n_atmos;
+    float atm_alt_m[FSW_NPC_ATMOS_MAX], atm_ln_rho[FSW_NPC_ATMOS_MAX];
+    float atm_sound_mps[FSW_NPC_ATMOS_MAX];
+    uint32_t n_eng;
+    float gtvac_n[FSW_NPC_ENG_MAX], gispv_s[FSW_NPC_ENG_MAX], gaexit_m2[FSW_NPC_ENG_MAX];
+} fsw_npc_config_t;
 
 typedef struct {
     int64_t frame_period_ns;    /* base frame */
@@ -98,6 +159,9 @@ typedef struct {
     double gt_profile_c1;       /* linear profile slope [per s] */
     double gt_arm_velocity_mps; /* the predictor runs below this speed */
     uint32_t gt_staging_mask;   /* staging requests raised at ignition */
+
+    /* NPC block (report §5.2.2): keep at the end of the table. */
+    fsw_npc_config_t npc;
 } fsw_config_t;
 
 typedef enum {

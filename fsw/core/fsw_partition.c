@@ -94,6 +94,32 @@ static void fill_gravity_turn(const fsw_partition_t *p, const fsw_sensors_t *in,
     memcpy(tlm->gt_asmx_mps2, in->sensed_accel_pci_mps2, sizeof tlm->gt_asmx_mps2);
 }
 
+/* NPC outputs (report Table 5.2.2.3) of the last guidance cycle. */
+static void fill_npc(const fsw_partition_t *p, fsw_telemetry_t *tlm)
+{
+    const npc_output_t *o = &p->guidance_out.npc;
+    tlm->pc_segment = o->segment;
+    tlm->pc_bnkcmd_rad = o->bank_cmd_rad;
+    tlm->pc_alpha_cmd_rad = o->alpha_cmd_rad;
+    tlm->pc_alt_lan_m = o->alt_lan_m;
+    tlm->pc_ca = o->ca;
+    tlm->pc_cn = o->cn;
+    tlm->pc_cl = o->cl;
+    tlm->pc_cd = o->cd;
+    tlm->pc_drange_m = o->drange_m;
+    tlm->pc_crange_m = o->crange_m;
+    tlm->pc_trange_m = o->trange_m;
+    tlm->pc_razimuth_rad = o->razimuth_rad;
+    tlm->pc_pred_miss_m = o->pred_miss_m;
+    tlm->pc_pred_crange_m = o->pred_crange_m;
+    tlm->pc_k_rho = o->k_rho;
+    tlm->pc_k_ld = o->k_ld;
+    tlm->pc_iterations = o->iterations;
+    tlm->pc_reversals = o->reversals;
+    tlm->pc_engine_on = o->engine_on;
+    tlm->pc_throttle = o->throttle;
+}
+
 static void fill_telemetry(const fsw_partition_t *p, const fsw_sensors_t *in, fsw_telemetry_t *tlm)
 {
     memset(tlm, 0, sizeof *tlm);
@@ -109,6 +135,9 @@ static void fill_telemetry(const fsw_partition_t *p, const fsw_sensors_t *in, fs
     tlm->health = p->health;
     if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_THEORETICAL) {
         fill_theoretical(p, tlm);
+    }
+    if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_NPC) {
+        fill_npc(p, tlm);
     }
     if (p->cfg.terminal_mode == (uint32_t)FSW_TERMINAL_GRAVITY_TURN) {
         fill_gravity_turn(p, in, tlm);

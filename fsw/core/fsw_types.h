@@ -95,6 +95,27 @@ typedef struct {
     double gt_velr_mps;       /* GT_VELR */
     double gt_mass_kg;        /* GT_MASS */
     double gt_asmx_mps2[3];   /* GT_ASMX1..3: sensed acceleration used (PCI) */
+    /* NPC guidance (report Table 5.2.2.3). */
+    uint32_t pc_segment;     /* NPC segment 1..4 */
+    double pc_bnkcmd_rad;    /* NPC bank command */
+    double pc_alpha_cmd_rad; /* NPC angle-of-attack command */
+    double pc_alt_lan_m;     /* PC_ALT_LAN */
+    double pc_ca;            /* PC_CA */
+    double pc_cn;            /* PC_CN */
+    double pc_cl;            /* PC_CL (L/D-corrected) */
+    double pc_cd;            /* PC_CD */
+    double pc_drange_m;      /* PC_DRANGE: downrange to go */
+    double pc_crange_m;      /* PC_CRANGE: crossrange, + right */
+    double pc_trange_m;      /* PC_TRANGE: range to target */
+    double pc_razimuth_rad;  /* PC_RAZIMUTH: azimuth to target */
+    double pc_pred_miss_m;   /* predicted range miss at the end condition */
+    double pc_pred_crange_m; /* predicted crossrange at the end condition */
+    double pc_k_rho;         /* density estimator scale factor */
+    double pc_k_ld;          /* L/D estimator scale factor */
+    uint32_t pc_iterations;  /* predictions run in the last cycle */
+    uint32_t pc_reversals;   /* bank reversals commanded */
+    uint32_t pc_engine_on;   /* terminal descent: engines started */
+    double pc_throttle;      /* PC_ENG_MULT once started */
 } fsw_telemetry_t;
 
 #endif

@@ -22,6 +22,10 @@ guidance_status_t guidance_init(guidance_state_t *st, const fsw_config_t *cfg)
     }
     case FSW_GUIDANCE_THEORETICAL:
         return theoretical_init(&st->theoretical, cfg) == 0 ? GUIDANCE_OK : GUIDANCE_E_CONFIG;
+    case FSW_GUIDANCE_NPC: {
+        double period_s = (double)cfg->frame_period_ns * 1.0e-9 * (double)cfg->guidance_divisor;
+        return npc_init(&st->npc, &cfg->npc, period_s) == 0 ? GUIDANCE_OK : GUIDANCE_E_CONFIG;
+    }
     }
     return GUIDANCE_E_MODE;
 }
@@ -47,6 +51,12 @@ guidance_status_t guidance_step(guidance_state_t *st, const nav_state_t *nav, fs
         out->bank_cmd_rad = out->th.bank_cmd_rad;
         out->alpha_cmd_rad = 0.0;
         out->use_trim = 1u;
+        return GUIDANCE_OK;
+    case FSW_GUIDANCE_NPC:
+        npc_step(&st->npc, nav, &out->npc);
+        out->bank_cmd_rad = out->npc.bank_cmd_rad;
+        out->alpha_cmd_rad = out->npc.alpha_cmd_rad;
+        out->use_trim = out->npc.segment < 4u ? 1u : 0u; /* the tables are at trim */
         return GUIDANCE_OK;
     }
     return GUIDANCE_E_MODE;

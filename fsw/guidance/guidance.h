@@ -4,7 +4,7 @@
  * enum selecting the active one (no function pointers inside the partition, STYLE P10-9).
  * Modes: none (wings level, zero alpha), constant_bank (report §5.2: the open-loop reference
  * every guidance is compared against) and theoretical (report §5.2.3), which follows the
- * sequencer's phase.
+ * sequencer's phase, and npc (report §5.2.2, fsw/guidance/npc) with its own segments.
  */
 #ifndef EDL_GUIDANCE_H
 #define EDL_GUIDANCE_H
@@ -13,6 +13,7 @@
 #include "fsw_config.h"
 #include "fsw_types.h"
 #include "nav.h"
+#include "npc.h"
 #include "theoretical.h"
 
 typedef struct {
@@ -20,6 +21,7 @@ typedef struct {
     double alpha_cmd_rad;    /* angle of attack command */
     uint32_t use_trim;       /* 1: let the plant fly its trim alpha */
     theoretical_output_t th; /* theoretical mode internals (zero otherwise) */
+    npc_output_t npc;        /* npc mode internals (zero otherwise) */
 } guidance_output_t;
 
 typedef struct {
@@ -27,6 +29,7 @@ typedef struct {
     constant_bank_state_t constant_bank;
     uint32_t use_trim; /* constant_bank: from the table */
     theoretical_state_t theoretical;
+    npc_state_t npc;
 } guidance_state_t;
 
 typedef enum { GUIDANCE_OK = 0, GUIDANCE_E_MODE, GUIDANCE_E_CONFIG } guidance_status_t;

@@ -133,4 +133,20 @@ static inline void byte_get_f64v(byte_reader_t *c, double *v, size_t n)
     }
 }
 
+/* IEEE-754 single precision (table samples whose source data have < 7 significant digits). */
+static inline void byte_put_f32(byte_writer_t *c, float v)
+{
+    uint32_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    byte_put_u32(c, bits);
+}
+
+static inline float byte_get_f32(byte_reader_t *c)
+{
+    uint32_t bits = byte_get_u32(c);
+    float v;
+    memcpy(&v, &bits, sizeof v);
+    return v;
+}
+
 #endif

@@ -45,7 +45,8 @@ nav_status_t nav_step(const nav_config_t *cfg, const fsw_sensors_t *in, nav_stat
     s.azimuth_rad = rel.azimuth_rad;
     s.altitude_rate_mps = rel.speed_mps * sin(rel.fpa_rad);
     s.radius_m = vec3_norm(s.pos_pcpf_m);
-    s.sensed_accel_mps2 = vec3_norm(vec3_from_array(in->sensed_accel_pci_mps2));
+    s.sensed_accel_pci_mps2 = vec3_from_array(in->sensed_accel_pci_mps2);
+    s.sensed_accel_mps2 = vec3_norm(s.sensed_accel_pci_mps2);
     s.sensed_accel_g = s.sensed_accel_mps2 / cfg->g0_mps2;
     s.mass_kg = in->mass_kg;
     *out = s;

@@ -19,14 +19,15 @@ typedef struct {
 typedef struct {
     vec3_t pos_pci_m, vel_pci_mps;
     vec3_t pos_pcpf_m, vel_pcpf_mps;
-    geodetic_t geodetic;      /* latitude, longitude, altitude */
-    double velocity_mps;      /* planet-relative speed */
-    double fpa_rad;           /* planet-relative flight-path angle (geocentric horizontal) */
-    double azimuth_rad;       /* planet-relative heading, clockwise from north */
-    double altitude_rate_mps; /* V sin(fpa) */
-    double radius_m;          /* |r| */
-    double sensed_accel_mps2; /* |sensed acceleration| */
-    double sensed_accel_g;    /* |sensed acceleration| / g0 */
+    geodetic_t geodetic;          /* latitude, longitude, altitude */
+    double velocity_mps;          /* planet-relative speed */
+    double fpa_rad;               /* planet-relative flight-path angle (geocentric horizontal) */
+    double azimuth_rad;           /* planet-relative heading, clockwise from north */
+    double altitude_rate_mps;     /* V sin(fpa) */
+    double radius_m;              /* |r| */
+    double sensed_accel_mps2;     /* |sensed acceleration| */
+    double sensed_accel_g;        /* |sensed acceleration| / g0 */
+    vec3_t sensed_accel_pci_mps2; /* sensed (non-gravitational) acceleration, PCI axes */
     double mass_kg;
 } nav_state_t;
 

@@ -4,6 +4,7 @@
  * and the FSW configuration table image (DESIGN §5: the table is built on the host).
  */
 #include "plant_app.h"
+#include "plant_setup_npc.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -175,7 +176,7 @@ static void build_fsw_config(plant_setup_t *ps)
     c->telemetry_divisor = (uint32_t)s->output.frames_per_sample;
     c->guidance_divisor = 1u;
     static const fsw_guidance_mode_t modes[] = {FSW_GUIDANCE_NONE, FSW_GUIDANCE_CONSTANT_BANK,
-                                                FSW_GUIDANCE_THEORETICAL};
+                                                FSW_GUIDANCE_THEORETICAL, FSW_GUIDANCE_NPC};
     c->guidance_mode = (uint32_t)modes[s->fsw.guidance];
     c->bank_cmd_rad = s->fsw.bank_rad;
     c->alpha_cmd_rad = s->fsw.alpha_rad;
@@ -244,6 +245,9 @@ int plant_setup(plant_setup_t *ps, const scenario_t *scn, const char *data_dir, 
         return -1;
     }
     build_fsw_config(ps);
+    if (scn->fsw.guidance == SCN_GUIDANCE_NPC) {
+        plant_setup_npc(ps);
+    }
     if (fsw_config_validate(&ps->fsw_config) != FSW_CONFIG_OK) {
         snprintf(err, err_len, "%s: fsw: %s", scn->source_path,
                  fsw_config_strerror(FSW_CONFIG_E_RANGE));

@@ -160,7 +160,10 @@ int run_output_open(run_output_t *o, const char *dir, char *err, size_t err_len)
           "th_guid_delaz_deg,th_bnkcmd_deg,th_lat_guid_init_deg,th_lon_guid_init_deg,"
           "th_drag_mps2,th_drag_ref_mps2,th_reversals,gt_mode,eta,gt_accel_cmd_mps2,"
           "gt_thrust_cmd_n,gt_alt_loss_m,gt_time_to_go_s,gt_prop_pred_kg,gt_altitude_m,"
-          "gt_velr_mps,gt_mass_kg,gt_asmx1_mps2,gt_asmx2_mps2,gt_asmx3_mps2\n",
+          "gt_velr_mps,gt_mass_kg,gt_asmx1_mps2,gt_asmx2_mps2,gt_asmx3_mps2,"
+          "pc_segment,pc_bnkcmd_deg,pc_alpha_cmd_deg,pc_alt_lan_m,pc_ca,pc_cn,pc_cl,pc_cd,pc_"
+          "drange_m,pc_crange_m,pc_trange_m,pc_razimuth_deg,pc_pred_miss_m,pc_pred_crange_m,pc_k_"
+          "rho,pc_k_ld,pc_iterations,pc_reversals,pc_engine_on,pc_throttle\n",
           o->fsw);
     return 0;
 }
@@ -189,10 +192,18 @@ void run_output_fsw(run_output_t *o, int64_t t_ns, const fsw_telemetry_t *t)
             t->th_guid_delaz_rad * RAD_TO_DEG, t->th_bnkcmd_rad * RAD_TO_DEG,
             t->th_lat_guid_init_rad * RAD_TO_DEG, t->th_lon_guid_init_rad * RAD_TO_DEG,
             t->th_drag_mps2, t->th_drag_ref_mps2, t->th_reversals);
-    fprintf(o->fsw, "%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+    fprintf(o->fsw, "%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,",
             t->gt_mode, t->eta, t->gt_accel_cmd_mps2, t->gt_thrust_cmd_n, t->gt_alt_loss_m,
             t->gt_time_to_go_s, t->gt_prop_pred_kg, t->gt_altitude_m, t->gt_velr_mps, t->gt_mass_kg,
             t->gt_asmx_mps2[0], t->gt_asmx_mps2[1], t->gt_asmx_mps2[2]);
+    fprintf(o->fsw,
+            "%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%."
+            "10g,%.10g,%u,%u,%u,%.10g\n",
+            t->pc_segment, t->pc_bnkcmd_rad * RAD_TO_DEG, t->pc_alpha_cmd_rad * RAD_TO_DEG,
+            t->pc_alt_lan_m, t->pc_ca, t->pc_cn, t->pc_cl, t->pc_cd, t->pc_drange_m, t->pc_crange_m,
+            t->pc_trange_m, t->pc_razimuth_rad * RAD_TO_DEG, t->pc_pred_miss_m, t->pc_pred_crange_m,
+            t->pc_k_rho, t->pc_k_ld, t->pc_iterations, t->pc_reversals, t->pc_engine_on,
+            t->pc_throttle);
 }
 
 static int close_one(FILE **f)

@@ -14,6 +14,7 @@
 #include <stdint.h>
 
 #include "scenario_gnc.h"
+#include "scenario_npc.h"
 #include "aero_db.h"
 #include "aero_trim.h"
 
@@ -56,7 +57,8 @@ typedef enum { SCN_FRAME_INERTIAL = 0, SCN_FRAME_RELATIVE } scenario_frame_t;
 typedef enum {
     SCN_GUIDANCE_NONE = 0,
     SCN_GUIDANCE_CONSTANT_BANK,
-    SCN_GUIDANCE_THEORETICAL
+    SCN_GUIDANCE_THEORETICAL,
+    SCN_GUIDANCE_NPC
 } scenario_guidance_t;
 
 typedef enum { SCN_CONTROLLER_PERFECT = 0, SCN_CONTROLLER_BANK_PC } scenario_controller_t;
@@ -165,6 +167,8 @@ typedef struct {
 
     char source_path[SCENARIO_PATH_MAX]; /* the file it was read from */
     uint32_t digest_crc32;               /* CRC-32 of the file's bytes (summary metadata) */
+
+    scenario_npc_t npc; /* fsw.guidance {mode: npc} (scenario_npc.c) */
 } scenario_t;
 
 /* The names the atmosphere keys accept, NULL-terminated: perturbation.mode in IATMFL3 order

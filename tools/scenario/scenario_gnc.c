@@ -93,6 +93,7 @@ static const char *const THEORETICAL_KEYS[] = {"bank_init_deg",
 
 /* fsw.guidance accepts the constant_bank keys and these. */
 const char *const SCN_GNC_GUIDANCE_KEYS[] = {"mode",
+                                             "npc",
                                              "bank_deg",
                                              "alpha_deg",
                                              "use_trim",

@@ -161,14 +161,14 @@ static void load_initial(const scn_map_t *root, scenario_t *out)
 
 static void load_guidance(const scn_map_t *fsw, scenario_t *out)
 {
-    static const char *const modes[] = {"none", "constant_bank", "theoretical", NULL};
-    static const char *const later[] = {"hypas", "npc", "gravity_turn", NULL};
+    static const char *const modes[] = {"none", "constant_bank", "theoretical", "npc", NULL};
+    static const char *const later[] = {"hypas", "gravity_turn", NULL};
     static const scn_range_t bank_deg = {-180.0, 180.0, false, false};
     scn_map_t g;
     int mode = 0;
     if (scn_get_map(fsw, "guidance", true, SCN_GNC_GUIDANCE_KEYS, &g) != SCN_OK ||
         scn_get_enum(&g, "mode", true, modes, later,
-                     "(available: none|constant_bank|theoretical; gravity_turn is "
+                     "(available: none|constant_bank|theoretical|npc; gravity_turn is "
                      "fsw.terminal_guidance)",
                      &mode) != SCN_OK) {
         return;
@@ -190,6 +190,11 @@ static void load_guidance(const scn_map_t *fsw, scenario_t *out)
         scn_gnc_load_theoretical(&g, out);
     } else {
         scn_gnc_not_theoretical(&g);
+    }
+    if (mode == SCN_GUIDANCE_NPC) {
+        scn_npc_load(&g, out);
+    } else {
+        scn_only_with(&g, "npc", "mode: npc");
     }
 }
 

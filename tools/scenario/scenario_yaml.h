@@ -100,4 +100,7 @@ void scn_gnc_load_terminal(const scn_map_t *fsw, scenario_t *out);
 void scn_gnc_load_propulsion(const scn_map_t *root, scenario_t *out);
 void scn_gnc_check(const scn_map_t *root, scenario_t *out);
 
+/* fsw.guidance.npc (scenario_npc.c). */
+void scn_npc_load(const scn_map_t *guidance, scenario_t *out);
+
 #endif

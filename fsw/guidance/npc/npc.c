@@ -1,0 +1,444 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * Numerical predictor-corrector entry guidance (see npc.h for the models, equations and
+ * segments). Embedded-safe: no heap, no stdio, every loop bounded (FSW_NPC_STEPS_MAX,
+ * FSW_NPC_ITER_MAX, table sizes).
+ */
+#include "npc.h"
+
+#include <math.h>
+#include <stddef.h>
+
+#include "angle.h"
+#include "frames.h"
+#include "range.h"
+
+static double clampd(double v, double lo, double hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+/* Index i and weight w with x in [x_i, x_{i+1}], clamped to the table ends. */
+static uint32_t table_bracket(const float *x, uint32_t n, double v, double *w)
+{
+    if (v <= (double)x[0]) {
+        *w = 0.0;
+        return 0u;
+    }
+    if (v >= (double)x[n - 1u]) {
+        *w = 1.0;
+        return n - 2u;
+    }
+    uint32_t i = 0u;
+    while (i + 2u < n && v > (double)x[i + 1u]) {
+        i++;
+    }
+    *w = (v - (double)x[i]) / ((double)x[i + 1u] - (double)x[i]);
+    return i;
+}
+
+static double lerp_f(const float *y, uint32_t i, double w)
+{
+    return (double)y[i] + w * ((double)y[i + 1u] - (double)y[i]);
+}
+
+double npc_density(const fsw_npc_config_t *c, double alt_m)
+{
+    double w;
+    uint32_t i = table_bracket(c->atm_alt_m, c->n_atmos, alt_m, &w);
+    double ln_rho = lerp_f(c->atm_ln_rho, i, w);
+    if (alt_m > (double)c->atm_alt_m[c->n_atmos - 1u]) {
+        /* above the table: continue the top interval's scale height */
+        uint32_t k = c->n_atmos - 2u;
+        double slope = ((double)c->atm_ln_rho[k + 1u] - (double)c->atm_ln_rho[k]) /
+                       ((double)c->atm_alt_m[k + 1u] - (double)c->atm_alt_m[k]);
+        ln_rho += slope * (alt_m - (double)c->atm_alt_m[k + 1u]);
+    }
+    double ln0 = (double)c->atm_ln_rho[0];
+    return exp(ln0 + (ln_rho - ln0) / (1.0 + NPC_DUST_K * c->dusttau));
+}
+
+double npc_sound_speed(const fsw_npc_config_t *c, double alt_m)
+{
+    double w;
+    uint32_t i = table_bracket(c->atm_alt_m, c->n_atmos, alt_m, &w);
+    return lerp_f(c->atm_sound_mps, i, w);
+}
+
+void npc_aero(const fsw_npc_config_t *c, double mach, double *cl, double *cd, double *ca,
+              double *cn)
+{
+    double w;
+    uint32_t i = table_bracket(c->mach, c->n_mach, mach, &w);
+    *cl = lerp_f(c->clt, i, w);
+    *cd = lerp_f(c->cdt, i, w);
+    *ca = lerp_f(c->cat, i, w);
+    *cn = lerp_f(c->cnt, i, w);
+}
+
+double npc_gravity_r(const fsw_npc_config_t *c, double r_m, double lat_rad)
+{
+    double s = sin(lat_rad);
+    double s2 = s * s;
+    double q = c->gre_m / r_m;
+    double p2 = 0.5 * (3.0 * s2 - 1.0);
+    double p3 = 0.5 * (5.0 * s2 - 3.0) * s;
+    double p4 = (35.0 * s2 * s2 - 30.0 * s2 + 3.0) / 8.0;
+    double series = 3.0 * c->gj2 * q * q * p2 + 4.0 * c->gj3 * q * q * q * p3 +
+                    5.0 * c->gj4 * q * q * q * q * p4;
+    return c->gmu_m3s2 / (r_m * r_m) * (1.0 - series);
+}
+
+double npc_altitude(const fsw_npc_config_t *c, double r_m, double lat_rad)
+{
+    double a = c->gre_m;
+    double b = c->grp_m;
+    double cl = cos(lat_rad);
+    double sl = sin(lat_rad);
+    return r_m - a * b / sqrt(b * b * cl * cl + a * a * sl * sl);
+}
+
+npc_traj_t npc_traj_from_nav(const nav_state_t *nav)
+{
+    npc_traj_t x = {0};
+    x.r_m = nav->radius_m;
+    x.lon_rad = atan2(nav->pos_pcpf_m.y, nav->pos_pcpf_m.x);
+    x.lat_rad = geodesy_geocentric_lat_rad(nav->pos_pcpf_m);
+    x.v_mps = nav->velocity_mps;
+    x.fpa_rad = nav->fpa_rad;
+    x.azi_rad = nav->azimuth_rad;
+    return x;
+}
+
+typedef struct {
+    double r, lon, lat, v, fpa, azi;
+} npc_deriv_t;
+
+/* Planet-relative 3-DoF equations of motion (guidance notes §2), bank held. */
+static npc_deriv_t eom(const fsw_npc_config_t *c, const npc_traj_t *x, double bank, double k_rho,
+                       double k_ld)
+{
+    double h = npc_altitude(c, x->r_m, x->lat_rad);
+    double rho = k_rho * npc_density(c, h);
+    double mach = x->v_mps / npc_sound_speed(c, h);
+    double cl, cd, ca, cn;
+    npc_aero(c, mach, &cl, &cd, &ca, &cn);
+    double qsm = 0.5 * rho * x->v_mps * x->v_mps * c->gsref_m2 / c->mass_kg;
+    double lift = qsm * cl * k_ld;
+    double drag = qsm * cd;
+    double g = npc_gravity_r(c, x->r_m, x->lat_rad);
+    double w = c->gomega_radps;
+    double r = x->r_m, v = x->v_mps;
+    double sg = sin(x->fpa_rad), cg = cos(x->fpa_rad);
+    double sp = sin(x->azi_rad), cp = cos(x->azi_rad);
+    double sf = sin(x->lat_rad), cf = cos(x->lat_rad);
+    npc_deriv_t d;
+    d.r = v * sg;
+    d.lon = v * cg * sp / (r * cf);
+    d.lat = v * cg * cp / r;
+    d.v = -drag - g * sg + w * w * r * cf * (sg * cf - cg * sf * cp);
+    d.fpa = (lift * cos(bank) - g * cg + v * v * cg / r + 2.0 * w * v * cf * sp +
+             w * w * r * cf * (cg * cf + sg * sf * cp)) /
+            v;
+    d.azi = (lift * sin(bank) / cg + v * v / r * cg * sp * sf / cf -
+             2.0 * w * v * (sg / cg * cp * cf - sf) + w * w * r * sf * cf * sp / cg) /
+            v;
+    return d;
+}
+
+static npc_traj_t add_scaled(const npc_traj_t *x, const npc_deriv_t *d, double h)
+{
+    npc_traj_t y = *x;
+    y.r_m += h * d->r;
+    y.lon_rad += h * d->lon;
+    y.lat_rad += h * d->lat;
+    y.v_mps += h * d->v;
+    y.fpa_rad += h * d->fpa;
+    y.azi_rad += h * d->azi;
+    return y;
+}
+
+static void rk4(const fsw_npc_config_t *c, npc_traj_t *x, double bank, double k_rho, double k_ld,
+                double h)
+{
+    npc_deriv_t k1 = eom(c, x, bank, k_rho, k_ld);
+    npc_traj_t x2 = add_scaled(x, &k1, 0.5 * h);
+    npc_deriv_t k2 = eom(c, &x2, bank, k_rho, k_ld);
+    npc_traj_t x3 = add_scaled(x, &k2, 0.5 * h);
+    npc_deriv_t k3 = eom(c, &x3, bank, k_rho, k_ld);
+    npc_traj_t x4 = add_scaled(x, &k3, h);
+    npc_deriv_t k4 = eom(c, &x4, bank, k_rho, k_ld);
+    npc_deriv_t s = {
+        k1.r + 2.0 * (k2.r + k3.r) + k4.r,         k1.lon + 2.0 * (k2.lon + k3.lon) + k4.lon,
+        k1.lat + 2.0 * (k2.lat + k3.lat) + k4.lat, k1.v + 2.0 * (k2.v + k3.v) + k4.v,
+        k1.fpa + 2.0 * (k2.fpa + k3.fpa) + k4.fpa, k1.azi + 2.0 * (k2.azi + k3.azi) + k4.azi};
+    *x = add_scaled(x, &s, h / 6.0);
+}
+
+/* Geodetic latitude of a surface point with the given geocentric latitude. */
+static double geodetic_from_geocentric(const fsw_npc_config_t *c, double lat_c)
+{
+    double k = (c->gre_m * c->gre_m) / (c->grp_m * c->grp_m);
+    return atan2(k * sin(lat_c), cos(lat_c));
+}
+
+static bool end_reached(const fsw_npc_config_t *c, const npc_traj_t *x)
+{
+    return npc_altitude(c, x->r_m, x->lat_rad) <= c->dalt_m || x->v_mps <= c->dveltd_mps ||
+           x->v_mps <= 1.0;
+}
+
+npc_prediction_t npc_predict(const npc_state_t *st, const npc_traj_t *x0, const npc_profile_t *p)
+{
+    const fsw_npc_config_t *c = &st->cfg;
+    npc_prediction_t out = {0};
+    npc_traj_t x = *x0;
+    bank_controller_state_t bc = st->bc;
+    bc.cfg = st->bc_pred;
+    bc.bank_rad = x0->bank_rad;
+    bc.bank_rate_radps = x0->bank_rate_radps;
+    bool pseudo = c->pseudo_ctrl_pc >= 0;
+    uint32_t n = 0u;
+    while (n < FSW_NPC_STEPS_MAX && !end_reached(c, &x)) {
+        double mag = x.v_mps > c->seg3_velocity_mps ? p->bank_hi_rad : p->bank_lo_rad;
+        double cmd = p->sign * mag;
+        double bank = cmd;
+        if (pseudo) {
+            bank = bc.bank_rad; /* held over the step, then the controller moves */
+            bank_controller_step(&bc, cmd);
+        }
+        rk4(c, &x, bank, p->k_rho, p->k_ld, c->step_s);
+        n++;
+    }
+    out.reached = end_reached(c, &x);
+    out.end = x;
+    out.end.bank_rad = bc.bank_rad;
+    out.steps = n;
+    out.time_s = (double)n * c->step_s;
+    geodetic_t here = {geodetic_from_geocentric(c, x.lat_rad), x.lon_rad, 0.0};
+    range_split_t rs = range_split(&st->ell, &st->ref, &st->target, &here);
+    out.downrange_m = rs.downrange_m;
+    out.crossrange_m = rs.crossrange_m;
+    out.miss_m = rs.downrange_m - c->eng_start_m;
+    return out;
+}
+
+bool npc_estimate(npc_state_t *st, double alt_m, vec3_t vel_air_mps, vec3_t accel_mps2,
+                  double mass_kg)
+{
+    const fsw_npc_config_t *c = &st->cfg;
+    double v = vec3_norm(vel_air_mps);
+    double a = vec3_norm(accel_mps2);
+    if (a < c->est_accel_min_mps2 || v < 1.0 || !(mass_kg > 0.0)) {
+        return false;
+    }
+    vec3_t u = vec3_scale(vel_air_mps, 1.0 / v);
+    double drag = -vec3_dot(accel_mps2, u);
+    double lift = vec3_norm(vec3_sub(accel_mps2, vec3_scale(u, -drag)));
+    if (!(drag > 0.0)) {
+        return false;
+    }
+    double rho_model = npc_density(c, alt_m);
+    double cl, cd, ca, cn;
+    npc_aero(c, v / npc_sound_speed(c, alt_m), &cl, &cd, &ca, &cn);
+    double rho_meas = 2.0 * mass_kg * drag / (cd * c->gsref_m2 * v * v);
+    double k_rho = clampd(rho_meas / rho_model, c->est_min, c->est_max);
+    st->k_rho = clampd(st->k_rho + c->est_gain * (k_rho - st->k_rho), c->est_min, c->est_max);
+    if (fabs(cl) > 1e-6) {
+        double k_ld = clampd((lift / drag) / (cl / cd), c->est_min, c->est_max);
+        st->k_ld = clampd(st->k_ld + c->est_gain * (k_ld - st->k_ld), c->est_min, c->est_max);
+    }
+    return true;
+}
+
+double npc_secant_next(double x0, double f0, double x1, double f1, double lo, double hi,
+                       double trust)
+{
+    double step = -trust * (f1 > 0.0 ? 1.0 : -1.0);
+    double den = f1 - f0;
+    if (isfinite(den) && fabs(den) > 0.0 && isfinite(f1)) {
+        double s = -f1 * (x1 - x0) / den;
+        if (isfinite(s)) {
+            step = s;
+        }
+    }
+    return clampd(x1 + clampd(step, -trust, trust), lo, hi);
+}
+
+double npc_reversal_time(double xc_hold_m, double xc_flip_m, double t_go_s)
+{
+    double den = xc_hold_m - xc_flip_m;
+    if (!(fabs(den) > 0.0) || !(t_go_s > 0.0)) {
+        return -1.0;
+    }
+    double t = -xc_flip_m / den * t_go_s;
+    return t >= 0.0 && t <= t_go_s ? t : -1.0;
+}
+
+bool npc_reversal_due(double xc_hold_m, double xc_flip_m, double range_to_go_m, double delzt_rad)
+{
+    return fabs(xc_hold_m) > tan(delzt_rad) * fabs(range_to_go_m) && xc_hold_m * xc_flip_m >= 0.0 &&
+           fabs(xc_flip_m) < fabs(xc_hold_m);
+}
+
+int npc_init(npc_state_t *st, const fsw_npc_config_t *cfg, double period_s)
+{
+    if (st == NULL || cfg == NULL || !(period_s > 0.0)) {
+        return -1;
+    }
+    *st = (npc_state_t){0};
+    st->cfg = *cfg;
+    st->ell = (ellipsoid_t){cfg->gre_m, cfg->grp_m};
+    st->segment = 1u;
+    st->bank_mag_rad = cfg->bank_nominal_rad;
+    st->sign = (double)cfg->bank_sign_init;
+    st->k_rho = 1.0;
+    st->k_ld = 1.0;
+    st->period_s = period_s;
+    st->target =
+        (geodetic_t){geodetic_from_geocentric(cfg, cfg->target_lat_rad), cfg->target_lon_rad, 0.0};
+    bool pseudo = cfg->pseudo_ctrl_pc >= 0;
+    bank_controller_config_t bcc = {pseudo ? FSW_CONTROLLER_PSEUDO : FSW_CONTROLLER_PERFECT,
+                                    period_s,
+                                    period_s / 10.0,
+                                    10u,
+                                    cfg->maxaccel_pc_radps2,
+                                    cfg->maxrate_pc_radps,
+                                    (fsw_ctrl_osmode_t)(pseudo ? cfg->pseudo_ctrl_pc : 0),
+                                    cfg->bnkmode_pc};
+    if (bank_controller_init(&st->bc, &bcc) != 0) {
+        return -1;
+    }
+    st->bc_pred = bcc;
+    st->bc_pred.frame_s = cfg->step_s;
+    st->bc_pred.dt_s = cfg->step_s / 10.0;
+    bank_controller_reset(&st->bc, 0.0);
+    return 0;
+}
+
+/* Corrector: secant on the solved bank magnitude (hi or lo depending on the segment). */
+static npc_prediction_t correct(npc_state_t *st, const npc_traj_t *x, npc_profile_t *p,
+                                bool solve_hi, uint32_t *evals)
+{
+    const fsw_npc_config_t *c = &st->cfg;
+    double *u = solve_hi ? &p->bank_hi_rad : &p->bank_lo_rad;
+    double x0 = *u;
+    npc_prediction_t pr = npc_predict(st, x, p);
+    npc_prediction_t best = pr;
+    double best_u = x0;
+    double f0 = pr.miss_m;
+    uint32_t n = 1u;
+    double tol = fmax(c->tol_m, c->rng_res_m);
+    double x1 =
+        npc_secant_next(x0, f0, x0, f0, c->bank_min_rad, c->bank_max_rad, fmin(c->trust_rad, 0.1));
+    while (n < c->iter_max && fabs(best.miss_m) > tol && x1 != x0) {
+        *u = x1;
+        pr = npc_predict(st, x, p);
+        n++;
+        if (fabs(pr.miss_m) < fabs(best.miss_m)) {
+            best = pr;
+            best_u = x1;
+        }
+        double x2 =
+            npc_secant_next(x0, f0, x1, pr.miss_m, c->bank_min_rad, c->bank_max_rad, c->trust_rad);
+        x0 = x1;
+        f0 = pr.miss_m;
+        x1 = x2;
+    }
+    *u = best_u;
+    *evals = n;
+    return best;
+}
+
+static void fill_ranges(const npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
+{
+    range_split_t rs = range_split(&st->ell, &st->ref, &st->target, &nav->geodetic);
+    out->drange_m = rs.downrange_m;
+    out->crange_m = rs.crossrange_m;
+    out->trange_m = rs.total_range_m;
+    out->razimuth_rad = rs.target_azimuth_rad;
+    out->alt_lan_m = nav->geodetic.alt_m;
+    double cl, cd, ca, cn;
+    npc_aero(&st->cfg, nav->velocity_mps / npc_sound_speed(&st->cfg, nav->geodetic.alt_m), &cl, &cd,
+             &ca, &cn);
+    out->cl = cl * st->k_ld;
+    out->cd = cd;
+    out->ca = ca;
+    out->cn = cn;
+}
+
+static void terminal(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
+{
+    const fsw_npc_config_t *c = &st->cfg;
+    double delaz = angle_wrap_pi(nav->azimuth_rad - out->razimuth_rad);
+    out->bank_cmd_rad = clampd(-c->azi_res_gain * delaz, -c->bank_max_rad, c->bank_max_rad);
+    double auth = c->rng_res_m > 0.0 ? clampd(out->drange_m / c->rng_res_m, -1.0, 1.0) : 0.0;
+    out->alpha_cmd_rad = c->alpha_nom_rad + c->galpha_rad * auth;
+    out->engine_on = out->trange_m <= c->eng_start_m ? 1u : 0u;
+    out->throttle = out->engine_on != 0u ? c->eng_mult : 0.0;
+}
+
+void npc_step(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
+{
+    const fsw_npc_config_t *c = &st->cfg;
+    *out = (npc_output_t){0};
+    st->time_s += st->period_s;
+    if (!st->have_ref) {
+        st->ref = nav->geodetic;
+        st->have_ref = true;
+    }
+    vec3_t v_air = frames_relative_velocity(nav->pos_pci_m, nav->vel_pci_mps, c->gomega_radps);
+    (void)npc_estimate(st, nav->geodetic.alt_m, v_air, nav->sensed_accel_pci_mps2, nav->mass_kg);
+    fill_ranges(st, nav, out);
+    if (st->segment == 1u && nav->sensed_accel_mps2 >= c->seg1_accel_g * c->ggo_mps2) {
+        st->segment = 2u;
+    }
+    if (st->segment == 2u && nav->velocity_mps < c->seg3_velocity_mps) {
+        st->segment = 3u;
+    }
+    if (st->segment == 3u && nav->geodetic.alt_m <= c->dalt_m) {
+        st->segment = 4u;
+    }
+    double cmd = 0.0;
+    if (st->segment == 2u || st->segment == 3u) {
+        npc_traj_t x = npc_traj_from_nav(nav);
+        x.bank_rad = st->bc.bank_rad;
+        x.bank_rate_radps = st->bc.bank_rate_radps;
+        bool seg2 = st->segment == 2u;
+        npc_profile_t p = {st->bank_mag_rad, seg2 ? c->bank_nominal_rad : st->bank_mag_rad,
+                           st->sign, st->k_rho, st->k_ld};
+        uint32_t evals = 0u;
+        npc_prediction_t pr = correct(st, &x, &p, seg2, &evals);
+        double want = seg2 ? p.bank_hi_rad : p.bank_lo_rad;
+        if (c->gvrc1_bank_rate_radps > 0.0) {
+            double lim = c->gvrc1_bank_rate_radps * st->period_s;
+            want = clampd(want, st->bank_mag_rad - lim, st->bank_mag_rad + lim);
+        }
+        st->bank_mag_rad = want;
+        npc_profile_t flip = p;
+        flip.sign = -p.sign;
+        npc_prediction_t pf = npc_predict(st, &x, &flip);
+        double t_rev = npc_reversal_time(pr.crossrange_m, pf.crossrange_m, pr.time_s);
+        if (npc_reversal_due(pr.crossrange_m, pf.crossrange_m, out->trange_m, c->delzt_rad)) {
+            st->sign = -st->sign;
+            st->reversals++;
+            st->last_reversal_s = st->time_s;
+        }
+        out->reversal_time_s = t_rev;
+        evals++;
+        out->pred_miss_m = pr.miss_m;
+        out->pred_crange_m = pr.crossrange_m;
+        out->iterations = evals;
+        cmd = st->sign * st->bank_mag_rad;
+    }
+    out->alpha_cmd_rad = c->alpha_nom_rad;
+    out->bank_cmd_rad = cmd;
+    if (st->segment == 4u) {
+        terminal(st, nav, out);
+    }
+    bank_controller_step(&st->bc, out->bank_cmd_rad);
+    out->segment = st->segment;
+    out->k_rho = st->k_rho;
+    out->k_ld = st->k_ld;
+    out->reversals = st->reversals;
+}
