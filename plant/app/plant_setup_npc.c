@@ -6,7 +6,9 @@
  * - Aero tables (PC_CAT, PC_CNT, PC_CLT, PC_CDT): the plant's aerodynamic model sampled at
  *   NPC_SAMPLE_MACH in continuum flow; with a database that trims, at the trim alpha of each
  *   Mach (searched from fsw.guidance.npc.alpha_deg), otherwise at alpha_deg. C_L is stored as
- *   a magnitude: the vehicles fly lift up at bank 0 (the sign convention of the bank).
+ *   a magnitude: the vehicles fly lift up at bank 0 (the sign convention of the bank). Keys
+ *   cl/cd replace C_L/C_D by constants (C_A, C_N from them at alpha): the FSW then keeps its
+ *   nominal aero while the plant's is dispersed.
  * - Atmosphere: the plant model's MEAN density (DENSMEAN) and speed of sound at
  *   NPC_SAMPLE_ALT_M over the initial latitude/longitude: the FSW knows the nominal
  *   atmosphere only, never the dispersed one the plant flies.
@@ -44,6 +46,12 @@ static void sample_aero(plant_setup_t *ps, const scenario_npc_t *sn, fsw_npc_con
         aero_query_t q = {mach, v, alpha, 0.0, NPC_SAMPLE_RHO, NPC_SAMPLE_Q_PA};
         aero_coeffs_t c;
         aero_eval(&ps->aero, &q, &c);
+        if (sn->given[SCN_NPC_CL]) { /* the FSW's own constants: body axes at alpha */
+            c.cl = sn->num[SCN_NPC_CL];
+            c.cd = sn->num[SCN_NPC_CD];
+            c.ca = c.cd * cos(alpha) - c.cl * sin(alpha);
+            c.cn = c.cl * cos(alpha) + c.cd * sin(alpha);
+        }
         n->mach[i] = (float)mach;
         n->cat[i] = (float)c.ca;
         n->cnt[i] = (float)c.cn;

@@ -43,3 +43,9 @@ add_test(NAME integration_aero_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_aero_cli.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_aero_cli PROPERTIES ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+# NPC precision landing, MSL-like: nominal miss <= 1 km, +-3 sigma density and +-10 % L/D <= 5 km.
+add_test(NAME integration_npc_precision_landing
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_npc_precision_landing.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(integration_npc_precision_landing PROPERTIES
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)

@@ -68,6 +68,8 @@ static const npc_key_t NUM_KEYS[SCN_NPC_NUM_COUNT] = {
     {"gispv_s", 1.0, 1e11, 1.0, 1e10, false},           /* PC_GISPV(1) */
     {"gaexit_m2", 0.0, 1e3, 1.0, 0.0, false},           /* PC_GAEXIT(1) */
     {"rate_hz", 0.01, 1000.0, 1.0, 1.0, false},         /* guidance cycle rate */
+    {"cl", -10.0, 10.0, 1.0, NAN, false},               /* constant PC_CLT (with cd) */
+    {"cd", 0.001, 10.0, 1.0, NAN, false},               /* constant PC_CDT (with cl) */
 };
 
 static const char *const ENUM_KEYS[] = {"bnkmode_pc",      "pseudo_ctrl_pc", "iter_max",  "flgvelr",
@@ -128,6 +130,10 @@ void scn_npc_load(const scn_map_t *guidance, scenario_t *out)
         scn_error(m.ctx, scn_map_value(&m, "rate_hz"), "fsw.guidance.npc.rate_hz",
                   "must divide fsw.frame_hz");
         p->guidance_divisor = 1u;
+    }
+    if (p->given[SCN_NPC_CL] != p->given[SCN_NPC_CD]) {
+        scn_error(m.ctx, scn_map_value(&m, p->given[SCN_NPC_CL] ? "cl" : "cd"), "fsw.guidance.npc",
+                  "cl and cd go together (a constant FSW aero table)");
     }
     double lo = p->num[SCN_NPC_BANK_MIN], hi = p->num[SCN_NPC_BANK_MAX];
     double nom = p->num[SCN_NPC_BANK_NOM];

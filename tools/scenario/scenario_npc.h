@@ -4,7 +4,9 @@
  * {mode: npc, npc: {...}}, the inputs of report Tables 5.2.2.1-5.2.2.2 (names in the README).
  * Planet constants, mass and reference area default to the plant's (the FSW gets copies in
  * its table); the aero (PC_CAT/CNT/CLT/CDT) and atmosphere tables are sampled from the plant's
- * models at setup (plant/app/plant_setup_npc.c). Parsed by scenario_npc.c.
+ * models at setup (plant/app/plant_setup_npc.c), unless cl and cd are given: then PC_CLT and
+ * PC_CDT are those constants (what the FSW believes when the plant's aero is dispersed). Parsed by
+ * scenario_npc.c.
  */
 #ifndef EDL_SCENARIO_NPC_H
 #define EDL_SCENARIO_NPC_H
@@ -58,6 +60,8 @@ typedef enum {
     SCN_NPC_GISPV,
     SCN_NPC_GAEXIT,
     SCN_NPC_RATE,
+    SCN_NPC_CL,
+    SCN_NPC_CD,
     SCN_NPC_NUM_COUNT
 } scenario_npc_num_t;
 

@@ -188,6 +188,30 @@ static bool end_reached(const fsw_npc_config_t *c, const npc_traj_t *x)
            x->v_mps <= 1.0;
 }
 
+/* Moves x back along the last step, linearly, to the end condition it crossed (altitude
+ * PC_DALT or speed PC_DVELTD), so the end point does not depend on the step phase. */
+static void interpolate_end(const fsw_npc_config_t *c, const npc_traj_t *prev, npc_traj_t *x)
+{
+    double h0 = npc_altitude(c, prev->r_m, prev->lat_rad);
+    double h1 = npc_altitude(c, x->r_m, x->lat_rad);
+    double f = 1.0;
+    if (h1 <= c->dalt_m && h0 > h1) {
+        f = (h0 - c->dalt_m) / (h0 - h1);
+    }
+    if (x->v_mps <= c->dveltd_mps && prev->v_mps > x->v_mps) {
+        f = fmin(f, (prev->v_mps - c->dveltd_mps) / (prev->v_mps - x->v_mps));
+    }
+    f = clampd(f, 0.0, 1.0);
+    npc_traj_t y = *prev;
+    y.r_m += f * (x->r_m - prev->r_m);
+    y.lon_rad += f * (x->lon_rad - prev->lon_rad);
+    y.lat_rad += f * (x->lat_rad - prev->lat_rad);
+    y.v_mps += f * (x->v_mps - prev->v_mps);
+    y.fpa_rad += f * (x->fpa_rad - prev->fpa_rad);
+    y.azi_rad += f * (x->azi_rad - prev->azi_rad);
+    *x = y;
+}
+
 npc_prediction_t npc_predict(const npc_state_t *st, const npc_traj_t *x0, const npc_profile_t *p)
 {
     const fsw_npc_config_t *c = &st->cfg;
@@ -199,7 +223,8 @@ npc_prediction_t npc_predict(const npc_state_t *st, const npc_traj_t *x0, const 
     bc.bank_rate_radps = x0->bank_rate_radps;
     bool pseudo = c->pseudo_ctrl_pc >= 0;
     uint32_t n = 0u;
-    while (n < FSW_NPC_STEPS_MAX && !end_reached(c, &x)) {
+    bool done = end_reached(c, &x);
+    while (n < FSW_NPC_STEPS_MAX && !done) {
         double mag = x.v_mps > c->seg3_velocity_mps ? p->bank_hi_rad : p->bank_lo_rad;
         double cmd = p->sign * mag;
         double bank = cmd;
@@ -207,14 +232,19 @@ npc_prediction_t npc_predict(const npc_state_t *st, const npc_traj_t *x0, const 
             bank = bc.bank_rad; /* held over the step, then the controller moves */
             bank_controller_step(&bc, cmd);
         }
+        npc_traj_t prev = x;
         rk4(c, &x, bank, p->k_rho, p->k_ld, c->step_s);
         n++;
+        done = end_reached(c, &x);
+        if (done) {
+            interpolate_end(c, &prev, &x);
+        }
     }
-    out.reached = end_reached(c, &x);
+    out.reached = done;
     out.end = x;
     out.end.bank_rad = bc.bank_rad;
     out.steps = n;
-    out.time_s = (double)n * c->step_s;
+    out.time_s = (double)n * c->step_s; /* to the step that crossed the end */
     geodetic_t here = {geodetic_from_geocentric(c, x.lat_rad), x.lon_rad, 0.0};
     range_split_t rs = range_split(&st->ell, &st->ref, &st->target, &here);
     out.downrange_m = rs.downrange_m;

@@ -196,9 +196,9 @@ static void test_handshake_and_frames(void **state)
     /* Hello + TableAck + one Commands per frame + FswTelemetry on frames 0, 4, ..., 16: the
      * plant received exactly these, so no answer was duplicated or discarded on the way. */
     assert_int_equal(bus_stats(r->plant_end).received, 2u + FRAMES + FRAMES / TLM_DIV);
-    /* One Hello + eight 48-byte segments of the 364-byte table + one Sensors per frame. */
-    assert_int_equal(r->table_len, 364u);
-    assert_int_equal(bus_stats(r->plant_end).sent, 1u + 8u + FRAMES);
+    /* One Hello + 25 48-byte segments of the 1196-byte table + one Sensors per frame. */
+    assert_int_equal(r->table_len, 1196u);
+    assert_int_equal(bus_stats(r->plant_end).sent, 1u + 25u + FRAMES);
 }
 
 static void test_foreign_run_ignored(void **state)

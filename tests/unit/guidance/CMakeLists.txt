@@ -3,3 +3,6 @@
 # entry guidance gains and laws, the FSW sequencer.
 edl_unit_test(test_gravity_turn SOURCES test_gravity_turn.c LIBS edl_fsw)
 edl_unit_test(test_theoretical SOURCES test_theoretical.c LIBS edl_fsw)
+# NPC: predictor against the plant's dynamics (same models), corrector, estimators, reversals.
+edl_unit_test(test_npc SOURCES test_npc.c ../dynamics/dyn_test_util.c LIBS edl_fsw edl_dynamics)
+target_include_directories(test_npc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../dynamics)

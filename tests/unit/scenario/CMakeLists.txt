@@ -7,3 +7,4 @@ edl_unit_test(test_scenario
 target_include_directories(test_scenario PRIVATE ${PROJECT_SOURCE_DIR}/fsw/lib)
 edl_unit_test(test_scenario_gnc SOURCES test_scenario_gnc.c LIBS edl_scenario)
 edl_unit_test(test_scenario_aero SOURCES test_scenario_aero.c LIBS edl_scenario)
+edl_unit_test(test_scenario_npc SOURCES test_scenario_npc.c LIBS edl_scenario)

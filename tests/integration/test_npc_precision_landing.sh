@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# NPC precision landing (report §5.2.2) through the real CLI, closed loop, MSL-like reference
+# case (scenarios/msl_npc_precision_landing.yaml) and its dispersions:
+#  * nominal: miss at the end of guided entry (12 km) <= 1 km;
+#  * the plant's atmosphere at its -3 sigma / +3 sigma density modes (low3, high3: the FSW
+#    table keeps the mean profile) and the vehicle's C_L at +-10 % (L/D +-10 %, the FSW table
+#    keeps the nominal): miss <= 5 km;
+#  * every run: |CTRL_BNKDOT| <= 20 deg/s, at least one reversal, the NPC predictions per cycle
+#    within the iteration bound (iter_max 4 + 1 reversal prediction).
+# The miss is measured independently of the FSW: great circle on the mean sphere from the
+# plant's final position (summary.json, geodetic) to the target (geocentric latitude).
+# Prints the dispersion table. usage: test_npc_precision_landing.sh EDL_BINARY SOURCE_DIR
+set -u
+edl=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+base="$src/scenarios/msl_npc_precision_landing.yaml"
+make_case() { # name sed-expression
+  sed -e "$2" -e "s/^scenario: .*/scenario: $1/" "$base" >"$work/$1.yaml"
+}
+make_case nominal 's/^x//'
+make_case density_low3 's/^  model: mars$/  model: mars\n  perturbation: {mode: low3}/'
+make_case density_high3 's/^  model: mars$/  model: mars\n  perturbation: {mode: high3}/'
+# the FSW keeps C_L 0.348 / C_D 1.45 (keys cl, cd) while the plant flies the dispersed C_L
+fsw_aero='s/^    npc:$/    npc:\n      cl: 0.348\n      cd: 1.45/'
+make_case ld_plus10 "s/cl: 0.348}/cl: 0.3828}/;$fsw_aero"
+make_case ld_minus10 "s/cl: 0.348}/cl: 0.3132}/;$fsw_aero"
+for c in nominal density_low3 density_high3 ld_plus10 ld_minus10; do
+  "$edl" run "$work/$c.yaml" --out "$work/$c" --quiet >"$work/$c.log" 2>&1 ||
+    { echo "FAIL: $c run exited $?"; cat "$work/$c.log"; exit 1; }
+done
+/usr/bin/python3 - "$work" <<'PY'
+import csv, json, math, sys
+w = sys.argv[1]
+a, b = 3396190.0, 3376200.0          # Mars ellipsoid (data/planets.txt)
+rm = (2 * a + b) / 3
+lat_t = math.radians(-4.55)          # geocentric, as the scenario states it
+lon_t = math.radians(137.43)
+fails = []
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        fails.append(what)
+print(f"{'case':<14} {'miss_m':>9} {'downrange_m':>12} {'crossrange_m':>12} {'reversals':>9} {'k_rho':>7} {'k_ld':>6}")
+for c, limit in [("nominal", 1000.0), ("density_low3", 5000.0), ("density_high3", 5000.0),
+                 ("ld_plus10", 5000.0), ("ld_minus10", 5000.0)]:
+    s = json.load(open(f"{w}/{c}/summary.json"))
+    rows = list(csv.DictReader(open(f"{w}/{c}/fsw.csv")))
+    f = s["final"]
+    lat_d = math.radians(f["latitude_deg"])
+    lat_c = math.atan2((b * b) / (a * a) * math.sin(lat_d), math.cos(lat_d))
+    lon = math.radians(f["longitude_deg"])
+    cosd = (math.sin(lat_c) * math.sin(lat_t) +
+            math.cos(lat_c) * math.cos(lat_t) * math.cos(lon - lon_t))
+    miss = rm * math.acos(min(1.0, cosd))
+    last = rows[-1]
+    print(f"{c:<14} {miss:9.1f} {float(last['pc_drange_m']):12.1f} "
+          f"{float(last['pc_crange_m']):12.1f} {int(last['pc_reversals']):9d} "
+          f"{float(last['pc_k_rho']):7.3f} {float(last['pc_k_ld']):6.3f}")
+    check(miss <= limit, f"{c}: miss {miss:.1f} m <= {limit:.0f} m")
+    # PC_TRANGE is from the last 1 Hz cycle: within the distance flown in one period
+    tol = float(last["nav_velocity_mps"]) * 1.0 + 50.0
+    check(abs(miss - float(last["pc_trange_m"])) < tol,
+          f"{c}: FSW PC_TRANGE {float(last['pc_trange_m']):.1f} m agrees with the plant's within {tol:.0f} m")
+    rate = max(abs(float(r["ctrl_bnkdot_dps"])) for r in rows)
+    check(rate <= 20.0 + 1e-9, f"{c}: max |CTRL_BNKDOT| {rate:.4f} <= 20 deg/s")
+    check(int(last["pc_reversals"]) >= 1, f"{c}: bank reversals commanded")
+    it = max(int(r["pc_iterations"]) for r in rows)
+    check(1 <= it <= 5, f"{c}: predictions per cycle {it} within 1..5")
+    if c.startswith("density"):
+        k = float(last["pc_k_rho"])
+        check((k < 1.0) == (c == "density_low3"), f"{c}: density estimate {k:.3f} on the right side of 1")
+    if c.startswith("ld"):
+        k = float(last["pc_k_ld"])
+        want = 1.1 if c == "ld_plus10" else 0.9
+        check(abs(k - want) < 0.01, f"{c}: L/D estimate {k:.4f} recovers {want}")
+sys.exit(1 if fails else 0)
+PY

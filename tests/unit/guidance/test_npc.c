@@ -1,0 +1,346 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * NPC guidance (fsw/guidance/npc): the predictor against the plant's own dynamics when the
+ * FSW-side models equal the plant's (sphere, point gravity, no rotation, exponential
+ * atmosphere, constant C_L/C_D) and against two-body invariants in vacuum; the secant
+ * corrector on synthetic miss functions; the estimators on synthetic sensed accelerations
+ * with a known density scale and L/D; the reversal rule on constructed crossranges.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <math.h>
+
+#define EDL_TEST_WITH_PLANET
+#define EDL_TEST_WITH_FSW_CONFIG
+#include "edl_test_support.h"
+
+#include "dyn_test_util.h"
+#include "initial_state.h"
+#include "npc.h"
+
+#define RHO0   0.0158  /* Mars-like surface density, kg/m^3 */
+#define H_M    11100.0 /* scale height */
+#define CD     1.45
+#define CL     0.348
+#define AREA   15.588
+#define MASS   3300.0
+#define DALT_M 15000.0
+
+/* Table whose models equal the plant set up in plant_env(). */
+static fsw_npc_config_t sphere_table(const planet_t *p)
+{
+    fsw_npc_config_t c = {0};
+    c.gre_m = p->eq_radius_m;
+    c.grp_m = p->eq_radius_m;
+    c.gmu_m3s2 = p->gm_m3s2;
+    c.ggo_mps2 = 9.80665;
+    c.mass_kg = MASS;
+    c.gsref_m2 = AREA;
+    c.seg1_accel_g = 1.25;
+    c.seg3_velocity_mps = 0.0;
+    c.bank_min_rad = 0.0;
+    c.bank_max_rad = DYN_TEST_PI;
+    c.dalt_m = DALT_M;
+    c.step_s = 1.0;
+    c.trust_rad = 0.2;
+    c.est_gain = 1.0;
+    c.est_min = 0.1;
+    c.est_max = 10.0;
+    c.pseudo_ctrl_pc = -1;
+    c.iter_max = 4u;
+    c.bank_sign_init = 1;
+    c.n_mach = 2u;
+    c.mach[0] = 0.0f;
+    c.mach[1] = 50.0f;
+    for (int i = 0; i < 2; i++) {
+        c.cdt[i] = (float)CD;
+        c.clt[i] = (float)CL;
+    }
+    c.n_atmos = FSW_NPC_ATMOS_MAX;
+    for (uint32_t i = 0u; i < FSW_NPC_ATMOS_MAX; i++) {
+        double h = 10000.0 * (double)i;
+        c.atm_alt_m[i] = (float)h;
+        c.atm_ln_rho[i] = (float)(log(RHO0) - h / H_M);
+        c.atm_sound_mps[i] = 230.0f;
+    }
+    return c;
+}
+
+static void sphere_planet(planet_t *p)
+{
+    edl_test_load_planet("mars", p);
+    p->polar_radius_m = p->eq_radius_m;
+    for (int n = 0; n <= PLANET_J_MAX; ++n) {
+        p->j_coeff[n] = 0.0;
+    }
+}
+
+/* The plant flown at constant bank to DALT_M: geocentric lat/lon, speed at the crossing. */
+static void plant_fly(const planet_t *p, double bank_rad, double *lat, double *lon, double *v)
+{
+    atmos_model_t atmos;
+    aero_model_t aero;
+    dyn_env_t env;
+    dyn_test_vacuum_env(&env, p, GRAVITY_POINT, &atmos, &aero);
+    dyn_test_exponential_atmos(&atmos, RHO0, H_M);
+    aero_init_constant(&aero, AERO_CONSTANT_CDCL, CD, CL);
+    env.ref_area_m2 = AREA;
+    initial_conditions_t ic = {
+        INITIAL_FRAME_RELATIVE, 125000.0, -0.07, 2.21, 5900.0, -14.0 * DYN_TEST_DEG2RAD,
+        93.0 * DYN_TEST_DEG2RAD};
+    dyn_state_t s = {.mass_kg = MASS};
+    assert_int_equal(initial_state_build(&env.ellipsoid, 0.0, &ic, &s.r_m, &s.v_mps), 0);
+    const dyn_controls_t u = {.bank_rad = bank_rad};
+    dyn_aux_t aux;
+    int64_t t_ns = 0;
+    const int64_t step = 10000000; /* 10 ms */
+    dyn_state_t prev = s;
+    double h_prev = 125000.0;
+    for (int i = 0; i < 100000; i++) {
+        prev = s;
+        assert_int_equal(dyn_rk4_step(&env, t_ns, step, &u, &s, &aux), 0);
+        t_ns += step;
+        double h = vec3_norm(s.r_m) - p->eq_radius_m;
+        if (h <= DALT_M) {
+            double f = (h_prev - DALT_M) / (h_prev - h);
+            vec3_t r = vec3_add(prev.r_m, vec3_scale(vec3_sub(s.r_m, prev.r_m), f));
+            vec3_t vv = vec3_add(prev.v_mps, vec3_scale(vec3_sub(s.v_mps, prev.v_mps), f));
+            *lat = geodesy_geocentric_lat_rad(r);
+            *lon = atan2(r.y, r.x);
+            *v = vec3_norm(vv);
+            return;
+        }
+        h_prev = h;
+    }
+    fail_msg("the plant did not reach the end altitude");
+}
+
+static npc_traj_t entry_traj(const planet_t *p)
+{
+    npc_traj_t x = {p->eq_radius_m + 125000.0, 2.21, -0.07, 5900.0, -14.0 * DYN_TEST_DEG2RAD,
+                    93.0 * DYN_TEST_DEG2RAD,   0.0,  0.0};
+    return x;
+}
+
+/* Predictor == plant (same models): end point within 30 m, speed within 0.1 m/s, for three
+ * banks (lift up, 60 deg right, 120 deg left). */
+static void test_predictor_reproduces_plant(void **state)
+{
+    (void)state;
+    planet_t p;
+    sphere_planet(&p);
+    fsw_npc_config_t cfg = sphere_table(&p);
+    npc_state_t st;
+    assert_int_equal(npc_init(&st, &cfg, 1.0), 0);
+    const double banks[] = {0.0, 60.0 * DYN_TEST_DEG2RAD, -120.0 * DYN_TEST_DEG2RAD};
+    for (int k = 0; k < 3; k++) {
+        double lat, lon, v;
+        plant_fly(&p, banks[k], &lat, &lon, &v);
+        npc_traj_t x = entry_traj(&p);
+        npc_profile_t prof = {fabs(banks[k]), fabs(banks[k]), banks[k] < 0.0 ? -1.0 : 1.0, 1.0,
+                              1.0};
+        npc_prediction_t pr = npc_predict(&st, &x, &prof);
+        assert_true(pr.reached);
+        double d_m = p.eq_radius_m * hypot(pr.end.lat_rad - lat, (pr.end.lon_rad - lon) * cos(lat));
+        print_message("bank %6.1f deg: predictor - plant end point %.2f m, speed %.4f m/s, %u "
+                      "steps\n",
+                      banks[k] / DYN_TEST_DEG2RAD, d_m, pr.end.v_mps - v, pr.steps);
+        assert_true(d_m < 30.0);
+        assert_true(fabs(pr.end.v_mps - v) < 0.1);
+    }
+}
+
+/* Vacuum, point gravity: energy and angular momentum conserved by the RK4 predictor. */
+static void test_predictor_two_body_invariants(void **state)
+{
+    (void)state;
+    planet_t p;
+    sphere_planet(&p);
+    fsw_npc_config_t cfg = sphere_table(&p);
+    for (uint32_t i = 0u; i < cfg.n_atmos; i++) {
+        cfg.atm_ln_rho[i] = -75.0f;
+    }
+    cfg.dalt_m = 10000.0;
+    npc_state_t st;
+    assert_int_equal(npc_init(&st, &cfg, 1.0), 0);
+    npc_traj_t x = entry_traj(&p);
+    npc_profile_t prof = {0.0, 0.0, 1.0, 1.0, 1.0};
+    npc_prediction_t pr = npc_predict(&st, &x, &prof);
+    double e0 = 0.5 * x.v_mps * x.v_mps - cfg.gmu_m3s2 / x.r_m;
+    double e1 = 0.5 * pr.end.v_mps * pr.end.v_mps - cfg.gmu_m3s2 / pr.end.r_m;
+    double h0 = x.r_m * x.v_mps * cos(x.fpa_rad);
+    double h1 = pr.end.r_m * pr.end.v_mps * cos(pr.end.fpa_rad);
+    assert_true(fabs(e1 - e0) / fabs(e0) < 1e-6); /* the end point is interpolated linearly */
+    assert_true(fabs(h1 - h0) / h0 < 1e-6);
+    assert_true(fabs(pr.end.azi_rad - x.azi_rad) < 0.05); /* no lateral force, equatorial-ish */
+}
+
+/* Zonal gravity: J2 term of the radial component against the closed form at the pole. */
+static void test_gravity_j2(void **state)
+{
+    (void)state;
+    fsw_npc_config_t c = {0};
+    c.gre_m = 3396190.0;
+    c.gmu_m3s2 = 4.282837e13;
+    c.gj2 = 1.96e-3;
+    double r = 3.5e6;
+    double q = c.gre_m / r;
+    double want = c.gmu_m3s2 / (r * r) * (1.0 - 3.0 * c.gj2 * q * q); /* P2(1) = 1 */
+    assert_true(fabs(npc_gravity_r(&c, r, DYN_TEST_PI / 2) - want) < 1e-12 * want);
+    double eq = c.gmu_m3s2 / (r * r) * (1.0 + 1.5 * c.gj2 * q * q); /* P2(0) = -1/2 */
+    assert_true(fabs(npc_gravity_r(&c, r, 0.0) - eq) < 1e-12 * eq);
+}
+
+/* Secant: a cubic with a known root converges to 1e-6 within 8 evaluations; the trust region
+ * limits every step. */
+static double cubic(double x)
+{
+    return (x - 0.7) * (1.0 + 0.5 * (x - 0.7) * (x - 0.7)) * 1e5;
+}
+
+static void test_secant_converges(void **state)
+{
+    (void)state;
+    double x0 = 1.5, f0 = cubic(x0);
+    double x1 = npc_secant_next(x0, f0, x0, f0, 0.2, 2.8, 0.1);
+    assert_true(fabs(x1 - 1.4) < 1e-12); /* undefined secant: one trust step against f */
+    int n = 2;
+    while (fabs(cubic(x1)) > 1e-1 && n < 12) {
+        double x2 = npc_secant_next(x0, f0, x1, cubic(x1), 0.2, 2.8, 0.3);
+        assert_true(fabs(x2 - x1) <= 0.3 + 1e-12);
+        x0 = x1;
+        f0 = cubic(x1);
+        x1 = x2;
+        n++;
+    }
+    print_message("secant: root %.9f after %d evaluations\n", x1, n);
+    assert_true(fabs(x1 - 0.7) < 1e-6);
+    assert_true(n <= 8);
+    /* bounds: a root outside [lo, hi] ends on the bound */
+    assert_true(npc_secant_next(1.0, 10.0, 1.1, 5.0, 0.2, 1.2, 10.0) == 1.2);
+}
+
+/* Estimators: synthetic sensed acceleration for a density 1.3x the table and an L/D 0.9x the
+ * table's; the filtered factors converge to those values (gain 0.2, 60 samples). */
+static void test_estimators_recover_scale(void **state)
+{
+    (void)state;
+    planet_t p;
+    sphere_planet(&p);
+    fsw_npc_config_t cfg = sphere_table(&p);
+    cfg.est_gain = 0.2;
+    cfg.est_accel_min_mps2 = 0.1;
+    npc_state_t st;
+    assert_int_equal(npc_init(&st, &cfg, 1.0), 0);
+    const double h = 40000.0, v = 5000.0;
+    double rho = 1.3 * RHO0 * exp(-h / H_M);
+    double drag = 0.5 * rho * v * v * CD * AREA / MASS;
+    double lift = 0.9 * drag * CL / CD;
+    vec3_t vel = vec3_make(v * 0.6, v * 0.8, 0.0);
+    vec3_t lift_dir = vec3_make(0.0, 0.0, 1.0);
+    vec3_t a = vec3_add(vec3_scale(vel, -drag / v), vec3_scale(lift_dir, lift));
+    for (int i = 0; i < 60; i++) {
+        assert_true(npc_estimate(&st, h, vel, a, MASS));
+    }
+    assert_true(fabs(st.k_rho - 1.3) < 1e-4);
+    assert_true(fabs(st.k_ld - 0.9) < 1e-4);
+    /* bounds: a density 20x the table is clamped to est_max */
+    vec3_t a20 = vec3_scale(a, 20.0 / 1.3);
+    for (int i = 0; i < 200; i++) {
+        (void)npc_estimate(&st, h, vel, a20, MASS);
+    }
+    assert_true(st.k_rho <= cfg.est_max);
+    assert_true(st.k_rho > 9.99);
+    /* below the acceleration threshold nothing is used */
+    assert_false(npc_estimate(&st, h, vel, vec3_make(0.0, 0.0, 0.01), MASS));
+}
+
+/* Reversals on constructed crossrange predictions. */
+static void test_reversal_logic(void **state)
+{
+    (void)state;
+    const double corridor_rad = 1.0 * DYN_TEST_PI / 180.0; /* 1 deg */
+    /* held +20 km, flipped -30 km: a reversal now overshoots: wait; the linear time is
+     * 0.6 t_go */
+    assert_false(npc_reversal_due(20000.0, -30000.0, 200000.0, corridor_rad));
+    assert_true(fabs(npc_reversal_time(20000.0, -30000.0, 100.0) - 60.0) < 1e-9);
+    /* flipped crossrange crossed to the held side: reverse now */
+    assert_true(npc_reversal_due(20000.0, 500.0, 200000.0, corridor_rad));
+    assert_true(npc_reversal_due(-20000.0, -500.0, 200000.0, corridor_rad));
+    /* inside the corridor (tan 1 deg * 200 km = 3.5 km): no reversal */
+    assert_false(npc_reversal_due(3000.0, 100.0, 200000.0, corridor_rad));
+    /* a reversal that would make it worse is never commanded */
+    assert_false(npc_reversal_due(20000.0, 25000.0, 200000.0, corridor_rad));
+    /* no reversal time when both predictions are on the same side */
+    assert_true(npc_reversal_time(20000.0, 5000.0, 100.0) < 0.0);
+    /* constructed history: before the reversal the held prediction stays at +20 km while the
+     * flipped one sweeps from -40 km up by 1 km a cycle; after it the held prediction is the
+     * flipped one at the reversal (inside the corridor) and a further flip would send the
+     * vehicle 40 km to the left: exactly one reversal, at the first cycle on the held side */
+    int reversals = 0, at = -1;
+    double held_after = 0.0;
+    for (int k = 0; k <= 50; k++) {
+        double held = reversals == 0 ? 20000.0 : held_after;
+        double flip = reversals == 0 ? -40000.0 + 1000.0 * k : -40000.0;
+        if (npc_reversal_due(held, flip, 200000.0, corridor_rad)) {
+            held_after = flip;
+            reversals++;
+            at = at < 0 ? k : at;
+        }
+    }
+    assert_int_equal(reversals, 1);
+    assert_int_equal(at, 40);
+}
+
+/* The NPC block round-trips the FSW table bit for bit (f64 scalars, f32 tables) and a bad
+ * value is rejected by the table check. */
+static void test_table_round_trip(void **state)
+{
+    (void)state;
+    planet_t p;
+    sphere_planet(&p);
+    fsw_config_t c = edl_test_constant_bank_table(20000000, 5u, 0.0, 0.0);
+    c.guidance_mode = (uint32_t)FSW_GUIDANCE_NPC;
+    c.npc = sphere_table(&p);
+    c.npc.gj2 = 1.96e-3;
+    c.npc.dusttau = 0.3;
+    c.npc.n_eng = 1u;
+    c.npc.gtvac_n[0] = 2.0e6f;
+    c.npc.gispv_s[0] = 360.0f;
+    c.npc.bnkmode_pc = -2;
+    assert_int_equal(fsw_config_validate(&c), FSW_CONFIG_OK);
+    uint8_t image[FSW_CONFIG_IMAGE_MAX];
+    size_t len = fsw_config_encode(&c, image, sizeof image);
+    assert_true(len > 0u && len <= FSW_CONFIG_IMAGE_MAX);
+    fsw_config_t d;
+    assert_int_equal(fsw_config_decode(image, len, &d), FSW_CONFIG_OK);
+    assert_memory_equal(&c.npc.gre_m, &d.npc.gre_m, sizeof(double));
+    assert_true(d.npc.gj2 == c.npc.gj2 && d.npc.dusttau == c.npc.dusttau);
+    assert_memory_equal(c.npc.atm_ln_rho, d.npc.atm_ln_rho, sizeof c.npc.atm_ln_rho);
+    assert_memory_equal(c.npc.cdt, d.npc.cdt, sizeof c.npc.cdt);
+    assert_true(d.npc.bnkmode_pc == -2 && d.npc.n_eng == 1u && d.npc.gtvac_n[0] == 2.0e6f);
+    c.npc.bank_min_rad = 2.0;
+    c.npc.bank_max_rad = 1.0;
+    assert_int_equal(fsw_config_validate(&c), FSW_CONFIG_E_RANGE);
+    c = d;
+    c.npc.atm_alt_m[3] = c.npc.atm_alt_m[2]; /* altitude axis not increasing */
+    assert_int_equal(fsw_config_validate(&c), FSW_CONFIG_E_RANGE);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_predictor_reproduces_plant),
+        cmocka_unit_test(test_predictor_two_body_invariants),
+        cmocka_unit_test(test_gravity_j2),
+        cmocka_unit_test(test_secant_converges),
+        cmocka_unit_test(test_estimators_recover_scale),
+        cmocka_unit_test(test_reversal_logic),
+        cmocka_unit_test(test_table_round_trip),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
