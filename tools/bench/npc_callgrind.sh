@@ -20,7 +20,7 @@ import glob, statistics, sys
 counts = []
 for f in glob.glob(f"{sys.argv[1]}/cg.out*"):
     text = open(f).read()
-    if "Trigger: Dump After npc_step" not in text:
+    if "dump-after=npc_step" not in text:
         continue
     for line in text.splitlines():
         if line.startswith("totals:") or line.startswith("summary:"):

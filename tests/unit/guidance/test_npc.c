@@ -296,6 +296,78 @@ static void test_reversal_logic(void **state)
     assert_int_equal(at, 40);
 }
 
+/* A navigated sample on the equator, flying east at v with sensed drag accel_mps2. */
+static nav_state_t equator_nav(const fsw_npc_config_t *c, double lon_rad, double alt_m, double v,
+                               double accel_mps2)
+{
+    nav_config_t nc = {{c->gre_m, c->grp_m}, 9.80665};
+    double r = c->gre_m + alt_m;
+    fsw_sensors_t in = {0};
+    in.pos_pci_m[0] = in.pos_pcpf_m[0] = r * cos(lon_rad);
+    in.pos_pci_m[1] = in.pos_pcpf_m[1] = r * sin(lon_rad);
+    in.vel_pci_mps[0] = in.vel_pcpf_mps[0] = -v * sin(lon_rad);
+    in.vel_pci_mps[1] = in.vel_pcpf_mps[1] = v * cos(lon_rad);
+    in.sensed_accel_pci_mps2[0] = accel_mps2 * sin(lon_rad);
+    in.sensed_accel_pci_mps2[1] = -accel_mps2 * cos(lon_rad);
+    in.mass_kg = MASS;
+    nav_state_t nav;
+    assert_int_equal(nav_step(&nc, &in, &nav), NAV_OK);
+    return nav;
+}
+
+/* Segments: 1 (bank 0) until 1.25 g, then 2 with a solved bank inside the limits and at most
+ * iter_max + 1 predictions; 3 below seg3_velocity; 4 at PC_DALT: alpha = nominal + PC_GALPHA
+ * * clamp(downrange / PC_RNG_RES), engines and PC_ENG_MULT once the range is PC_ENG_START. */
+static void test_segments(void **state)
+{
+    (void)state;
+    planet_t p;
+    sphere_planet(&p);
+    fsw_npc_config_t c = sphere_table(&p);
+    c.seg3_velocity_mps = 2000.0;
+    c.bank_min_rad = 15.0 * DYN_TEST_DEG2RAD;
+    c.bank_max_rad = 165.0 * DYN_TEST_DEG2RAD;
+    c.bank_nominal_rad = 60.0 * DYN_TEST_DEG2RAD;
+    c.target_lon_rad = 0.1; /* 340 km east */
+    c.dalt_m = 10000.0;
+    c.eng_start_m = 5000.0;
+    c.rng_res_m = 2000.0;
+    c.galpha_rad = 5.0 * DYN_TEST_DEG2RAD;
+    c.eng_mult = 0.8;
+    c.delzt_rad = 0.02;
+    c.tol_m = 100.0;
+    npc_state_t st;
+    assert_int_equal(npc_init(&st, &c, 1.0), 0);
+    npc_output_t o;
+    nav_state_t nav = equator_nav(&c, 0.0, 60000.0, 5500.0, 5.0);
+    npc_step(&st, &nav, &o);
+    assert_int_equal(o.segment, 1u);
+    assert_true(o.bank_cmd_rad == 0.0 && o.iterations == 0u);
+    nav = equator_nav(&c, 0.001, 45000.0, 5400.0, 1.3 * 9.80665);
+    npc_step(&st, &nav, &o);
+    assert_int_equal(o.segment, 2u);
+    assert_true(fabs(o.bank_cmd_rad) >= c.bank_min_rad && fabs(o.bank_cmd_rad) <= c.bank_max_rad);
+    assert_true(o.iterations >= 2u && o.iterations <= c.iter_max + 1u);
+    print_message("segment 2: bank %.2f deg, predicted miss %.1f m, %u predictions\n",
+                  o.bank_cmd_rad / DYN_TEST_DEG2RAD, o.pred_miss_m, o.iterations);
+    nav = equator_nav(&c, 0.05, 20000.0, 1900.0, 1.0 * 9.80665);
+    npc_step(&st, &nav, &o);
+    assert_int_equal(o.segment, 3u);
+    /* terminal descent 3 km before the target: alpha at the full PC_GALPHA (3 km > RNG_RES) */
+    double lon = c.target_lon_rad - 3000.0 / p.eq_radius_m;
+    nav = equator_nav(&c, lon, 9000.0, 500.0, 0.5 * 9.80665);
+    npc_step(&st, &nav, &o);
+    assert_int_equal(o.segment, 4u);
+    assert_true(fabs(o.alpha_cmd_rad - (c.alpha_nom_rad + c.galpha_rad)) < 1e-12);
+    assert_true(o.engine_on == 1u && o.throttle == 0.8);
+    assert_true(fabs(o.trange_m - 3000.0) < 5.0);
+    /* 1 km past the target: alpha -PC_GALPHA / 2 */
+    lon = c.target_lon_rad + 1000.0 / p.eq_radius_m;
+    nav = equator_nav(&c, lon, 8000.0, 400.0, 0.5 * 9.80665);
+    npc_step(&st, &nav, &o);
+    assert_true(fabs(o.alpha_cmd_rad - (c.alpha_nom_rad - 0.5 * c.galpha_rad)) < 1e-3);
+}
+
 /* The NPC block round-trips the FSW table bit for bit (f64 scalars, f32 tables) and a bad
  * value is rejected by the table check. */
 static void test_table_round_trip(void **state)
@@ -341,6 +413,7 @@ int main(void)
         cmocka_unit_test(test_estimators_recover_scale),
         cmocka_unit_test(test_reversal_logic),
         cmocka_unit_test(test_table_round_trip),
+        cmocka_unit_test(test_segments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
