@@ -61,7 +61,9 @@ static void sample_aero(plant_setup_t *ps, const scenario_npc_t *sn, fsw_npc_con
             n->alpha_nom_rad = alpha;
         }
     }
-    ps->aero.envelope_violations = 0u; /* the samples are not part of the flight */
+    /* the samples are not part of the flight: no envelope counts from them */
+    ps->aero.envelope_violations = 0u;
+    memset(ps->aero_db.envelope, 0, sizeof ps->aero_db.envelope);
 }
 
 static void sample_atmos(const plant_setup_t *ps, fsw_npc_config_t *n)
