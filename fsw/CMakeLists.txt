@@ -13,6 +13,8 @@ add_library(edl_fsw STATIC
   guidance/theoretical/theoretical.c
   guidance/gravity_turn/gravity_turn.c
   guidance/hypas/hypas.c
+  guidance/npc/npc.c
+  core/fsw_config_npc.c
   control/bank_controller.c)
 target_include_directories(edl_fsw PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/core
@@ -22,6 +24,7 @@ target_include_directories(edl_fsw PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/guidance/theoretical
   ${CMAKE_CURRENT_SOURCE_DIR}/guidance/gravity_turn
   ${CMAKE_CURRENT_SOURCE_DIR}/guidance/hypas
+  ${CMAKE_CURRENT_SOURCE_DIR}/guidance/npc
   ${CMAKE_CURRENT_SOURCE_DIR}/control)
 target_link_libraries(edl_fsw PUBLIC edl_fswlib ${MATH_LIB})
 

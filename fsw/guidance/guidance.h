@@ -4,7 +4,8 @@
  * enum selecting the active one (no function pointers inside the partition, STYLE P10-9).
  * Modes: none (wings level, zero alpha), constant_bank (report §5.2: the open-loop reference
  * every guidance is compared against) and theoretical (report §5.2.3), which follows the
- * sequencer's phase, and HYPAS aerocapture (report §5.2.1) with its own phases.
+ * sequencer's phase, HYPAS aerocapture (report §5.2.1) with its own phases, and npc (report
+ * §5.2.2, fsw/guidance/npc) with its own segments.
  */
 #ifndef EDL_GUIDANCE_H
 #define EDL_GUIDANCE_H
@@ -13,6 +14,7 @@
 #include "fsw_config.h"
 #include "fsw_types.h"
 #include "nav.h"
+#include "npc.h"
 #include "theoretical.h"
 #include "hypas.h"
 
@@ -22,6 +24,7 @@ typedef struct {
     uint32_t use_trim;       /* 1: let the plant fly its trim alpha */
     theoretical_output_t th; /* theoretical mode internals (zero otherwise) */
     hypas_output_t hp;       /* HYPAS internals (zero otherwise) */
+    npc_output_t npc;        /* npc mode internals (zero otherwise) */
 } guidance_output_t;
 
 typedef struct {
@@ -30,6 +33,7 @@ typedef struct {
     uint32_t use_trim; /* constant_bank: from the table */
     theoretical_state_t theoretical;
     hypas_state_t hypas;
+    npc_state_t npc;
 } guidance_state_t;
 
 typedef enum { GUIDANCE_OK = 0, GUIDANCE_E_MODE, GUIDANCE_E_CONFIG } guidance_status_t;

@@ -163,7 +163,11 @@ int run_output_open(run_output_t *o, const char *dir, char *err, size_t err_len)
           "gt_velr_mps,gt_mass_kg,gt_asmx1_mps2,gt_asmx2_mps2,gt_asmx3_mps2,"
           "hp_ac_phase,hp_flag1,hp_iflag_rev,hp_ibnknum,hp_bnk_sum,hp_bnkcmd_deg,hp_cos_phi_cmd,hp_"
           "bnk_rate_dps,hp_phi_no_wedge_deg,hp_drag_ref_n,hp_rdot_ref_mps,hp_wedge_deg,hp_cp1,hp_"
-          "cp2,hp_cp3,hp_aimin_deg,hp_aimax_deg,hp_rho_est_kgm3,hp_hs_est_m,hp_href_est_m\n",
+          "cp2,hp_cp3,hp_aimin_deg,hp_aimax_deg,hp_rho_est_kgm3,hp_hs_est_m,hp_href_est_m,"
+
+          "pc_segment,pc_bnkcmd_deg,pc_alpha_cmd_deg,pc_alt_lan_m,pc_ca,pc_cn,pc_cl,pc_cd,pc_"
+          "drange_m,pc_crange_m,pc_trange_m,pc_razimuth_deg,pc_pred_miss_m,pc_pred_crange_m,pc_k_"
+          "rho,pc_k_ld,pc_iterations,pc_reversals,pc_engine_on,pc_throttle\n",
           o->fsw);
     return 0;
 }
@@ -198,13 +202,21 @@ void run_output_fsw(run_output_t *o, int64_t t_ns, const fsw_telemetry_t *t)
             t->gt_asmx_mps2[0], t->gt_asmx_mps2[1], t->gt_asmx_mps2[2]);
     fprintf(o->fsw,
             "%u,%u,%u,%u,%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%."
-            "10g,%.10g,%.10g,%.10g\n",
+            "10g,%.10g,%.10g,%.10g,",
             t->hp_ac_phase, t->hp_flag1, t->hp_iflag_rev, t->hp_ibnknum, t->hp_bnk_sum,
             t->hp_bnkcmd_rad * RAD_TO_DEG, t->hp_cos_phi_cmd, t->hp_bnk_rate_radps * RAD_TO_DEG,
             t->hp_phi_no_wedge_rad * RAD_TO_DEG, t->hp_drag_ref_n, t->hp_rdot_ref_mps,
             t->hp_wedge_rad * RAD_TO_DEG, t->hp_cp1, t->hp_cp2, t->hp_cp3,
             t->hp_aimin_rad * RAD_TO_DEG, t->hp_aimax_rad * RAD_TO_DEG, t->hp_rho_est_kgm3,
             t->hp_hs_est_m, t->hp_href_est_m);
+    fprintf(o->fsw,
+            "%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%."
+            "10g,%.10g,%u,%u,%u,%.10g\n",
+            t->pc_segment, t->pc_bnkcmd_rad * RAD_TO_DEG, t->pc_alpha_cmd_rad * RAD_TO_DEG,
+            t->pc_alt_lan_m, t->pc_ca, t->pc_cn, t->pc_cl, t->pc_cd, t->pc_drange_m, t->pc_crange_m,
+            t->pc_trange_m, t->pc_razimuth_rad * RAD_TO_DEG, t->pc_pred_miss_m, t->pc_pred_crange_m,
+            t->pc_k_rho, t->pc_k_ld, t->pc_iterations, t->pc_reversals, t->pc_engine_on,
+            t->pc_throttle);
 }
 
 static int close_one(FILE **f)

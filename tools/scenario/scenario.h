@@ -15,6 +15,7 @@
 
 #include "scenario_gnc.h"
 #include "scenario_hypas.h"
+#include "scenario_npc.h"
 #include "aero_db.h"
 #include "aero_trim.h"
 
@@ -58,7 +59,8 @@ typedef enum {
     SCN_GUIDANCE_NONE = 0,
     SCN_GUIDANCE_CONSTANT_BANK,
     SCN_GUIDANCE_THEORETICAL,
-    SCN_GUIDANCE_HYPAS
+    SCN_GUIDANCE_HYPAS,
+    SCN_GUIDANCE_NPC
 } scenario_guidance_t;
 
 typedef enum { SCN_CONTROLLER_PERFECT = 0, SCN_CONTROLLER_BANK_PC } scenario_controller_t;
@@ -169,6 +171,7 @@ typedef struct {
     uint32_t digest_crc32;               /* CRC-32 of the file's bytes (summary metadata) */
 
     scenario_hypas_t hypas; /* fsw.guidance mode hypas and its target orbit */
+    scenario_npc_t npc; /* fsw.guidance {mode: npc} (scenario_npc.c) */
 } scenario_t;
 
 /* The names the atmosphere keys accept, NULL-terminated: perturbation.mode in IATMFL3 order

@@ -36,6 +36,7 @@
 #define REPLY_NS    20000000LL /* 20 ms per attempt */
 #define MAX_RESENDS 2u
 #define FRAMES      20u
+#define IMAGE_BYTES_EXPECTED 1364u /* the FSW table image (tests/unit/fsw/test_fsw_config.c) */
 
 typedef struct {
     bus_t *plant_end;
@@ -196,9 +197,9 @@ static void test_handshake_and_frames(void **state)
     /* Hello + TableAck + one Commands per frame + FswTelemetry on frames 0, 4, ..., 16: the
      * plant received exactly these, so no answer was duplicated or discarded on the way. */
     assert_int_equal(bus_stats(r->plant_end).received, 2u + FRAMES + FRAMES / TLM_DIV);
-    /* One Hello + twelve 48-byte segments of the 532-byte table + one Sensors per frame. */
-    assert_int_equal(r->table_len, 532u);
-    assert_int_equal(bus_stats(r->plant_end).sent, 1u + 12u + FRAMES);
+    /* One Hello + 29 48-byte segments of the table + one Sensors per frame. */
+    assert_int_equal(r->table_len, IMAGE_BYTES_EXPECTED);
+    assert_int_equal(bus_stats(r->plant_end).sent, 1u + (IMAGE_BYTES_EXPECTED + 47u) / 48u + FRAMES);
 }
 
 static void test_foreign_run_ignored(void **state)

@@ -4,3 +4,6 @@
 edl_unit_test(test_gravity_turn SOURCES test_gravity_turn.c LIBS edl_fsw)
 edl_unit_test(test_theoretical SOURCES test_theoretical.c LIBS edl_fsw)
 edl_unit_test(test_hypas SOURCES test_hypas.c LIBS edl_fsw)
+# NPC: predictor against the plant's dynamics (same models), corrector, estimators, reversals.
+edl_unit_test(test_npc SOURCES test_npc.c ../dynamics/dyn_test_util.c LIBS edl_fsw edl_dynamics)
+target_include_directories(test_npc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../dynamics)
