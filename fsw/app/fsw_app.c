@@ -85,6 +85,11 @@ static bus_status_t on_table_load(fsw_app_t *app, const bus_msg_t *in)
     if (cs == FSW_CONFIG_OK && fsw_init(&app->partition, &cfg) != FSW_OK) {
         cs = FSW_CONFIG_E_RANGE;
     }
+    rt_clock_t sim = rt_sim_clock(&app->sim_clock);
+    if (cs == FSW_CONFIG_OK &&
+        fsw_exec_init(&app->exec, &sim, &app->exec_io, &app->partition, RT_POLICY_SKIP, 0u) != 0) {
+        cs = FSW_CONFIG_E_RANGE;
+    }
     m.body.table_ack.status = (uint32_t)cs;
     app->configured = cs == FSW_CONFIG_OK;
     app->table_status = cs;
@@ -114,14 +119,14 @@ static bus_status_t on_sensors(fsw_app_t *app, const bus_msg_t *in, fsw_app_resu
         res->counters.stale_ignored++;
         return BUS_OK;
     }
-    fsw_commands_t cmd;
-    fsw_telemetry_t tlm;
-    bool tlm_due = false;
-    if (fsw_step(&app->partition, &in->body.sensors, &cmd, &tlm, &tlm_due) != FSW_OK) {
-        return BUS_E_ARG;
-    }
+    /* lockstep: the Sensors drive the sim clock and name the frame the executive runs */
+    app->exec_io.sensors = in->body.sensors;
+    rt_sim_clock_set_frame(&app->sim_clock, in->header.seq, app->exec.period_ns);
+    rt_exec_run_frame(&app->exec, in->header.seq);
+    const fsw_telemetry_t *tlm = &app->exec_io.telemetry;
+    bool tlm_due = app->exec_io.telemetry_due;
     memset(&app->last_commands, 0, sizeof app->last_commands);
-    app->last_commands.body.commands.cmd = cmd;
+    app->last_commands.body.commands.cmd = app->exec_io.commands;
     app->last_commands.body.commands.telemetry_follows = tlm_due ? 1u : 0u;
     app->last_commands.type = BUS_MSG_COMMANDS;
     app->last_commands.header = in->header;
@@ -130,7 +135,7 @@ static bus_status_t on_sensors(fsw_app_t *app, const bus_msg_t *in, fsw_app_resu
         memset(&app->last_telemetry, 0, sizeof app->last_telemetry);
         app->last_telemetry.type = BUS_MSG_TELEMETRY;
         app->last_telemetry.header = in->header;
-        app->last_telemetry.body.telemetry = tlm;
+        app->last_telemetry.body.telemetry = *tlm;
     }
     app->next_seq++;
     res->frames++;

@@ -12,6 +12,7 @@
 #include <stdint.h>
 
 #include "bus.h"
+#include "fsw_exec.h"
 #include "fsw_partition.h"
 #include "lockstep.h"
 
@@ -39,6 +40,9 @@ typedef struct {
     uint32_t table_crc;     /* CRC-32 announced by the transfer being assembled */
     uint32_t segments_seen; /* bit mask of received segment indices */
     fsw_partition_t partition;
+    rt_exec_t exec;           /* the partition's rate groups (fsw_exec.h) */
+    rt_sim_clock_t sim_clock; /* lockstep: set from each Sensors' frame */
+    fsw_exec_io_t exec_io;
     bool configured;
     fsw_config_status_t table_status; /* verdict on the last table assembled */
     uint32_t next_seq;                /* the frame expected next */

@@ -131,6 +131,57 @@ static bool guidance_cycle(fsw_partition_t *p)
     return guidance_step(&p->guidance, &p->nav, phase, &p->guidance_out) == GUIDANCE_OK;
 }
 
+/* ---- The frame's parts, as the rate groups run them (fsw_partition.h). ---- */
+
+void fsw_part_nav(fsw_partition_t *p, const fsw_sensors_t *in)
+{
+    p->health = 0u;
+    p->nav_ok = nav_step(&p->nav_cfg, in, &p->nav) == NAV_OK;
+    p->guidance_ran = false;
+    if (!p->nav_ok) {
+        p->health |= FSW_HEALTH_BAD_INPUT;
+        p->bad_input_frames++;
+    }
+}
+
+void fsw_part_guidance(fsw_partition_t *p)
+{
+    if (p->nav_ok) {
+        p->guidance_ran = true;
+        if (!guidance_cycle(p)) {
+            p->health |= FSW_HEALTH_BAD_INPUT;
+        }
+    }
+}
+
+void fsw_part_control(fsw_partition_t *p)
+{
+    if (!p->nav_ok) {
+        return;
+    }
+    if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_THEORETICAL) {
+        /* TH_* every frame; on a guidance frame they are the TH_GUID_* just computed */
+        p->th_range = p->guidance_ran ? p->guidance_out.th.guid
+                                      : theoretical_range(&p->guidance.theoretical, &p->nav);
+    }
+    if (p->frame == 0u && p->cfg.controller_mode == (uint32_t)FSW_CONTROLLER_PSEUDO) {
+        /* the vehicle is flown to the first command before the run starts */
+        bank_controller_reset(&p->controller, p->guidance_out.bank_cmd_rad);
+    }
+    bank_controller_step(&p->controller, p->guidance_out.bank_cmd_rad);
+}
+
+void fsw_part_telemetry(const fsw_partition_t *p, const fsw_sensors_t *in, fsw_telemetry_t *tlm)
+{
+    fill_telemetry(p, in, tlm);
+}
+
+void fsw_part_commands(fsw_partition_t *p, fsw_commands_t *out)
+{
+    fill_commands(p, out);
+    p->frame++;
+}
+
 fsw_status_t fsw_step(fsw_partition_t *p, const fsw_sensors_t *in, fsw_commands_t *out,
                       fsw_telemetry_t *tlm, bool *tlm_due)
 {
@@ -138,31 +189,15 @@ fsw_status_t fsw_step(fsw_partition_t *p, const fsw_sensors_t *in, fsw_commands_
         !p->configured) {
         return FSW_E_NOT_READY;
     }
-    p->health = 0u;
-    if (nav_step(&p->nav_cfg, in, &p->nav) != NAV_OK) {
-        p->health |= FSW_HEALTH_BAD_INPUT;
-        p->bad_input_frames++;
-    } else {
-        bool guidance_frame = p->frame % p->cfg.guidance_divisor == 0u;
-        if (guidance_frame && !guidance_cycle(p)) {
-            p->health |= FSW_HEALTH_BAD_INPUT;
-        }
-        if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_THEORETICAL) {
-            /* TH_* every frame; on a guidance frame they are the TH_GUID_* just computed */
-            p->th_range = guidance_frame ? p->guidance_out.th.guid
-                                         : theoretical_range(&p->guidance.theoretical, &p->nav);
-        }
-        if (p->frame == 0u && p->cfg.controller_mode == (uint32_t)FSW_CONTROLLER_PSEUDO) {
-            /* the vehicle is flown to the first command before the run starts */
-            bank_controller_reset(&p->controller, p->guidance_out.bank_cmd_rad);
-        }
-        bank_controller_step(&p->controller, p->guidance_out.bank_cmd_rad);
+    fsw_part_nav(p, in);
+    if (p->frame % p->cfg.guidance_divisor == 0u) {
+        fsw_part_guidance(p);
     }
-    fill_commands(p, out);
+    fsw_part_control(p);
     *tlm_due = (p->frame % p->cfg.telemetry_divisor) == 0u;
     if (*tlm_due) {
-        fill_telemetry(p, in, tlm);
+        fsw_part_telemetry(p, in, tlm);
     }
-    p->frame++;
+    fsw_part_commands(p, out);
     return FSW_OK;
 }

@@ -36,6 +36,8 @@ typedef struct {
     uint32_t staging_request;     /* latched staging requests */
     uint32_t health;              /* FSW_HEALTH_* latched for the last frame */
     uint32_t bad_input_frames;    /* frames whose Sensors were rejected */
+    bool nav_ok;                  /* this frame's Sensors were accepted */
+    bool guidance_ran;            /* guidance cycled in this frame */
 } fsw_partition_t;
 
 typedef enum {
@@ -51,5 +53,16 @@ fsw_status_t fsw_init(fsw_partition_t *p, const fsw_config_t *table);
  * FSW_HEALTH_BAD_INPUT (STYLE P10-5: degrade to a reported fault). */
 fsw_status_t fsw_step(fsw_partition_t *p, const fsw_sensors_t *in, fsw_commands_t *out,
                       fsw_telemetry_t *tlm, bool *tlm_due);
+
+/* The parts of one frame, for an executive that runs them as rate groups (rt/rt_exec; the
+ * app wires them in fsw/app/fsw_exec.c). fsw_step runs exactly this, in this order, on a
+ * configured partition: nav; guidance on frames % guidance_divisor == 0; control; telemetry
+ * on frames % telemetry_divisor == 0; commands (which ends the frame). Guidance and control
+ * hold their state when nav rejected the Sensors. */
+void fsw_part_nav(fsw_partition_t *p, const fsw_sensors_t *in);
+void fsw_part_guidance(fsw_partition_t *p);
+void fsw_part_control(fsw_partition_t *p);
+void fsw_part_telemetry(const fsw_partition_t *p, const fsw_sensors_t *in, fsw_telemetry_t *tlm);
+void fsw_part_commands(fsw_partition_t *p, fsw_commands_t *out);
 
 #endif

@@ -1,0 +1,60 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * The partition's rate groups (see fsw_exec.h).
+ */
+#include "fsw_exec.h"
+
+#include <string.h>
+
+static void job_nav(void *ctx, uint32_t frame)
+{
+    (void)frame;
+    fsw_exec_io_t *io = ctx;
+    io->telemetry_due = false;
+    fsw_part_nav(io->partition, &io->sensors);
+}
+
+static void job_guidance(void *ctx, uint32_t frame)
+{
+    (void)frame;
+    fsw_part_guidance(((fsw_exec_io_t *)ctx)->partition);
+}
+
+static void job_control(void *ctx, uint32_t frame)
+{
+    (void)frame;
+    fsw_part_control(((fsw_exec_io_t *)ctx)->partition);
+}
+
+static void job_telemetry(void *ctx, uint32_t frame)
+{
+    (void)frame;
+    fsw_exec_io_t *io = ctx;
+    fsw_part_telemetry(io->partition, &io->sensors, &io->telemetry);
+    io->telemetry_due = true;
+}
+
+static void job_commands(void *ctx, uint32_t frame)
+{
+    (void)frame;
+    fsw_exec_io_t *io = ctx;
+    fsw_part_commands(io->partition, &io->commands);
+}
+
+int fsw_exec_init(rt_exec_t *ex, const rt_clock_t *clock, fsw_exec_io_t *io, fsw_partition_t *p,
+                  rt_policy_t policy, uint32_t max_catch_up)
+{
+    memset(io, 0, sizeof *io);
+    io->partition = p;
+    const fsw_config_t *cfg = &p->cfg;
+    int64_t period = (int64_t)cfg->frame_period_ns;
+    if (rt_exec_init(ex, clock, period, policy, max_catch_up) != 0) {
+        return -1;
+    }
+    int rc = rt_exec_add_group(ex, "nav", job_nav, io, 1u, 0u, period);
+    rc |= rt_exec_add_group(ex, "guidance", job_guidance, io, cfg->guidance_divisor, 0u, period);
+    rc |= rt_exec_add_group(ex, "control", job_control, io, 1u, 0u, period);
+    rc |= rt_exec_add_group(ex, "telemetry", job_telemetry, io, cfg->telemetry_divisor, 0u, period);
+    rc |= rt_exec_add_group(ex, "commands", job_commands, io, 1u, 0u, period);
+    return rc == 0 ? 0 : -1;
+}
