@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # bus/: transport-neutral API (bus.h), backends, lockstep protocol (DESIGN §3-§4).
-add_library(edl_bus STATIC bus.c bus_inproc.c bus_dds_domain.c lockstep.c can_catalogue.c
+add_library(edl_bus STATIC bus.c bus_inproc.c bus_dds_domain.c lockstep.c lockstep_rt.c can_catalogue.c
   can_codec.c)
 target_include_directories(edl_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(edl_bus PUBLIC edl_fsw edl_fswlib Threads::Threads)
+target_link_libraries(edl_bus PUBLIC edl_fsw edl_fswlib edl_rt Threads::Threads)
 
 if(EDL_WITH_DDS)
   # The shipped loopback-only configuration, compiled in as a C string (one source of truth:

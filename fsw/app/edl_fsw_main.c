@@ -17,14 +17,20 @@
 #include "bus.h"
 #include "cli_args.h"
 #include "cli_bus.h"
+#include "cli_rt.h"
 #include "fsw_app.h"
+#include "fsw_app_rt.h"
 
 static void usage(FILE *f)
 {
     fputs("usage: edl-fsw [--transport dds|can] [--domain N] [--can-if IF] [--can-classic]\n"
-          "               [--run-id N] [--startup-timeout S] [--frame-timeout S] [--quiet]\n\n",
+          "               [--run-id N] [--startup-timeout S] [--frame-timeout S] [--quiet]\n"
+          "               [--realtime [--rt-priority P] [--rt-cpu N] [--rt-catch-up N]\n"
+          "               [--rt-strict] [--timing-json FILE]]\n\n",
           f);
     fputs(CLI_BUS_USAGE, f);
+    fputs(CLI_RT_USAGE, f);
+    fputs("  --timing-json FILE     real time: write the FSW timing object there\n", f);
     fputs("  --run-id N             serve only this run (default: the first plant that says "
           "Hello)\n"
           "  --startup-timeout S    wait this long for a plant and its table (default 30)\n"
@@ -39,6 +45,8 @@ typedef struct {
     cli_bus_t bus;
     fsw_app_options_t app;
     bool quiet;
+    cli_rt_t rt;
+    const char *timing_json;
 } fsw_cli_t;
 
 /* 0 to run, 1 after --help, 2 on bad usage. */
@@ -50,6 +58,8 @@ static int parse(int argc, char **argv, fsw_cli_t *cli)
                                              {"startup-timeout", required_argument, NULL, 's'},
                                              {"frame-timeout", required_argument, NULL, 'f'},
                                              {"quiet", no_argument, NULL, 'q'},
+                                             CLI_RT_LONGOPTS,
+                                             {"timing-json", required_argument, NULL, 't'},
                                              {NULL, 0, NULL, 0}};
     char err[160] = "";
     int c, rc = 0;
@@ -72,8 +82,12 @@ static int parse(int argc, char **argv, fsw_cli_t *cli)
         case 'q':
             cli->quiet = true;
             break;
+        case 't':
+            cli->timing_json = optarg;
+            break;
         default: {
-            int b = cli_bus_option(&cli->bus, c, optarg, err, sizeof err);
+            int b = cli_rt_option(&cli->rt, c, optarg, err, sizeof err);
+            b = b == 0 ? cli_bus_option(&cli->bus, c, optarg, err, sizeof err) : b;
             rc = b == 1 ? 0 : -1;
             break;
         }
@@ -92,10 +106,33 @@ static int parse(int argc, char **argv, fsw_cli_t *cli)
     return 0;
 }
 
+/* Knobs, the real-time run, and the FSW timing object: {"knobs": {...}, "fsw": {...}}.
+ * -1 when --rt-strict refused to run or the timing file cannot be written. */
+static int run_realtime(const fsw_cli_t *cli, bus_t *bus, fsw_app_result_t *res)
+{
+    rt_knobs_report_t knobs;
+    if (cli_rt_apply(&cli->rt, "edl-fsw", &knobs, stderr) != 0) {
+        return -1;
+    }
+    static fsw_rt_t rt;
+    fsw_rt_options_t ro = {cli->rt.catch_up > 0u ? RT_POLICY_CATCH_UP : RT_POLICY_SKIP,
+                           cli->rt.catch_up};
+    fsw_app_run_realtime(bus, &cli->app, &ro, res, &rt);
+    if (cli->timing_json == NULL || rt.app == NULL || !rt.app->configured) {
+        return 0;
+    }
+    if (fsw_rt_write_timing(cli->timing_json, &knobs, &rt) != 0) {
+        fprintf(stderr, "edl-fsw: cannot write %s\n", cli->timing_json);
+        return -1;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
-    fsw_cli_t cli = {{0}, {0u, 30000000000LL, 10000000000LL}, false};
+    fsw_cli_t cli = {{0}, {0u, 30000000000LL, 10000000000LL}, false, {0}, NULL};
     cli_bus_defaults(&cli.bus, "dds");
+    cli_rt_defaults(&cli.rt);
     int rc = parse(argc, argv, &cli);
     if (rc != 0) {
         return rc == 1 ? 0 : 2;
@@ -112,7 +149,14 @@ int main(int argc, char **argv)
                 cli.app.run_id != 0u ? "pinned" : "any");
     }
     fsw_app_result_t res;
-    fsw_app_run(bus, &cli.app, &res);
+    if (cli.rt.realtime) {
+        if (run_realtime(&cli, bus, &res) != 0) {
+            bus_close(bus);
+            return 1;
+        }
+    } else {
+        fsw_app_run(bus, &cli.app, &res);
+    }
     bus_can_stats_t can;
     bool have_can = bus_can_get_stats(bus, &can) == BUS_OK;
     bus_close(bus);

@@ -86,8 +86,8 @@ static bus_status_t on_table_load(fsw_app_t *app, const bus_msg_t *in)
         cs = FSW_CONFIG_E_RANGE;
     }
     rt_clock_t sim = rt_sim_clock(&app->sim_clock);
-    if (cs == FSW_CONFIG_OK &&
-        fsw_exec_init(&app->exec, &sim, &app->exec_io, &app->partition, RT_POLICY_SKIP, 0u) != 0) {
+    if (cs == FSW_CONFIG_OK && fsw_exec_init(&app->exec, &sim, &app->exec_io, &app->partition,
+                                             RT_POLICY_SKIP, 0u, NULL) != 0) {
         cs = FSW_CONFIG_E_RANGE;
     }
     m.body.table_ack.status = (uint32_t)cs;

@@ -42,7 +42,7 @@ static void job_commands(void *ctx, uint32_t frame)
 }
 
 int fsw_exec_init(rt_exec_t *ex, const rt_clock_t *clock, fsw_exec_io_t *io, fsw_partition_t *p,
-                  rt_policy_t policy, uint32_t max_catch_up)
+                  rt_policy_t policy, uint32_t max_catch_up, const fsw_exec_hooks_t *hooks)
 {
     memset(io, 0, sizeof *io);
     io->partition = p;
@@ -51,10 +51,17 @@ int fsw_exec_init(rt_exec_t *ex, const rt_clock_t *clock, fsw_exec_io_t *io, fsw
     if (rt_exec_init(ex, clock, period, policy, max_catch_up) != 0) {
         return -1;
     }
-    int rc = rt_exec_add_group(ex, "nav", job_nav, io, 1u, 0u, period);
+    int rc = 0;
+    if (hooks != NULL && hooks->input != NULL) {
+        rc |= rt_exec_add_group(ex, "bus_in", hooks->input, hooks->ctx, 1u, 0u, period);
+    }
+    rc |= rt_exec_add_group(ex, "nav", job_nav, io, 1u, 0u, period);
     rc |= rt_exec_add_group(ex, "guidance", job_guidance, io, cfg->guidance_divisor, 0u, period);
     rc |= rt_exec_add_group(ex, "control", job_control, io, 1u, 0u, period);
     rc |= rt_exec_add_group(ex, "telemetry", job_telemetry, io, cfg->telemetry_divisor, 0u, period);
     rc |= rt_exec_add_group(ex, "commands", job_commands, io, 1u, 0u, period);
+    if (hooks != NULL && hooks->output != NULL) {
+        rc |= rt_exec_add_group(ex, "bus_out", hooks->output, hooks->ctx, 1u, 0u, period);
+    }
     return rc == 0 ? 0 : -1;
 }

@@ -9,6 +9,7 @@
  *   commands   every frame (ends the frame)
  * with the divisors from the FSW table, so a frame run by the executive is fsw_step exactly
  * (lockstep results are bit-identical). Each group's budget is the base frame period.
+ * In real time the app adds a bus input group before them and a bus output group after.
  */
 #ifndef EDL_FSW_EXEC_H
 #define EDL_FSW_EXEC_H
@@ -26,8 +27,15 @@ typedef struct {
     bool telemetry_due; /* the telemetry group ran in this frame */
 } fsw_exec_io_t;
 
-/* 0 ok; -1 if the executive refuses the period or a divisor. p must be configured. */
+/* Optional app groups around the partition's (real time: newest Sensors in, Commands out). */
+typedef struct {
+    rt_job_fn input, output;
+    void *ctx;
+} fsw_exec_hooks_t;
+
+/* 0 ok; -1 if the executive refuses the period or a divisor. p must be configured; hooks may
+ * be NULL. */
 int fsw_exec_init(rt_exec_t *ex, const rt_clock_t *clock, fsw_exec_io_t *io, fsw_partition_t *p,
-                  rt_policy_t policy, uint32_t max_catch_up);
+                  rt_policy_t policy, uint32_t max_catch_up, const fsw_exec_hooks_t *hooks);
 
 #endif

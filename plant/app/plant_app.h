@@ -18,6 +18,7 @@
 #include "dynamics.h"
 #include "fsw_config.h"
 #include "lockstep.h"
+#include "lockstep_rt.h"
 #include "planet.h"
 #include "scenario.h"
 
@@ -46,6 +47,7 @@ typedef struct {
     lockstep_timing_t timing;
     bool progress;                            /* print progress to stderr (a terminal) */
     const volatile sig_atomic_t *interrupted; /* set by a signal handler: stop cleanly (or NULL) */
+    lockstep_rt_t *realtime; /* real-time mode: paced frames, stats kept here; NULL: lockstep */
 } plant_run_options_t;
 
 typedef struct {

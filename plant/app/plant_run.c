@@ -38,8 +38,8 @@ typedef struct {
     double last_bank_sign;
     double wall_start_s, last_progress_s;
     timing_hist_t frame_round_trip;
-    uint32_t staging_request; /* latest Commands.staging_request */
-    double pending_drop_kg;   /* mass of staging events fired in this step */
+    uint32_t staging_request;            /* latest Commands.staging_request */
+    double pending_drop_kg;              /* mass of staging events fired in this step */
     bool envelope_fired[AERO_ENV_COUNT]; /* database envelope: first occurrence recorded */
     bool have_trim;                      /* trim_alpha/beta hold a solution */
     double trim_alpha_rad, trim_beta_rad;
@@ -353,8 +353,11 @@ static int exchange(run_t *r, uint32_t frame)
     bool have_tlm = false;
     make_sensors(r, &aux, &sensors);
     double sent_s = wall_now_s();
-    if (lockstep_plant_frame(&r->lockstep, frame, r->t_ns, &sensors, &cmd, &tlm, &have_tlm) !=
-        LOCKSTEP_OK) {
+    lockstep_status_t ls =
+        r->opt->realtime != NULL
+            ? lockstep_rt_frame(r->opt->realtime, frame, r->t_ns, &sensors, &cmd, &tlm, &have_tlm)
+            : lockstep_plant_frame(&r->lockstep, frame, r->t_ns, &sensors, &cmd, &tlm, &have_tlm);
+    if (ls != LOCKSTEP_OK) {
         fail(r, "fsw_timeout", r->lockstep.error);
         return -1;
     }
@@ -379,6 +382,9 @@ static void fly(run_t *r)
         fail(r, "fsw_start", r->lockstep.error);
         (void)lockstep_plant_stop(&r->lockstep, BUS_STOP_FAILED); /* a waiting FSW ends too */
         return;
+    }
+    if (r->opt->realtime != NULL) {
+        lockstep_rt_init(r->opt->realtime, &r->lockstep, r->ps->fsw_config.frame_period_ns);
     }
     int rc = 0;
     double loop_start_s = wall_now_s();

@@ -11,3 +11,6 @@ add_executable(edl-atmos-bench atmos_bench.c)
 target_link_libraries(edl-atmos-bench PRIVATE edl_atmos)
 add_executable(edl-aero-bench edl_aero_bench.c)
 target_link_libraries(edl-aero-bench PRIVATE edl_aero)
+# edl-bench-timing: the FSW base-frame loop on the rt/ executive against cyclictest (rt-tests).
+add_executable(edl-bench-timing timing_bench.c)
+target_link_libraries(edl-bench-timing PRIVATE edl_run_common edl_rt)

@@ -37,8 +37,8 @@ int main(int argc, char **argv)
     }
     plant_result_t res;
     for (int i = 0; i < runs; i++) {
-        plant_run_options_t opt = {"out/bench",          "inproc", (uint32_t)i + 1u,
-                                   run_default_timing(), false,    NULL};
+        plant_run_options_t opt = {
+            "out/bench", "inproc", (uint32_t)i + 1u, run_default_timing(), false, NULL, NULL};
         fsw_app_result_t fsw;
         if (run_load(path, &scn, &ps) != 0 || inproc_run(&ps, &opt, &res, &fsw) != 0 ||
             res.exit_code != 0) {

@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # The command-line programs: edl (driver), edl-plant and edl-fsw (the two processes of a
 # DDS run). All three land in this build folder: edl starts the other two from its own.
-add_library(edl_run_common STATIC run_common.c inproc_run.c)
+add_library(edl_run_common STATIC run_common.c inproc_run.c run_realtime.c)
 target_include_directories(edl_run_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(edl_run_common PUBLIC edl_plant_app edl_fsw_app)
+target_link_libraries(edl_run_common PUBLIC edl_plant_app edl_fsw_app edl_cli PkgConfig::CJSON Threads::Threads)
 
 add_executable(edl edl_main.c edl_atmos.c edl_aero.c two_process_run.c)
 target_link_libraries(edl PRIVATE edl_run_common edl_cli)

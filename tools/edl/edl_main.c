@@ -17,7 +17,9 @@
 #include "edl_atmos.h"
 #include "edl_aero.h"
 #include "inproc_run.h"
+#include "cli_rt.h"
 #include "run_common.h"
+#include "run_realtime.h"
 #include "two_process_run.h"
 
 #ifdef EDL_HAVE_DDS
@@ -30,6 +32,8 @@ static void usage(FILE *f)
 {
     fputs("usage: edl run SCENARIO [--out DIR] [--transport dds|can|inproc] [--domain N]\n"
           "                [--can-if IF] [--can-classic] [--can-log FILE] [--quiet]\n"
+          "                [--realtime [--rt-priority P] [--rt-cpu N] [--rt-catch-up N]\n"
+          "                [--rt-strict]]\n"
           "       edl validate SCENARIO\n"
           "       edl atmos BODY --alt-km FROM:TO:STEP [options] (edl atmos --help)\n"
           "       edl aero MODEL --mach M --alpha-deg A [...] | --info   (edl aero --help)\n"
@@ -45,6 +49,7 @@ static void usage(FILE *f)
           "                         inproc: plant and FSW partitions in this process\n",
           f);
     fputs(CLI_BUS_USAGE, f);
+    fputs(CLI_RT_USAGE, f);
     fputs("  --quiet                no progress line\n\n"
           "Environment: EDL_DATA_DIR  data folder (default: the source tree's data/)\n"
           "             CYCLONEDDS_URI  replaces the built-in loopback-only DDS configuration\n"
@@ -66,12 +71,14 @@ static int cmd_validate(const char *path)
     return 0;
 }
 
-static int run_inproc(plant_setup_t *ps, plant_run_options_t *opt)
+static int run_inproc(plant_setup_t *ps, plant_run_options_t *opt, const cli_rt_t *rt)
 {
     plant_result_t res;
     fsw_app_result_t fsw;
-    if (inproc_run(ps, opt, &res, &fsw) != 0) {
-        fputs("edl: cannot open the in-process bus\n", stderr);
+    int started = rt->realtime ? inproc_run_realtime(ps, opt, rt, &res, &fsw)
+                               : inproc_run(ps, opt, &res, &fsw);
+    if (started != 0) {
+        fputs("edl: cannot start the in-process run\n", stderr);
         return EXIT_RUN_FAILED;
     }
     run_print_result(&res, opt->out_dir);
@@ -86,6 +93,7 @@ typedef struct {
     const char *out_dir;
     cli_bus_t bus; /* transport "inproc" is handled here, the others by cli_bus */
     bool quiet;
+    cli_rt_t rt;
 } run_cli_t;
 
 static int cmd_run(const char *path, run_cli_t *cli)
@@ -110,12 +118,18 @@ static int cmd_run(const char *path, run_cli_t *cli)
     }
     bool progress = run_progress_wanted(cli->quiet);
     if (!inproc) {
-        two_process_options_t two = {path, out_dir, &cli->bus, run_new_id(), progress};
-        return two_process_run(&two);
+        two_process_options_t two = {path, out_dir, &cli->bus, run_new_id(), progress, &cli->rt};
+        rc = two_process_run(&two);
+    } else {
+        plant_run_options_t opt = {out_dir,  "inproc", run_new_id(), run_default_timing(),
+                                   progress, NULL,     NULL};
+        rc = run_inproc(&ps, &opt, &cli->rt);
     }
-    plant_run_options_t opt = {out_dir,  "inproc", run_new_id(), run_default_timing(),
-                               progress, NULL};
-    return run_inproc(&ps, &opt);
+    if (rc == 0 && cli->rt.realtime &&
+        run_realtime_finish(path, out_dir, inproc ? "inproc" : cli->bus.transport) != 0) {
+        rc = EXIT_RUN_FAILED;
+    }
+    return rc;
 }
 
 int main(int argc, char **argv)
@@ -125,9 +139,11 @@ int main(int argc, char **argv)
                                              {"out", required_argument, NULL, 'o'},
                                              {"quiet", no_argument, NULL, 'q'},
                                              CLI_BUS_LONGOPTS,
+                                             CLI_RT_LONGOPTS,
                                              {NULL, 0, NULL, 0}};
-    run_cli_t cli = {NULL, {0}, false};
+    run_cli_t cli = {NULL, {0}, false, {0}};
     cli_bus_defaults(&cli.bus, DEFAULT_TRANSPORT);
+    cli_rt_defaults(&cli.rt);
     char err[160] = "";
     int c;
     if (argc >= 2 && strcmp(argv[1], "atmos") == 0) {
@@ -151,7 +167,8 @@ int main(int argc, char **argv)
             cli.quiet = true;
             break;
         default:
-            if (cli_bus_option(&cli.bus, c, optarg, err, sizeof err) != 1) {
+            if (cli_rt_option(&cli.rt, c, optarg, err, sizeof err) != 1 &&
+                (err[0] != '\0' || cli_bus_option(&cli.bus, c, optarg, err, sizeof err) != 1)) {
                 if (c != '?') {
                     fprintf(stderr, "edl: %s\n", err);
                 }

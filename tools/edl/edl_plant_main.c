@@ -17,7 +17,9 @@
 #include "bus.h"
 #include "cli_args.h"
 #include "cli_bus.h"
+#include "cli_rt.h"
 #include "run_common.h"
+#include "run_realtime.h"
 
 static volatile sig_atomic_t interrupted;
 
@@ -31,10 +33,12 @@ static void usage(FILE *f)
 {
     fputs("usage: edl-plant SCENARIO [--out DIR] [--transport dds|can] [--domain N] [--can-if IF]\n"
           "                 [--can-classic] [--can-log FILE] [--run-id N] [--startup-timeout S]\n"
-          "                 [--reply-timeout S] [--quiet | --progress]\n\n"
+          "                 [--reply-timeout S] [--quiet | --progress]\n"
+          "                 [--realtime [--rt-priority P] [--rt-cpu N] [--rt-strict]]\n\n"
           "  --out DIR              output folder (default out/<scenario>)\n",
           f);
     fputs(CLI_BUS_USAGE, f);
+    fputs(CLI_RT_USAGE, f);
     fputs("  --run-id N             this run's id (default: a fresh one)\n"
           "  --startup-timeout S    wait this long for the FSW process (default 30)\n"
           "  --reply-timeout S      per attempt, 3 attempts a frame (default 2)\n"
@@ -51,6 +55,7 @@ typedef struct {
     uint32_t run_id;
     lockstep_timing_t timing;
     bool quiet, progress;
+    cli_rt_t rt;
 } plant_cli_t;
 
 /* 0 to run, 1 after --help, 2 on bad usage. */
@@ -64,6 +69,7 @@ static int parse(int argc, char **argv, plant_cli_t *cli)
                                              {"reply-timeout", required_argument, NULL, 'R'},
                                              {"quiet", no_argument, NULL, 'q'},
                                              {"progress", no_argument, NULL, 'p'},
+                                             CLI_RT_LONGOPTS,
                                              {NULL, 0, NULL, 0}};
     char err[160] = "";
     int c, rc = 0;
@@ -93,7 +99,8 @@ static int parse(int argc, char **argv, plant_cli_t *cli)
             cli->progress = true;
             break;
         default: {
-            int b = cli_bus_option(&cli->bus, c, optarg, err, sizeof err);
+            int b = cli_rt_option(&cli->rt, c, optarg, err, sizeof err);
+            b = b == 0 ? cli_bus_option(&cli->bus, c, optarg, err, sizeof err) : b;
             rc = b == 1 ? 0 : -1;
             break;
         }
@@ -114,8 +121,9 @@ int main(int argc, char **argv)
 {
     static scenario_t scn;
     static plant_setup_t ps;
-    plant_cli_t cli = {NULL, NULL, {0}, 0u, run_default_timing(), false, false};
+    plant_cli_t cli = {NULL, NULL, {0}, 0u, run_default_timing(), false, false, {0}};
     cli_bus_defaults(&cli.bus, "dds");
+    cli_rt_defaults(&cli.rt);
     int rc = parse(argc, argv, &cli);
     if (rc != 0) {
         return rc == 1 ? 0 : EXIT_BAD_INPUT;
@@ -135,6 +143,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "edl-plant: %s\n", err);
         return EXIT_RUN_FAILED;
     }
+    static lockstep_rt_t rt;
+    rt_knobs_report_t knobs;
+    if (cli.rt.realtime && cli_rt_apply(&cli.rt, "edl-plant", &knobs, stderr) != 0) {
+        bus_close(bus);
+        return EXIT_RUN_FAILED;
+    }
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
@@ -145,10 +159,15 @@ int main(int argc, char **argv)
                                cli.run_id != 0u ? cli.run_id : run_new_id(),
                                cli.timing,
                                cli.progress || run_progress_wanted(cli.quiet),
-                               &interrupted};
+                               &interrupted,
+                               cli.rt.realtime ? &rt : NULL};
     plant_result_t res;
     plant_run(&ps, bus, &opt, &res);
     bus_close(bus);
+    if (cli.rt.realtime && run_write_plant_timing(out_dir, &knobs, &rt) != 0) {
+        fprintf(stderr, "edl-plant: cannot write %s/%s\n", out_dir, RUN_TIMING_PLANT_FILE);
+        res.exit_code = EXIT_RUN_FAILED;
+    }
     run_print_result(&res, out_dir);
     return res.exit_code;
 }

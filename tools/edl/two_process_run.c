@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "run_common.h"
+#include "run_realtime.h"
 
 #define FSW_GRACE_MS  3000 /* after the plant exits: time for the FSW to see Stop and exit */
 #define KILL_GRACE_MS 2000
@@ -230,8 +231,16 @@ int two_process_run(const two_process_options_t *opt)
                             run_id,
                             opt->progress ? "--progress" : "--quiet"};
     char *fsw_argv[24] = {fsw_path, "--run-id", run_id, "--quiet"};
+    char plant_rt[3][32], fsw_rt[3][32], timing[PATH_MAX];
     int pn = cli_bus_args(opt->bus, true, plant_argv, 7, plant_store);
     int fn = cli_bus_args(opt->bus, false, fsw_argv, 4, fsw_store);
+    pn = cli_rt_args(opt->rt, plant_argv, pn, plant_rt);
+    fn = cli_rt_args(opt->rt, fsw_argv, fn, fsw_rt);
+    if (opt->rt->realtime) {
+        snprintf(timing, sizeof timing, "%s/%s", opt->out_dir, RUN_TIMING_FSW_FILE);
+        fsw_argv[fn++] = "--timing-json";
+        fsw_argv[fn++] = timing;
+    }
     plant_argv[pn] = NULL;
     fsw_argv[fn] = NULL;
     child_t plant = {

@@ -10,6 +10,7 @@
 #include <stdint.h>
 
 #include "cli_bus.h"
+#include "cli_rt.h"
 
 typedef struct {
     const char *scenario; /* already validated by the caller */
@@ -17,6 +18,7 @@ typedef struct {
     const cli_bus_t *bus; /* checked (cli_bus_finish); a CAN log is written by the plant */
     uint32_t run_id; /* given to both processes, so parallel runs on one domain never pair up */
     bool progress;
+    const cli_rt_t *rt; /* real-time options for both; the FSW writes DIR/timing_fsw.json */
 } two_process_options_t;
 
 /* The edl exit status: 0 both succeeded, 2 the plant found bad input, 1 otherwise. */

@@ -62,7 +62,8 @@ static void test_silent_fsw_leaves_complete_outputs(void **state)
     char out_dir[] = "/tmp/edl_test_failure_XXXXXX";
     assert_non_null(mkdtemp(out_dir));
     /* Short timeouts: with the pump, a missing answer is known at once anyway. */
-    plant_run_options_t opt = {out_dir, "inproc", 77u, {10000000LL, 2u, 100000000LL}, false, NULL};
+    plant_run_options_t opt = {out_dir, "inproc", 77u, {10000000LL, 2u, 100000000LL},
+                               false,   NULL,     NULL};
     plant_result_t res;
     plant_run(&ps, plant_end, &opt, &res);
     bus_close(plant_end);

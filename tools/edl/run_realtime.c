@@ -1,0 +1,215 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * Real-time runs: parts, in-process threads, the lockstep reference and timing.json (see
+ * run_realtime.h).
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include "run_realtime.h"
+
+#include <cjson/cJSON.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fsw_app_rt.h"
+#include "inproc_run.h"
+#include "rt_report.h"
+#include "run_common.h"
+
+#define PATH_LEN 1024
+
+int run_write_plant_timing(const char *out_dir, const rt_knobs_report_t *knobs,
+                           const lockstep_rt_t *rt)
+{
+    char path[PATH_LEN];
+    snprintf(path, sizeof path, "%s/%s", out_dir, RUN_TIMING_PLANT_FILE);
+    FILE *f = fopen(path, "w");
+    if (f == NULL) {
+        return -1;
+    }
+    fputs("{\"knobs\": ", f);
+    rt_knobs_json(knobs, f);
+    fputs(",\n \"plant\": ", f);
+    lockstep_rt_json(rt, f);
+    fputs("}\n", f);
+    return fclose(f) == 0 ? 0 : -1;
+}
+
+typedef struct {
+    bus_t *bus;
+    fsw_rt_options_t ro;
+    fsw_app_result_t res;
+    fsw_rt_t rt;
+} fsw_thread_t;
+
+static void *fsw_thread(void *arg)
+{
+    fsw_thread_t *t = arg;
+    fsw_app_options_t opt = {0u, 30000000000LL, 10000000000LL};
+    fsw_app_run_realtime(t->bus, &opt, &t->ro, &t->res, &t->rt);
+    return NULL;
+}
+
+int inproc_run_realtime(plant_setup_t *ps, plant_run_options_t *opt, const cli_rt_t *rt,
+                        plant_result_t *res, fsw_app_result_t *fsw_res)
+{
+    static fsw_thread_t fsw;
+    static lockstep_rt_t plant_rt;
+    rt_knobs_report_t knobs;
+    if (cli_rt_apply(rt, "edl", &knobs, stderr) != 0) {
+        return -1;
+    }
+    bus_t *plant_end = NULL, *fsw_end = NULL;
+    if (bus_inproc_open_pair(&plant_end, &fsw_end) != BUS_OK) {
+        return -1;
+    }
+    memset(&fsw, 0, sizeof fsw);
+    fsw.bus = fsw_end;
+    fsw.ro.policy = rt->catch_up > 0u ? RT_POLICY_CATCH_UP : RT_POLICY_SKIP;
+    fsw.ro.max_catch_up = rt->catch_up;
+    pthread_t thread;
+    if (pthread_create(&thread, NULL, fsw_thread, &fsw) != 0) {
+        bus_close(plant_end);
+        bus_close(fsw_end);
+        return -1;
+    }
+    opt->transport_name = "inproc";
+    opt->realtime = &plant_rt;
+    plant_run(ps, plant_end, opt, res);
+    pthread_join(thread, NULL);
+    bus_close(plant_end);
+    bus_close(fsw_end);
+    *fsw_res = fsw.res;
+    char path[PATH_LEN];
+    snprintf(path, sizeof path, "%s/%s", opt->out_dir, RUN_TIMING_FSW_FILE);
+    bool ok = run_write_plant_timing(opt->out_dir, &knobs, &plant_rt) == 0 &&
+              (fsw.rt.app == NULL || fsw_rt_write_timing(path, &knobs, &fsw.rt) == 0);
+    return ok ? 0 : -1;
+}
+
+static cJSON *read_json(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (f == NULL) {
+        return NULL;
+    }
+    static char buf[1u << 20];
+    size_t n = fread(buf, 1u, sizeof buf - 1u, f);
+    fclose(f);
+    buf[n] = '\0';
+    return cJSON_Parse(buf);
+}
+
+/* Flies the scenario in lockstep (inproc) into DIR/lockstep_reference. 0 or -1. */
+static int lockstep_reference(const char *scenario, const char *ref_dir)
+{
+    static scenario_t scn;
+    static plant_setup_t ps;
+    if (run_load(scenario, &scn, &ps) != 0) {
+        return -1;
+    }
+    plant_run_options_t opt = {ref_dir, "inproc", run_new_id(), run_default_timing(),
+                               false,   NULL,     NULL};
+    plant_result_t res;
+    fsw_app_result_t fsw;
+    return inproc_run(&ps, &opt, &res, &fsw) == 0 && res.exit_code == 0 ? 0 : -1;
+}
+
+/* {"field": realtime - lockstep, ...} over the numbers of summary.json "final". */
+static cJSON *final_difference(const cJSON *rt_summary, const cJSON *ls_summary)
+{
+    static const char *const FIELDS[] = {"time_s",       "altitude_m",    "velocity_mps",
+                                         "latitude_deg", "longitude_deg", "fpa_deg",
+                                         "azimuth_deg",  "bank_deg",      "heat_load_jm2"};
+    const cJSON *a = cJSON_GetObjectItemCaseSensitive(rt_summary, "final");
+    const cJSON *b = cJSON_GetObjectItemCaseSensitive(ls_summary, "final");
+    cJSON *d = cJSON_CreateObject();
+    for (size_t i = 0u; i < sizeof FIELDS / sizeof FIELDS[0]; i++) {
+        const cJSON *x = cJSON_GetObjectItemCaseSensitive(a, FIELDS[i]);
+        const cJSON *y = cJSON_GetObjectItemCaseSensitive(b, FIELDS[i]);
+        if (cJSON_IsNumber(x) && cJSON_IsNumber(y)) {
+            cJSON_AddNumberToObject(d, FIELDS[i], x->valuedouble - y->valuedouble);
+        }
+    }
+    return d;
+}
+
+static cJSON *host_json(void)
+{
+    rt_host_info_t h;
+    rt_host_info(&h);
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "kernel", h.kernel);
+    cJSON_AddNumberToObject(o, "cpus", (double)h.cpus);
+    cJSON *load = cJSON_AddArrayToObject(o, "load_average");
+    for (int i = 0; i < 3; i++) {
+        cJSON_AddItemToArray(load, cJSON_CreateNumber(h.load[i]));
+    }
+    return o;
+}
+
+/* Moves part[key] and part["knobs"] (as key.knobs) into root; NULL part leaves key null. */
+static void take_part(cJSON *root, const char *key, cJSON *part)
+{
+    cJSON *side = part != NULL ? cJSON_DetachItemFromObject(part, key) : NULL;
+    cJSON *knobs = part != NULL ? cJSON_DetachItemFromObject(part, "knobs") : NULL;
+    if (side != NULL && knobs != NULL) {
+        cJSON_AddItemToObject(side, "knobs", knobs);
+    } else {
+        cJSON_Delete(knobs);
+    }
+    cJSON_AddItemToObject(root, key, side != NULL ? side : cJSON_CreateNull());
+    cJSON_Delete(part);
+}
+
+int run_realtime_finish(const char *scenario, const char *out_dir, const char *transport)
+{
+    char path[PATH_LEN], ref_dir[PATH_LEN - 32];
+    snprintf(ref_dir, sizeof ref_dir, "%s/lockstep_reference", out_dir);
+    if (lockstep_reference(scenario, ref_dir) != 0) {
+        fprintf(stderr, "edl: the lockstep reference run failed\n");
+        return -1;
+    }
+    cJSON *root = cJSON_CreateObject();
+    cJSON_AddStringToObject(root, "mode", "realtime");
+    cJSON_AddStringToObject(root, "transport", transport);
+    cJSON_AddItemToObject(root, "host", host_json());
+    const char *parts[2][2] = {{RUN_TIMING_PLANT_FILE, "plant"}, {RUN_TIMING_FSW_FILE, "fsw"}};
+    for (int i = 0; i < 2; i++) {
+        snprintf(path, sizeof path, "%s/%s", out_dir, parts[i][0]);
+        take_part(root, parts[i][1], read_json(path));
+        remove(path);
+    }
+    snprintf(path, sizeof path, "%s/summary.json", out_dir);
+    cJSON *rt_sum = read_json(path);
+    snprintf(path, sizeof path, "%s/summary.json", ref_dir);
+    cJSON *ls_sum = read_json(path);
+    cJSON *diff = final_difference(rt_sum, ls_sum);
+    cJSON_AddStringToObject(diff, "reference", "lockstep_reference/summary.json");
+    cJSON_AddItemToObject(root, "realtime_minus_lockstep", diff);
+    cJSON_Delete(rt_sum);
+    cJSON_Delete(ls_sum);
+    char *text = cJSON_Print(root);
+    snprintf(path, sizeof path, "%s/timing.json", out_dir);
+    FILE *f = fopen(path, "w");
+    int rc = f != NULL && text != NULL && fputs(text, f) >= 0 ? 0 : -1;
+    if (f != NULL && fclose(f) != 0) {
+        rc = -1;
+    }
+    const cJSON *alt = cJSON_GetObjectItemCaseSensitive(diff, "altitude_m");
+    const cJSON *vel = cJSON_GetObjectItemCaseSensitive(diff, "velocity_mps");
+    const cJSON *tim = cJSON_GetObjectItemCaseSensitive(diff, "time_s");
+    if (cJSON_IsNumber(alt) && cJSON_IsNumber(vel) && cJSON_IsNumber(tim)) {
+        printf("realtime - lockstep at the end: %+.3f s, altitude %+.3f m, velocity %+.4f m/s "
+               "(%s)\n",
+               tim->valuedouble, alt->valuedouble, vel->valuedouble, path);
+    }
+    free(text);
+    cJSON_Delete(root);
+    if (rc != 0) {
+        fprintf(stderr, "edl: cannot write %s\n", path);
+    }
+    return rc;
+}
