@@ -106,14 +106,11 @@ static int parse(int argc, char **argv, fsw_cli_t *cli)
     return 0;
 }
 
-/* Knobs, the real-time run, and the FSW timing object: {"knobs": {...}, "fsw": {...}}.
- * -1 when --rt-strict refused to run or the timing file cannot be written. */
-static int run_realtime(const fsw_cli_t *cli, bus_t *bus, fsw_app_result_t *res)
+/* The real-time run and the FSW timing object: {"knobs": {...}, "fsw": {...}}. -1 when the
+ * timing file cannot be written. */
+static int run_realtime(const fsw_cli_t *cli, bus_t *bus, const rt_knobs_report_t *knobs,
+                        fsw_app_result_t *res)
 {
-    rt_knobs_report_t knobs;
-    if (cli_rt_apply(&cli->rt, "edl-fsw", &knobs, stderr) != 0) {
-        return -1;
-    }
     static fsw_rt_t rt;
     fsw_rt_options_t ro = {cli->rt.catch_up > 0u ? RT_POLICY_CATCH_UP : RT_POLICY_SKIP,
                            cli->rt.catch_up};
@@ -121,7 +118,7 @@ static int run_realtime(const fsw_cli_t *cli, bus_t *bus, fsw_app_result_t *res)
     if (cli->timing_json == NULL || rt.app == NULL || !rt.app->configured) {
         return 0;
     }
-    if (fsw_rt_write_timing(cli->timing_json, &knobs, &rt) != 0) {
+    if (fsw_rt_write_timing(cli->timing_json, knobs, &rt) != 0) {
         fprintf(stderr, "edl-fsw: cannot write %s\n", cli->timing_json);
         return -1;
     }
@@ -138,6 +135,11 @@ int main(int argc, char **argv)
         return rc == 1 ? 0 : 2;
     }
     char err[256], where[64];
+    /* knobs first: the transport's threads (Cyclone DDS receive threads) inherit them */
+    rt_knobs_report_t knobs;
+    if (cli.rt.realtime && cli_rt_apply(&cli.rt, "edl-fsw", &knobs, stderr) != 0) {
+        return 1;
+    }
     bus_t *bus = NULL;
     if (cli_bus_open(&cli.bus, BUS_ROLE_FSW, &bus, err, sizeof err) != 0) {
         fprintf(stderr, "edl-fsw: %s\n", err);
@@ -150,7 +152,7 @@ int main(int argc, char **argv)
     }
     fsw_app_result_t res;
     if (cli.rt.realtime) {
-        if (run_realtime(&cli, bus, &res) != 0) {
+        if (run_realtime(&cli, bus, &knobs, &res) != 0) {
             bus_close(bus);
             return 1;
         }

@@ -43,3 +43,9 @@ add_test(NAME integration_aero_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_aero_cli.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_aero_cli PROPERTIES ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+# Real-time mode end to end over DDS and inproc: timing.json, lockstep difference, --rt-strict.
+add_test(NAME integration_realtime
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(integration_realtime PROPERTIES
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=42" TIMEOUT 300)

@@ -138,15 +138,15 @@ int main(int argc, char **argv)
     } else {
         snprintf(out_dir, sizeof out_dir, "%s", cli.out_dir);
     }
-    bus_t *bus = NULL;
-    if (cli_bus_open(&cli.bus, BUS_ROLE_PLANT, &bus, err, sizeof err) != 0) {
-        fprintf(stderr, "edl-plant: %s\n", err);
-        return EXIT_RUN_FAILED;
-    }
+    /* knobs first: the transport's threads (Cyclone DDS receive threads) inherit them */
     static lockstep_rt_t rt;
     rt_knobs_report_t knobs;
     if (cli.rt.realtime && cli_rt_apply(&cli.rt, "edl-plant", &knobs, stderr) != 0) {
-        bus_close(bus);
+        return EXIT_RUN_FAILED;
+    }
+    bus_t *bus = NULL;
+    if (cli_bus_open(&cli.bus, BUS_ROLE_PLANT, &bus, err, sizeof err) != 0) {
+        fprintf(stderr, "edl-plant: %s\n", err);
         return EXIT_RUN_FAILED;
     }
     struct sigaction sa;
