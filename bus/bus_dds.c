@@ -38,7 +38,7 @@ MIRRORS(edl_TableLoad, table_len, bytes, bus_table_load_t, bytes);
 MIRRORS(edl_TableAck, table_crc, status, bus_table_ack_t, status);
 MIRRORS(edl_Sensors, t_ns, status_flags, fsw_sensors_t, status_flags);
 MIRRORS(edl_Commands, cmd, telemetry_follows, bus_commands_t, telemetry_follows);
-MIRRORS(edl_FswTelemetry, frame, health, fsw_telemetry_t, health);
+MIRRORS(edl_FswTelemetry, frame, rg_max_frame_us, fsw_telemetry_t, rg_max_frame_us);
 MIRRORS(edl_Stop, reason, reason, bus_stop_t, reason);
 _Static_assert(sizeof(edl_FswCommands) == sizeof(fsw_commands_t), "FswCommands mirror");
 _Static_assert(edl_PROTOCOL_VERSION == BUS_PROTOCOL_VERSION, "protocol version");

@@ -105,6 +105,12 @@ static const can_field_t TELEMETRY[] = {
     F(fsw_telemetry_t, gt_velr_mps, CAN_F_F64, 1),
     F(fsw_telemetry_t, gt_mass_kg, CAN_F_F64, 1),
     F(fsw_telemetry_t, gt_asmx_mps2, CAN_F_F64, 3),
+    F(fsw_telemetry_t, rg_frames_run, CAN_F_U32, 1),
+    F(fsw_telemetry_t, rg_cycle_slips, CAN_F_U32, 1),
+    F(fsw_telemetry_t, rg_frames_skipped, CAN_F_U32, 1),
+    F(fsw_telemetry_t, rg_frames_caught_up, CAN_F_U32, 1),
+    F(fsw_telemetry_t, rg_over_budget, CAN_F_U32, 1),
+    F(fsw_telemetry_t, rg_max_frame_us, CAN_F_U32, 1),
 };
 
 #define N(a) (sizeof(a) / sizeof((a)[0]))

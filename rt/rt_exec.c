@@ -44,6 +44,7 @@ int rt_exec_add_group(rt_exec_t *ex, const char *name, rt_job_fn job, void *ctx,
 
 void rt_exec_run_frame(rt_exec_t *ex, uint32_t frame)
 {
+    int64_t start = ex->clock.now_ns(ex->clock.ctx);
     for (uint32_t i = 0u; i < ex->n_groups; i++) {
         rt_group_t *g = &ex->groups[i];
         if (frame % g->divisor != g->offset) {
@@ -58,6 +59,8 @@ void rt_exec_run_frame(rt_exec_t *ex, uint32_t frame)
             g->budget_overruns++;
         }
     }
+    int64_t took = ex->clock.now_ns(ex->clock.ctx) - start;
+    ex->counters.max_frame_ns = took > ex->counters.max_frame_ns ? took : ex->counters.max_frame_ns;
     ex->counters.frames_run++;
 }
 

@@ -45,6 +45,7 @@ typedef struct {
     uint64_t frames_skipped;   /* frames never run (skip policy, or beyond the catch-up bound) */
     uint64_t frames_caught_up; /* missed frames run late, back to back */
     int64_t max_lateness_ns;
+    int64_t max_frame_ns; /* longest rt_exec_run_frame, on the executive's clock */
 } rt_exec_counters_t;
 
 typedef struct {

@@ -4,6 +4,7 @@
  */
 #include "fsw_exec.h"
 
+#include <stdint.h>
 #include <string.h>
 
 static void job_nav(void *ctx, uint32_t frame)
@@ -26,11 +27,28 @@ static void job_control(void *ctx, uint32_t frame)
     fsw_part_control(((fsw_exec_io_t *)ctx)->partition);
 }
 
+static uint32_t saturate_u32(uint64_t v)
+{
+    return v > UINT32_MAX ? UINT32_MAX : (uint32_t)v;
+}
+
 static void job_telemetry(void *ctx, uint32_t frame)
 {
     (void)frame;
     fsw_exec_io_t *io = ctx;
-    fsw_part_telemetry(io->partition, &io->sensors, &io->telemetry);
+    fsw_telemetry_t *t = &io->telemetry;
+    fsw_part_telemetry(io->partition, &io->sensors, t);
+    const rt_exec_t *ex = io->exec;
+    uint64_t over = 0u;
+    for (uint32_t i = 0u; i < ex->n_groups; i++) {
+        over += ex->groups[i].budget_overruns;
+    }
+    t->rg_frames_run = saturate_u32(ex->counters.frames_run);
+    t->rg_cycle_slips = saturate_u32(ex->counters.cycle_slips);
+    t->rg_frames_skipped = saturate_u32(ex->counters.frames_skipped);
+    t->rg_frames_caught_up = saturate_u32(ex->counters.frames_caught_up);
+    t->rg_over_budget = saturate_u32(over);
+    t->rg_max_frame_us = saturate_u32((uint64_t)ex->counters.max_frame_ns / 1000u);
     io->telemetry_due = true;
 }
 
@@ -46,6 +64,7 @@ int fsw_exec_init(rt_exec_t *ex, const rt_clock_t *clock, fsw_exec_io_t *io, fsw
 {
     memset(io, 0, sizeof *io);
     io->partition = p;
+    io->exec = ex;
     const fsw_config_t *cfg = &p->cfg;
     int64_t period = (int64_t)cfg->frame_period_ns;
     if (rt_exec_init(ex, clock, period, policy, max_catch_up) != 0) {

@@ -8,7 +8,8 @@
  *   telemetry  every telemetry_divisor frames
  *   commands   every frame (ends the frame)
  * with the divisors from the FSW table, so a frame run by the executive is fsw_step exactly
- * (lockstep results are bit-identical). Each group's budget is the base frame period.
+ * (lockstep results are bit-identical). Each group's budget is the base frame period. The
+ * telemetry group adds the executive's counters (rg_* fields) to the partition's telemetry.
  * In real time the app adds a bus input group before them and a bus output group after.
  */
 #ifndef EDL_FSW_EXEC_H
@@ -21,6 +22,7 @@
 
 typedef struct {
     fsw_partition_t *partition;
+    const rt_exec_t *exec; /* for the rg_* telemetry counters */
     fsw_sensors_t sensors; /* the Sensors this frame uses */
     fsw_commands_t commands;
     fsw_telemetry_t telemetry;

@@ -95,6 +95,15 @@ typedef struct {
     double gt_velr_mps;       /* GT_VELR */
     double gt_mass_kg;        /* GT_MASS */
     double gt_asmx_mps2[3];   /* GT_ASMX1..3: sensed acceleration used (PCI) */
+    /* Rate-group executive (fsw/app/fsw_exec, rt/rt_exec; anchors F Prime ActiveRateGroup
+     * RgCycleSlips / RgMaxTime and cFS SCH skipped / multiple-slot counts). Filled by the app
+     * layer; on the sim clock of a lockstep run the times are 0. */
+    uint32_t rg_frames_run;       /* base frames run before this one */
+    uint32_t rg_cycle_slips;      /* wake-ups that found whole periods gone */
+    uint32_t rg_frames_skipped;   /* frames never run (slip policy) */
+    uint32_t rg_frames_caught_up; /* missed frames run late (bounded catch-up) */
+    uint32_t rg_over_budget;      /* group runs longer than their budget, all groups */
+    uint32_t rg_max_frame_us;     /* longest frame execution so far */
 } fsw_telemetry_t;
 
 #endif

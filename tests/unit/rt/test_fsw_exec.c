@@ -3,7 +3,8 @@
  * by the rt/ executive (sim clock) give exactly what fsw_step gives, frame by frame, bit for
  * bit (Commands and, on telemetry frames, FswTelemetry), with guidance every 3rd and
  * telemetry every 5th frame, the pseudo bank controller, descending Sensors and a rejected
- * (NaN) sample in the middle; the groups ran the expected number of times, in the fixed order.
+ * (NaN) sample in the middle; the groups ran the expected number of times, in the fixed order,
+ * and the telemetry carries the executive's counters (rg_*).
  */
 #include <math.h>
 #include <setjmp.h>
@@ -77,6 +78,12 @@ static void test_executive_equals_fsw_step(void **state)
         assert_memory_equal(&io.commands, &cmd, sizeof cmd);
         assert_int_equal(io.telemetry_due, due);
         if (due) {
+            /* the executive's counters on top of the partition's telemetry (sim clock) */
+            assert_int_equal(io.telemetry.rg_frames_run, f);
+            assert_int_equal(io.telemetry.rg_cycle_slips, 0u);
+            assert_int_equal(io.telemetry.rg_max_frame_us, 0u);
+            assert_int_equal(io.telemetry.rg_over_budget, 0u);
+            tlm.rg_frames_run = f;
             assert_memory_equal(&io.telemetry, &tlm, sizeof tlm);
             first_alt_m = tlm_frames == 0u ? tlm.nav_altitude_m : first_alt_m;
             last_alt_m = tlm.nav_altitude_m;

@@ -145,6 +145,7 @@ static void test_slow_job_skip_policy(void **state)
     assert_int_equal(ex.counters.frames_caught_up, 0u);
     assert_int_equal(ex.counters.frames_run, 11u);
     assert_int_equal(ex.counters.max_lateness_ns, 30 * MS); /* woke at 170 for 140 */
+    assert_int_equal(ex.counters.max_frame_ns, 50 * MS);
     assert_int_equal(ex.groups[0].budget_overruns, 1u);
     assert_int_equal(ex.wakeup_ns.n, 11u); /* one wake-up per tick */
     assert_int_equal(ex.groups[0].exec_ns.max_ns, (uint64_t)(50 * MS));
