@@ -10,11 +10,8 @@ edl=$1
 src=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() {
-  if [ "$2" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
-}
+# shellcheck source=check_lib.sh
+. "$(dirname "$0")/check_lib.sh"
 col() { # col CSV NAME -> value of column NAME in the second line
   awk -F, -v n="$2" 'NR==1{for(i=1;i<=NF;i++) if($i==n) c=i} NR==2{print $c}' "$1"
 }
@@ -106,5 +103,4 @@ worst=$(awk -F, 'NR==1{for(i=1;i<=NF;i++){if($i=="cm_dis")c=i; if($i=="knudsen")
   END{printf "%d %.3g", n, m}' "$work/msl/aero.csv")
 check "trim flown: |C_m,cg| < 1e-7 ($worst)" $(echo "$worst" | awk '{exit !($1 > 1000 && $2 < 1e-7)}'; echo $?) "rows/worst $worst"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -13,11 +13,8 @@ edl=$1
 src=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() {
-  if [ "$2" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
-}
+# shellcheck source=check_lib.sh
+. "$(dirname "$0")/check_lib.sh"
 header="altitude_m,density_kgm3,pressure_pa,temperature_k,speed_of_sound_mps,density_mean_kgm3,density_low3_kgm3,density_low1_kgm3,density_high1_kgm3,density_high3_kgm3,density_ratio,wind_east_mps,wind_north_mps,mol_weight_kgkmol,pressure_scale_height_m,density_scale_height_m,sigma_density_frac,h2_mole_pct,he_mole_pct,ch4_mole_pct,n2_mole_pct,o2_mole_pct,ar_mole_pct,co2_mole_pct"
 
 # body and a range inside its model
@@ -105,5 +102,4 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   END { exit !(nr > n / 2 && nw == n && na == n) }' "$work/mer_dispersed/trajectory.csv"
 check "perturbed run: ratio, winds, airspeed" $? "columns do not vary"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -10,11 +10,8 @@ src=$2
 bad=$src/tests/unit/scenario/bad
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() { # name, condition result (0 = ok), detail
-  if [ "$2" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
-}
+# shellcheck source=check_lib.sh
+. "$(dirname "$0")/check_lib.sh"
 
 while read -r file expected; do
   case "$file" in ''|'#'*) continue ;; esac
@@ -61,5 +58,4 @@ fi
 "$edl" --help | grep -q "usage: edl run"; check "--help" $? "no usage text"
 "$edl" --version | grep -qE "^edl [0-9]+\.[0-9]+\.[0-9]+$"; check "--version" $? "bad version line"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

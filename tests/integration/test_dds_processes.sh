@@ -20,11 +20,8 @@ work=$(mktemp -d)
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$work"; }
 trap cleanup EXIT
-passed=0
-failed=0
-check() {
-  if [ "$2" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
-}
+# shellcheck source=check_lib.sh
+. "$(dirname "$0")/check_lib.sh"
 now() { date +%s.%N; }
 mer=$src/scenarios/mer_ballistic.yaml
 long=$src/tests/integration/fixtures/long_orbit.yaml
@@ -132,5 +129,4 @@ grep -q "\[plant\] completed" "$work/a.log"; check "edl forwards the plant's out
 grep -q "plant exited with status 0; fsw exited with status 0" "$work/a.log"
 check "edl reports both exit statuses" $? "$(tail -1 "$work/a.log")"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

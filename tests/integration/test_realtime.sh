@@ -13,11 +13,8 @@ edl=$1
 src=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() {
-  if [ "$2" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
-}
+# shellcheck source=check_lib.sh
+. "$(dirname "$0")/check_lib.sh"
 scn=$src/tests/integration/fixtures/rt_short.yaml
 
 transports="inproc"
@@ -90,5 +87,4 @@ check "--rt-strict names the refused knob and errno" $? "$(cat "$work/strict.log
 [ ! -e "$work/strict/trajectory.csv" ]
 check "--rt-strict refusal runs nothing" $? "outputs written"
 
-echo "test_realtime: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

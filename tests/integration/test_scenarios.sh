@@ -11,11 +11,8 @@ edl=$1
 src=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() {
-  if [ "$2" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $3"; fi
-}
+# shellcheck source=check_lib.sh
+. "$(dirname "$0")/check_lib.sh"
 required="time_s altitude_m latitude_deg longitude_deg velocity_mps fpa_deg azimuth_deg mach dynamic_pressure_pa sensed_accel_g density_kgm3 bank_deg alpha_deg mass_kg heat_rate_wm2 density_ratio wind_east_mps wind_north_mps airspeed_mps"
 
 for scn in "$src"/scenarios/*.yaml; do
@@ -42,5 +39,4 @@ for scn in "$src"/scenarios/*.yaml; do
   done
 done
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish
