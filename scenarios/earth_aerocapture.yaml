@@ -3,7 +3,7 @@
 # Where the numbers come from (published values, rounded): AFE (Cerimele & Gamble 1985,
 #   AIAA 85-0348; Gamble et al. 1988): L/D ~0.28, ballistic coefficient ~45 kg/m^2 (mass
 #   1700 kg), entry ~9.9 km/s inertial at 122 km, exit to a ~300 km apoapsis.
-# Approximations: constant C_D, C_L; entry flight-path angle, gains and exit_rdot_min_mps ours; the US76 model
+# Approximations: constant C_D, C_L; entry flight-path angle, gains ours; the US76 model
 #   (data/atmos/us76_upper.txt above 86 km), no winds.
 scenario: earth_aerocapture
 planet: earth
@@ -36,7 +36,6 @@ fsw:
       capture_decel_g: 0.02
       hdot_gain_pa_s_per_m: 30
       exit_hdot_gain_pa_s_per_m: 30
-      exit_rdot_min_mps: 100
       limit_bank: true
       bank_min_deg: 15
       bank_max_deg: 165

@@ -36,7 +36,6 @@ fsw:
       capture_decel_g: 0.02
       hdot_gain_pa_s_per_m: 30
       exit_hdot_gain_pa_s_per_m: 30
-      exit_rdot_min_mps: 170
       limit_bank: true
       bank_min_deg: 15
       bank_max_deg: 165

@@ -36,7 +36,6 @@ fsw:
       scale_height_m: 40000
       hdot_gain_pa_s_per_m: 30
       exit_hdot_gain_pa_s_per_m: 30
-      exit_rdot_min_mps: 400
       lift_drag: 0.25
       ballistic_coeff_kgm2: 90
       capture_decel_g: 0.005

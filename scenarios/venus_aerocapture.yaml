@@ -5,7 +5,7 @@
 #   ~11.25 km/s inertial at 150 km, 300 km circular polar science orbit; published result
 #   100 % captured, 99.87 % within a 90 m/s correction budget.
 # Approximations: constant C_D, C_L (2.65 m diameter, mass 917 kg, C_D 1.458 give beta 114);
-#   entry flight-path angle, gains and exit_rdot_min_mps ours (tuned on the mean atmosphere); the mean Venus
+#   entry flight-path angle, gains ours (tuned on the mean atmosphere); the mean Venus
 #   profile of data/atmos/venus_mean.txt, no winds.
 scenario: venus_aerocapture
 planet: venus
@@ -38,7 +38,6 @@ fsw:
       capture_decel_g: 0.02
       hdot_gain_pa_s_per_m: 30
       exit_hdot_gain_pa_s_per_m: 30
-      exit_rdot_min_mps: 100
       limit_bank: true
       bank_min_deg: 15
       bank_max_deg: 165

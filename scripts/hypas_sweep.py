@@ -17,6 +17,7 @@ summary (fraction captured, fraction within the dV budget, apoapsis error spread
   --atmos        atmosphere perturbation modes (mean, low1, high1, low3, high3, perturbed...)
   --ld-offsets   L/D offsets added to the plant's C_L/C_D (guidance keeps its own L/D)
   --seeds        perturbation seeds (matter for the perturbed modes)
+  --apo-tol-pct  the summary also counts the captured cases within this apoapsis error (5 %)
 Exit status: 0, or 1 when a run fails to produce a summary. Needs PyYAML.
 """
 import argparse
@@ -116,6 +117,7 @@ def main():
     p.add_argument("--ld-offsets", type=floats, default=[0.0])
     p.add_argument("--seeds", default="1")
     p.add_argument("--dv-budget-mps", type=float, default=90.0)
+    p.add_argument("--apo-tol-pct", type=float, default=5.0)
     p.add_argument("--jobs", type=int, default=2)
     a = p.parse_args()
     with open(a.scenario) as f:
@@ -142,7 +144,7 @@ def main():
                                  enumerate(cases)))
     print("%9s %-10s %7s %5s %-13s %12s %9s %9s %9s" % ("fpa_deg", "atmos", "ld_off", "seed",
           "outcome", "apoapsis_km", "error_%", "plane_deg", "dv_mps"))
-    counts, within, errors, failed = {}, 0, [], False
+    counts, within, near, errors, failed = {}, 0, 0, [], False
     for (f, m, l, s), sm in zip(cases, sums):
         kind, apo = outcome(sm)
         failed |= kind == "failed"
@@ -153,6 +155,7 @@ def main():
             within += 1
         if err is not None:
             errors.append(err)
+            near += abs(err) <= a.apo_tol_pct
         fmt = lambda v, spec: spec % v if v is not None else "-"
         print("%9.3f %-10s %7.3f %5d %-13s %12s %9s %9s %9s" % (f, m, l, s, kind,
               fmt(apo and apo / 1e3, "%.1f"), fmt(err, "%.2f"), fmt(plane, "%.3f"), fmt(dv, "%.1f")))
@@ -160,6 +163,7 @@ def main():
     print("cases %d: %s" % (n, ", ".join("%s %d" % kv for kv in sorted(counts.items()))))
     print("captured %.2f %%, within %.0f m/s dV %.2f %%" % (100.0 * counts.get("captured", 0) / n,
           a.dv_budget_mps, 100.0 * within / n))
+    print("within %g %% of the target apoapsis %.2f %%" % (a.apo_tol_pct, 100.0 * near / n))
     if errors:
         errors.sort()
         print("apoapsis error %%: min %.2f, median %.2f, max %.2f" % (errors[0],

@@ -119,7 +119,6 @@ static void encode_hypas(byte_writer_t *c, const fsw_config_t *cfg)
     byte_put_f64(c, cfg->hp_gain_drag);
     byte_put_f64(c, cfg->hp_gain_hdot);
     byte_put_f64(c, cfg->hp_gain_hdot_exit);
-    byte_put_f64(c, cfg->hp_hdot_min_mps);
     byte_put_f64(c, cfg->hp_rho_gain);
     byte_put_f64(c, cfg->hp_hs_dh_min_m);
     byte_put_f64(c, cfg->hp_bank_min_rad);
@@ -146,7 +145,6 @@ static void decode_hypas(byte_reader_t *c, fsw_config_t *cfg)
     cfg->hp_gain_drag = byte_get_f64(c);
     cfg->hp_gain_hdot = byte_get_f64(c);
     cfg->hp_gain_hdot_exit = byte_get_f64(c);
-    cfg->hp_hdot_min_mps = byte_get_f64(c);
     cfg->hp_rho_gain = byte_get_f64(c);
     cfg->hp_hs_dh_min_m = byte_get_f64(c);
     cfg->hp_bank_min_rad = byte_get_f64(c);
@@ -333,8 +331,8 @@ static int hypas_valid(const fsw_config_t *cfg)
            finite_in(cfg->hp_capture_decel_mps2, 1e-4, 1000.0) &&
            finite_in(cfg->hp_cos_ref, -1.0, 1.0) && finite_in(cfg->hp_gain_drag, 0.0, 1e3) &&
            finite_in(cfg->hp_gain_hdot, 0.0, 1e6) && finite_in(cfg->hp_gain_hdot_exit, 0.0, 1e6) &&
-           finite_in(cfg->hp_hdot_min_mps, 0.1, 1e4) && finite_in(cfg->hp_rho_gain, 1e-6, 1.0) &&
-           finite_in(cfg->hp_hs_dh_min_m, 1.0, 1e5) && finite_in(cfg->hp_bank_min_rad, 0.0, pi) &&
+           finite_in(cfg->hp_rho_gain, 1e-6, 1.0) && finite_in(cfg->hp_hs_dh_min_m, 1.0, 1e5) &&
+           finite_in(cfg->hp_bank_min_rad, 0.0, pi) &&
            finite_in(cfg->hp_bank_max_rad, cfg->hp_bank_min_rad, pi) &&
            finite_in(cfg->hp_corridor_c0_rad, 0.0, pi) &&
            finite_in(cfg->hp_corridor_c1_radpmps, 0.0, 1.0);

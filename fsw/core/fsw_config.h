@@ -14,7 +14,7 @@
 
 #define FSW_CONFIG_MAGIC 0x434C4445u /* bytes "EDLC" in little-endian order */
 /* Version 2: controller, theoretical, gravity turn; 3: use_trim; 4: HYPAS; 5: NPC. */
-#define FSW_CONFIG_VERSION    5u
+#define FSW_CONFIG_VERSION    6u
 #define FSW_CONFIG_IMAGE_MAX  1536u /* bytes (the bus carries 32 x 48); checked at encode */
 #define FSW_CTRL_SUBSTEPS_MAX 1000u /* controller steps per base frame (loop bound) */
 
@@ -178,7 +178,6 @@ typedef struct {
     double hp_gain_drag;           /* K_D: drag-error gain, dimensionless */
     double hp_gain_hdot;           /* K_hdot capture [Pa s/m] */
     double hp_gain_hdot_exit;      /* K_hdot exit [Pa s/m] */
-    double hp_hdot_min_mps;        /* floor of the climb rate in the exit drag-loss estimate */
     double hp_rho_gain;            /* density filter gain (0, 1] */
     double hp_hs_dh_min_m;         /* altitude change between scale-height updates */
     double hp_bank_min_rad;        /* bank limits when HP_FLAG1 */

@@ -166,7 +166,6 @@ static void build_fsw_hypas(const scenario_t *s, const planet_t *planet, fsw_con
     c->hp_gain_drag = h->gain_drag;
     c->hp_gain_hdot = h->gain_hdot;
     c->hp_gain_hdot_exit = h->gain_hdot_exit;
-    c->hp_hdot_min_mps = h->hdot_min_mps;
     c->hp_rho_gain = h->rho_gain;
     c->hp_hs_dh_min_m = h->hs_dh_min_m;
     c->hp_bank_min_rad = h->bank_min_rad;

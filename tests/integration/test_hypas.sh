@@ -4,7 +4,12 @@
 # leaves the atmosphere captured, with summary.json's aerocapture block (outcome, apoapsis
 # error, plane error, correction dV) and the HP_* columns in fsw.csv; the exit apoapsis error
 # within the bound this reconstruction reaches on the mean atmosphere (README "HYPAS"); and
-# the sweep script prints its table and summary lines.
+# the sweep script prints its table and summary lines; closed loop across the entry corridor
+# (full lift up / full lift down bounds of the same vehicle, mean atmosphere, bisected by
+# `hypas_sweep.py --corridor`: Earth -4.723..-3.663 deg, Titan -37.646..-34.094 deg) at 25 %
+# and 50 % of it from the steep edge, mean and +-3 sigma atmospheres: every case captured
+# within 3 % (Earth) / 0.5 % (Titan) of the target apoapsis. The shallow quarter of the
+# corridor is not flown by this guidance (README "HYPAS", Limitations).
 # usage: test_hypas.sh EDL_BINARY SOURCE_DIR
 set -u
 edl=$1
@@ -15,7 +20,7 @@ failed=0
 fail() { failed=1; echo "FAIL: $*"; }
 
 # scenario  |apoapsis error| bound in %
-bounds="titan 3 earth 1 mars 13 neptune 18 venus 43"
+bounds="titan 0.5 earth 1 mars 4 neptune 2 venus 1"
 set -- $bounds
 while [ $# -ge 2 ]; do
   name=${1}_aerocapture; bound=$2; shift 2
@@ -47,5 +52,15 @@ out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/earth_aeroc
 echo "$out"
 [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 4 ] || fail "sweep: not 4 captured rows"
 echo "$out" | grep -q '^captured 100.00 %' || fail "sweep: summary line"
+# scenario  entry angles (deg)  |apoapsis error| bound in %
+for spec in "earth -4.458,-4.193 3" "titan -36.758,-35.870 0.5"; do
+  set -- $spec
+  out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/${1}_aerocapture.yaml" \
+    --edl "$edl" --fpa-deg="$2" --atmos mean,low3,high3 --apo-tol-pct "$3")
+  echo "$out"
+  echo "$out" | grep -q '^captured 100.00 %' || fail "$1 corridor: not all captured"
+  echo "$out" | grep -q "^within $3 % of the target apoapsis 100.00 %" ||
+    fail "$1 corridor: apoapsis error above $3 %"
+done
 [ $failed -eq 0 ] && echo "hypas: all passed"
 exit $failed

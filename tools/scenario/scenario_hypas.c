@@ -26,7 +26,6 @@ static const char *const HYPAS_KEYS[] = {"initial_phase",
                                          "drag_gain",
                                          "hdot_gain_pa_s_per_m",
                                          "exit_hdot_gain_pa_s_per_m",
-                                         "exit_rdot_min_mps",
                                          "density_filter_gain",
                                          "scale_height_update_m",
                                          "bank_min_deg",
@@ -74,7 +73,6 @@ void scn_hypas_load(const scn_map_t *guidance, scenario_t *out)
     t->gain_drag = 3.0;
     t->gain_hdot = 75.0;
     t->gain_hdot_exit = 75.0;
-    t->hdot_min_mps = 10.0;
     t->rho_gain = 0.2;
     t->hs_dh_min_m = 1000.0;
     if (scn_get_map(guidance, "hypas", true, HYPAS_KEYS, &h) != SCN_OK) {
@@ -94,7 +92,6 @@ void scn_hypas_load(const scn_map_t *guidance, scenario_t *out)
     (void)scn_get_number(&h, "drag_gain", false, nonneg, &t->gain_drag);
     (void)scn_get_number(&h, "hdot_gain_pa_s_per_m", false, nonneg, &t->gain_hdot);
     (void)scn_get_number(&h, "exit_hdot_gain_pa_s_per_m", false, nonneg, &t->gain_hdot_exit);
-    (void)scn_get_number(&h, "exit_rdot_min_mps", false, pos, &t->hdot_min_mps);
     (void)scn_get_number(&h, "density_filter_gain", false, gain, &t->rho_gain);
     (void)scn_get_number(&h, "scale_height_update_m", false, pos, &t->hs_dh_min_m);
     (void)scn_get_number(&h, "bank_min_deg", false, bank, &bmin);

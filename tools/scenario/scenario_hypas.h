@@ -25,7 +25,6 @@ typedef struct {
     double gain_drag;           /* drag_gain */
     double gain_hdot;           /* hdot_gain_pa_s_per_m */
     double gain_hdot_exit;      /* exit_hdot_gain_pa_s_per_m */
-    double hdot_min_mps;        /* exit_rdot_min_mps */
     double rho_gain;            /* density_filter_gain */
     double hs_dh_min_m;         /* scale_height_update_m */
     double bank_min_rad;        /* bank_min_deg */

@@ -7,6 +7,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#define HYPAS_PI 3.14159265358979323846
+
 static double clip(double x, double lo, double hi)
 {
     return fmax(lo, fmin(hi, x));
@@ -23,7 +25,6 @@ int hypas_init(hypas_state_t *st, const fsw_config_t *cfg)
     st->iflag_rev = cfg->hp_iflag_rev;
     st->ibnknum = 0u;
     st->bnk_sum = 0u;
-    st->rdot_ref_mps = 0.0;
     st->bank_cmd_rad = st->bank_sign * cfg->hp_phi_no_wedge_rad;
     st->density.rho_kgm3 = 0.0;
     st->density.hs_m = cfg->hp_hsguid_m;
@@ -38,11 +39,27 @@ double hypas_eq_glide_cos(double lift_drag, double g_mps2, double v_mps, double 
     return (g_mps2 - v_mps * v_mps / r_m) / (lift_drag * fmax(d_mps2, 1e-9));
 }
 
+double hypas_exit_drag_time(double rdot_mps, double accel_mps2, double hs_m)
+{
+    double a = fmax(accel_mps2, 1e-6);
+    double x = fmax(rdot_mps / sqrt(2.0 * a * hs_m), -5.0);
+    double erfcx; /* exp(x^2) erfc(x), asymptotic series where exp(x^2) would overflow */
+    if (x > 5.0) {
+        double ix2 = 1.0 / (x * x);
+        erfcx = (1.0 - 0.5 * ix2 + 0.75 * ix2 * ix2) / (x * sqrt(HYPAS_PI));
+    } else {
+        erfcx = exp(x * x) * erfc(x);
+    }
+    return sqrt(HYPAS_PI * hs_m / (2.0 * a)) * erfcx;
+}
+
 double hypas_exit_rdot_ref(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
                            double d_mps2, double hs_m, bool *feasible)
 {
     double mu = cfg->hp_gm_m3s2, ra = cfg->hp_target_apo_radius_m;
-    double v = fmax(v_mps - d_mps2 * hs_m / fmax(rdot_mps, cfg->hp_hdot_min_mps), 0.0);
+    double accel = v_mps * v_mps / r_m - mu / (r_m * r_m);
+    double loss = d_mps2 * hypas_exit_drag_time(rdot_mps, accel, hs_m) / fmax(v_mps, 1.0);
+    double v = v_mps * exp(-fmin(loss, 50.0));
     double inv_a = 2.0 / r_m - v * v / mu;
     bool ok = inv_a > 0.0 && 2.0 / inv_a - r_m <= ra;
     if (feasible != NULL) {
@@ -111,12 +128,11 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
     double q = fmax(c->hp_beta_kgm2 * d, 1e-6); /* q = beta D */
     double d_ref = fmax((g - v * v / r) / (c->hp_lift_drag * c->hp_cos_ref), 0.0);
     bool feasible = false;
-    double climb = fmax(rdot, st->rdot_ref_mps);
-    double rdot_ref = hypas_exit_rdot_ref(c, r, v, climb, d, st->density.hs_m, &feasible);
-    st->rdot_ref_mps = rdot_ref;
-    if (st->phase == (uint32_t)HYPAS_CAPTURE && feasible) {
-        st->phase = (uint32_t)HYPAS_EXIT;
+    if (st->phase == (uint32_t)HYPAS_CAPTURE) { /* a level exit now would do, or climbing */
+        (void)hypas_exit_rdot_ref(c, r, v, fmax(rdot, 0.0), d, st->density.hs_m, &feasible);
+        st->phase = feasible || rdot > 0.0 ? (uint32_t)HYPAS_EXIT : st->phase;
     }
+    double rdot_ref = hypas_exit_rdot_ref(c, r, v, rdot, d, st->density.hs_m, NULL);
     out->cp1 = hypas_eq_glide_cos(c->hp_lift_drag, g, v, r, d);
     out->drag_ref_n = d_ref * nav->mass_kg;
     if (st->phase == (uint32_t)HYPAS_CAPTURE) {

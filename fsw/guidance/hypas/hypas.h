@@ -15,9 +15,13 @@
  *   capture -> exit once a level exit now would leave with an apoapsis at or below target,
  *     2 a - r <= r_at, a from vis-viva with the speed less the drag still to come.
  *   exit: cos(bank) = CP1 - K_hdot,exit (rdot - rdot_ref) / q, the reference radial rate
- *     from Kepler at the current radius (guidance notes §1, reconstruction): speed after the
- *     remaining drag loss, V' = max(V - D H / c, 0), c = max(rdot, rdot_ref of the last
- *     cycle, rdot_min) (exponential atmosphere crossed at the constant climb rate c),
+ *     from Kepler at the current radius (guidance notes §1, reconstruction): speed at the exit
+ *     after the remaining drag loss, V' = V exp(-D T / V), T = int_0^inf exp(-(h(t) - h)/H) dt
+ *     the drag exposure of the climb out of the exponential atmosphere with h(t) = h + rdot t
+ *     + a t^2 / 2, a = V^2/r - g (lift and the change of a neglected): in closed form
+ *     T = sqrt(pi H / (2 a)) erfcx(rdot / sqrt(2 a H)), which tends to H / rdot for a fast
+ *     climb and stays finite at rdot = 0 (d ln V / dh = -rho / (2 beta sin gamma) with D and
+ *     rdot both scaled by the loss, hence the exponential); then
  *     a = 1 / (2/r - V'^2/mu), e = r_at/a - 1, h = sqrt(mu a (1 - e^2)),
  *     gamma = acos(h / (r V')), rdot_ref = V' sin(gamma). Below the capture drag level on the
  *     way out the last command is held. r_at is the target apoapsis radius, i_t the target
@@ -60,7 +64,6 @@ typedef struct {
     uint32_t ibnknum;
     uint32_t bnk_sum;
     double bank_cmd_rad; /* last command (held on the way out) */
-    double rdot_ref_mps; /* last exit reference: the climb rate of the drag-loss estimate */
     hypas_density_t density;
 } hypas_state_t;
 
@@ -93,10 +96,16 @@ int hypas_init(hypas_state_t *st, const fsw_config_t *cfg);
 double hypas_eq_glide_cos(double lift_drag, double g_mps2, double v_mps, double r_m, double d_mps2);
 
 /* Exit-phase reference radial rate for target apoapsis radius ra at radius r, inertial speed v,
- * drag d, scale height hs and radial rate rdot; 0 when even a level exit overshoots the
+ * drag d, scale height hs and the current radial rate rdot (drag loss to the exit at that
+ * rate, see above); 0 when even a level exit overshoots the
  * target. *feasible (may be NULL) tells whether 2a - r <= ra. */
 double hypas_exit_rdot_ref(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
                            double d_mps2, double hs_m, bool *feasible);
+
+/* Drag exposure time T (s) of the climb out of an exponential atmosphere of scale height hs
+ * from radial rate rdot under the net upward acceleration accel (floored at 1e-6 m/s^2):
+ * the remaining velocity loss is D T. */
+double hypas_exit_drag_time(double rdot_mps, double accel_mps2, double hs_m);
 
 /* One density / scale-height measurement (drag d, relative speed v, altitude h). */
 void hypas_density_update(const fsw_config_t *cfg, hypas_density_t *est, double d_mps2,

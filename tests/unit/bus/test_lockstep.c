@@ -28,15 +28,15 @@
 #include "fsw_config.h"
 #include "lockstep.h"
 
-#define PERIOD_NS   100000000LL /* 10 Hz base frame */
-#define TLM_DIV     4u
-#define BANK_RAD    0.75
-#define ALPHA_RAD   -0.25
-#define RUN_ID      0x5EEDu
-#define REPLY_NS    20000000LL /* 20 ms per attempt */
-#define MAX_RESENDS 2u
-#define FRAMES      20u
-#define IMAGE_BYTES_EXPECTED 1364u /* the FSW table image (tests/unit/fsw/test_fsw_config.c) */
+#define PERIOD_NS            100000000LL /* 10 Hz base frame */
+#define TLM_DIV              4u
+#define BANK_RAD             0.75
+#define ALPHA_RAD            -0.25
+#define RUN_ID               0x5EEDu
+#define REPLY_NS             20000000LL /* 20 ms per attempt */
+#define MAX_RESENDS          2u
+#define FRAMES               20u
+#define IMAGE_BYTES_EXPECTED 1356u /* the FSW table image (tests/unit/fsw/test_fsw_config.c) */
 
 typedef struct {
     bus_t *plant_end;
@@ -199,7 +199,8 @@ static void test_handshake_and_frames(void **state)
     assert_int_equal(bus_stats(r->plant_end).received, 2u + FRAMES + FRAMES / TLM_DIV);
     /* One Hello + 29 48-byte segments of the table + one Sensors per frame. */
     assert_int_equal(r->table_len, IMAGE_BYTES_EXPECTED);
-    assert_int_equal(bus_stats(r->plant_end).sent, 1u + (IMAGE_BYTES_EXPECTED + 47u) / 48u + FRAMES);
+    assert_int_equal(bus_stats(r->plant_end).sent,
+                     1u + (IMAGE_BYTES_EXPECTED + 47u) / 48u + FRAMES);
 }
 
 static void test_foreign_run_ignored(void **state)

@@ -43,7 +43,6 @@ static fsw_config_t hp_table(void)
     c.hp_gain_drag = 3.0;
     c.hp_gain_hdot = 30.0;
     c.hp_gain_hdot_exit = 30.0;
-    c.hp_hdot_min_mps = 400.0;
     c.hp_rho_gain = 1.0;
     c.hp_hs_dh_min_m = 1000.0;
     c.hp_bank_max_rad = PI;
@@ -108,9 +107,32 @@ static void test_exit_rdot_ref_hits_target(void **state)
     assert_false(feasible);
     assert_true(rdot == 0.0);
     /* Drag still to come lowers the exit speed, so a steeper climb is asked for */
-    double with_drag = hypas_exit_rdot_ref(&c, r, v + 50.0, 0.0, 1.0, 40000.0, &feasible);
-    double no_drag = hypas_exit_rdot_ref(&c, r, v + 50.0, 0.0, 0.0, 40000.0, &feasible);
+    double with_drag = hypas_exit_rdot_ref(&c, r, v + 50.0, 300.0, 0.1, 40000.0, &feasible);
+    double no_drag = hypas_exit_rdot_ref(&c, r, v + 50.0, 300.0, 0.0, 40000.0, &feasible);
     assert_true(with_drag > no_drag);
+}
+
+/* Exit drag exposure T = int exp(-(rdot t + a t^2/2)/H) dt against its analytic limits and a
+ * direct quadrature: H / rdot for a fast climb (a -> 0), sqrt(pi H / (2 a)) at rdot = 0. */
+static void test_exit_drag_time(void **state)
+{
+    (void)state;
+    const double hs = 40000.0;
+    assert_true(fabs(hypas_exit_drag_time(400.0, 1e-6, hs) - hs / 400.0) < 1e-3 * hs / 400.0);
+    double t0 = hypas_exit_drag_time(0.0, 2.0, hs);
+    assert_true(fabs(t0 - sqrt(3.14159265358979323846 * hs / 4.0)) < 1e-9 * t0);
+    const double cases[][2] = {{150.0, 2.0}, {-50.0, 5.0}, {300.0, 0.05}, {2000.0, 10.0}};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        double rdot = cases[k][0], a = cases[k][1], sum = 0.0, dt = 0.01;
+        for (double t = 0.5 * dt; t < 20000.0; t += dt) { /* midpoint rule */
+            sum += exp(-(rdot * t + 0.5 * a * t * t) / hs) * dt;
+        }
+        double closed = hypas_exit_drag_time(rdot, a, hs);
+        print_message("  rdot %.0f a %.2f: T %.4f s (quadrature %.4f s)\n", rdot, a, closed, sum);
+        assert_true(fabs(closed - sum) < 1e-4 * sum);
+    }
+    /* A slower climb spends longer in the atmosphere */
+    assert_true(hypas_exit_drag_time(100.0, 1.0, hs) > hypas_exit_drag_time(200.0, 1.0, hs));
 }
 
 /* Density estimator: sensed drag synthesised from rho = rho0 exp(-h/H) at a known beta gives
@@ -187,6 +209,7 @@ int main(void)
         cmocka_unit_test(test_equilibrium_glide_bank),
         cmocka_unit_test(test_orbit_elements_vs_kepler),
         cmocka_unit_test(test_exit_rdot_ref_hits_target),
+        cmocka_unit_test(test_exit_drag_time),
         cmocka_unit_test(test_density_estimator),
         cmocka_unit_test(test_reversal_at_corridor_edge),
         cmocka_unit_test(test_correction_dv_hohmann),
