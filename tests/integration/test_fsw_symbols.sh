@@ -6,7 +6,7 @@
 # Any malloc, stdio, POSIX or OS symbol fails the test.
 # usage: test_fsw_symbols.sh LIB.a [LIB.a ...]
 set -u
-allowed='^(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|sqrt|cbrt|hypot|exp|log|log10|pow|fabs|fmod|floor|ceil|round|fmin|fmax|copysign|sincos|memcpy|memset|memcmp|memmove|__asan_.*|__ubsan_.*|__sanitizer_.*|_GLOBAL_OFFSET_TABLE_)$'
+allowed='^(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|sqrt|cbrt|hypot|exp|erfc|log|log10|pow|fabs|fmod|floor|ceil|round|fmin|fmax|copysign|sincos|memcpy|memset|memcmp|memmove|__asan_.*|__ubsan_.*|__sanitizer_.*|_GLOBAL_OFFSET_TABLE_)$'
 defined=$(for lib in "$@"; do nm --defined-only --format=posix "$lib" | awk 'NF >= 2 && $1 !~ /:$/ {print $1}'; done | sort -u)
 imported=$(for lib in "$@"; do nm -u --format=posix "$lib" | awk 'NF >= 2 && $1 !~ /:$/ {print $1}'; done | sort -u)
 external=$(comm -23 <(echo "$imported") <(echo "$defined"))
