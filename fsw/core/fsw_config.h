@@ -13,8 +13,9 @@
 #include <stdint.h>
 
 #define FSW_CONFIG_MAGIC 0x434C4445u /* bytes "EDLC" in little-endian order */
-/* Version 2: controller, theoretical, gravity turn; 3: use_trim; 4: HYPAS; 5: NPC. */
-#define FSW_CONFIG_VERSION    5u
+/* Version 2: controller, theoretical, gravity turn; 3: use_trim; 4: HYPAS; 5: NPC; 6: NPC outer
+ * loop. */
+#define FSW_CONFIG_VERSION    6u
 #define FSW_CONFIG_IMAGE_MAX  1536u /* bytes (the bus carries 32 x 48); checked at encode */
 #define FSW_CTRL_SUBSTEPS_MAX 1000u /* controller steps per base frame (loop bound) */
 
@@ -48,6 +49,7 @@ typedef enum { FSW_GT_TYPE_THRUST_TO_MASS = 0, FSW_GT_TYPE_THRUST_TO_WEIGHT = 1 
 #define FSW_NPC_ENG_MAX   10u  /* NGMXS engine segments (PC_GTVAC, PC_GISPV, PC_GAEXIT) */
 #define FSW_NPC_ITER_MAX  8u   /* corrector iterations per guidance call (loop bound) */
 #define FSW_NPC_STEPS_MAX 600u /* predictor RK4 steps per prediction (loop bound) */
+#define FSW_NPC_HIST_MAX  64u  /* predicted range-vs-energy samples kept for the outer loop */
 
 typedef struct {
     /* Planet (PC_GRE, PC_GRP, PC_GMU, PC_GJ2-4, PC_GOMEGA, PC_GGO). */
@@ -83,6 +85,8 @@ typedef struct {
     double est_gain;           /* first-order filter gain of the estimators, (0, 1] */
     double est_min, est_max;   /* bounds of the density and L/D scale factors */
     double est_accel_min_mps2; /* estimators update above this sensed acceleration */
+    double outer_gain;         /* outer loop between calls: fraction of the range error, 0 off */
+    double outer_dcos_max;     /* outer loop: bound on the cos(bank) correction */
     /* Bank pseudo-controller inside NPC (BNKMODE_PC, PSEUDO_CTRL_PC, MAXRATE_PC, MAXACCEL_PC). */
     double maxrate_pc_radps, maxaccel_pc_radps2;
     int32_t bnkmode_pc;                           /* -2..2 as CTRL_IDIR_FLAG */

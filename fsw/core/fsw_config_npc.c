@@ -48,6 +48,8 @@ void fsw_config_npc_encode(byte_writer_t *c, const fsw_npc_config_t *n)
     byte_put_f64(c, n->est_min);
     byte_put_f64(c, n->est_max);
     byte_put_f64(c, n->est_accel_min_mps2);
+    byte_put_f64(c, n->outer_gain);
+    byte_put_f64(c, n->outer_dcos_max);
     byte_put_f64(c, n->maxrate_pc_radps);
     byte_put_f64(c, n->maxaccel_pc_radps2);
     byte_put_u32(c, (uint32_t)n->bnkmode_pc);
@@ -119,6 +121,8 @@ void fsw_config_npc_decode(byte_reader_t *c, fsw_npc_config_t *n)
     n->est_min = byte_get_f64(c);
     n->est_max = byte_get_f64(c);
     n->est_accel_min_mps2 = byte_get_f64(c);
+    n->outer_gain = byte_get_f64(c);
+    n->outer_dcos_max = byte_get_f64(c);
     n->maxrate_pc_radps = byte_get_f64(c);
     n->maxaccel_pc_radps2 = byte_get_f64(c);
     n->bnkmode_pc = (int32_t)byte_get_u32(c);
@@ -214,7 +218,8 @@ int fsw_config_npc_valid(const fsw_config_t *cfg)
            in_range(n->step_s, 0.01, 10.0) && in_range(n->trust_rad, 1e-4, pi) &&
            in_range(n->tol_m, 0.0, 1e6) && in_range(n->est_gain, 1e-6, 1.0) &&
            in_range(n->est_min, 0.01, 1.0) && in_range(n->est_max, 1.0, 100.0) &&
-           in_range(n->est_accel_min_mps2, 0.0, 1e3) && in_range(n->maxrate_pc_radps, 0.0, 10.0) &&
+           in_range(n->est_accel_min_mps2, 0.0, 1e3) && in_range(n->outer_gain, 0.0, 1.0) &&
+           in_range(n->outer_dcos_max, 0.0, 1.0) && in_range(n->maxrate_pc_radps, 0.0, 10.0) &&
            in_range(n->maxaccel_pc_radps2, 0.0, 100.0) && n->bnkmode_pc >= -2 &&
            n->bnkmode_pc <= 2 && n->pseudo_ctrl_pc >= -1 && n->pseudo_ctrl_pc <= 2 &&
            (n->pseudo_ctrl_pc < 0 || (n->maxrate_pc_radps > 0.0 && n->maxaccel_pc_radps2 > 0.0)) &&

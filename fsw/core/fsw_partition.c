@@ -204,6 +204,7 @@ fsw_status_t fsw_step(fsw_partition_t *p, const fsw_sensors_t *in, fsw_commands_
         if (guidance_frame && !guidance_cycle(p)) {
             p->health |= FSW_HEALTH_BAD_INPUT;
         }
+        guidance_outer_step(&p->guidance, &p->nav, &p->guidance_out);
         if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_THEORETICAL) {
             /* TH_* every frame; on a guidance frame they are the TH_GUID_* just computed */
             p->th_range = guidance_frame ? p->guidance_out.th.guid

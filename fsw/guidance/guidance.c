@@ -69,3 +69,12 @@ guidance_status_t guidance_step(guidance_state_t *st, const nav_state_t *nav, fs
     }
     return GUIDANCE_E_MODE;
 }
+
+void guidance_outer_step(const guidance_state_t *st, const nav_state_t *nav, guidance_output_t *out)
+{
+    if (st == NULL || nav == NULL || out == NULL || st->mode != FSW_GUIDANCE_NPC) {
+        return;
+    }
+    npc_outer(&st->npc, nav, &out->npc);
+    out->bank_cmd_rad = out->npc.bank_cmd_rad;
+}

@@ -42,4 +42,10 @@ guidance_status_t guidance_init(guidance_state_t *st, const fsw_config_t *cfg);
 guidance_status_t guidance_step(guidance_state_t *st, const nav_state_t *nav, fsw_phase_t phase,
                                 guidance_output_t *out);
 
+/* Every FSW frame, after guidance_step on a guidance frame: the per-frame outer loops (npc:
+ * npc_outer, the actual-versus-predicted range correction of the bank); other modes keep the
+ * last cycle's command. */
+void guidance_outer_step(const guidance_state_t *st, const nav_state_t *nav,
+                         guidance_output_t *out);
+
 #endif

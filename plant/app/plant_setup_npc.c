@@ -129,6 +129,8 @@ void plant_setup_npc(plant_setup_t *ps)
     n->trust_rad = sn->num[SCN_NPC_TRUST];
     n->tol_m = sn->num[SCN_NPC_TOL];
     n->est_gain = sn->num[SCN_NPC_EST_GAIN];
+    n->outer_gain = sn->num[SCN_NPC_OUTER_GAIN];
+    n->outer_dcos_max = sn->num[SCN_NPC_OUTER_DCOS_MAX];
     n->est_min = sn->num[SCN_NPC_EST_MIN];
     n->est_max = sn->num[SCN_NPC_EST_MAX];
     n->est_accel_min_mps2 = sn->num[SCN_NPC_EST_ACCEL_MIN];

@@ -6,6 +6,8 @@
 #  * the plant's atmosphere at its -3 sigma / +3 sigma density modes (low3, high3: the FSW
 #    table keeps the mean profile) and the vehicle's C_L at +-10 % (L/D +-10 %, the FSW table
 #    keeps the nominal): miss <= 5 km;
+#  * the outer loop between calls (outer_gain 0.3): the nominal miss is not worse than with it
+#    off (outer_gain 0) beyond 25 m (both inside the corrector's 200 m PC_RNG_RES deadband);
 #  * every run: |CTRL_BNKDOT| <= 20 deg/s, at least one reversal, the NPC predictions per cycle
 #    within the iteration bound (iter_max 4 + 1 reversal prediction).
 # The miss is measured independently of the FSW: great circle on the mean sphere from the
@@ -27,7 +29,10 @@ make_case density_high3 's/^  model: mars$/  model: mars\n  perturbation: {mode:
 fsw_aero='s/^    npc:$/    npc:\n      cl: 0.348\n      cd: 1.45/'
 make_case ld_plus10 "s/cl: 0.348}/cl: 0.3828}/;$fsw_aero"
 make_case ld_minus10 "s/cl: 0.348}/cl: 0.3132}/;$fsw_aero"
-for c in nominal density_low3 density_high3 ld_plus10 ld_minus10; do
+make_case no_outer 's/^      outer_gain: .*/      outer_gain: 0/'
+grep -q '^      outer_gain: 0.3$' "$work/nominal.yaml" && grep -q '^      outer_gain: 0$' "$work/no_outer.yaml" ||
+  { echo "FAIL: the scenario's outer_gain key not found"; exit 1; }
+for c in nominal density_low3 density_high3 ld_plus10 ld_minus10 no_outer; do
   "$edl" run "$work/$c.yaml" --out "$work/$c" --quiet >"$work/$c.log" 2>&1 ||
     { echo "FAIL: $c run exited $?"; cat "$work/$c.log"; exit 1; }
 done
@@ -43,18 +48,19 @@ def check(ok, what):
     print(("ok   " if ok else "FAIL ") + what)
     if not ok:
         fails.append(what)
-print(f"{'case':<14} {'miss_m':>9} {'downrange_m':>12} {'crossrange_m':>12} {'reversals':>9} {'k_rho':>7} {'k_ld':>6}")
-for c, limit in [("nominal", 1000.0), ("density_low3", 5000.0), ("density_high3", 5000.0),
-                 ("ld_plus10", 5000.0), ("ld_minus10", 5000.0)]:
-    s = json.load(open(f"{w}/{c}/summary.json"))
-    rows = list(csv.DictReader(open(f"{w}/{c}/fsw.csv")))
-    f = s["final"]
+def miss_of(c):
+    f = json.load(open(f"{w}/{c}/summary.json"))["final"]
     lat_d = math.radians(f["latitude_deg"])
     lat_c = math.atan2((b * b) / (a * a) * math.sin(lat_d), math.cos(lat_d))
     lon = math.radians(f["longitude_deg"])
     cosd = (math.sin(lat_c) * math.sin(lat_t) +
             math.cos(lat_c) * math.cos(lat_t) * math.cos(lon - lon_t))
-    miss = rm * math.acos(min(1.0, cosd))
+    return rm * math.acos(min(1.0, cosd))
+print(f"{'case':<14} {'miss_m':>9} {'downrange_m':>12} {'crossrange_m':>12} {'reversals':>9} {'k_rho':>7} {'k_ld':>6}")
+for c, limit in [("nominal", 1000.0), ("density_low3", 5000.0), ("density_high3", 5000.0),
+                 ("ld_plus10", 5000.0), ("ld_minus10", 5000.0)]:
+    rows = list(csv.DictReader(open(f"{w}/{c}/fsw.csv")))
+    miss = miss_of(c)
     last = rows[-1]
     print(f"{c:<14} {miss:9.1f} {float(last['pc_drange_m']):12.1f} "
           f"{float(last['pc_crange_m']):12.1f} {int(last['pc_reversals']):9d} "
@@ -76,5 +82,8 @@ for c, limit in [("nominal", 1000.0), ("density_low3", 5000.0), ("density_high3"
         k = float(last["pc_k_ld"])
         want = 1.1 if c == "ld_plus10" else 0.9
         check(abs(k - want) < 0.01, f"{c}: L/D estimate {k:.4f} recovers {want}")
+m_on, m_off = miss_of("nominal"), miss_of("no_outer")
+print(f"outer loop: nominal miss {m_on:.1f} m with it, {m_off:.1f} m without (outer_gain 0)")
+check(m_on <= m_off + 25.0, f"outer loop: miss {m_on:.1f} m not worse than {m_off:.1f} m + 25 m")
 sys.exit(1 if fails else 0)
 PY

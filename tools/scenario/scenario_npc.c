@@ -70,6 +70,8 @@ static const npc_key_t NUM_KEYS[SCN_NPC_NUM_COUNT] = {
     {"rate_hz", 0.01, 1000.0, 1.0, 1.0, false},         /* guidance cycle rate */
     {"cl", -10.0, 10.0, 1.0, NAN, false},               /* constant PC_CLT (with cd) */
     {"cd", 0.001, 10.0, 1.0, NAN, false},               /* constant PC_CDT (with cl) */
+    {"outer_gain", 0.0, 1.0, 1.0, 0.0, false},          /* outer loop gain (0: off) */
+    {"outer_dcos_max", 0.0, 1.0, 1.0, 0.1, false},      /* outer loop cos(bank) bound */
 };
 
 static const char *const ENUM_KEYS[] = {"bnkmode_pc",      "pseudo_ctrl_pc", "iter_max",  "flgvelr",

@@ -62,6 +62,8 @@ typedef enum {
     SCN_NPC_RATE,
     SCN_NPC_CL,
     SCN_NPC_CD,
+    SCN_NPC_OUTER_GAIN,
+    SCN_NPC_OUTER_DCOS_MAX,
     SCN_NPC_NUM_COUNT
 } scenario_npc_num_t;
 

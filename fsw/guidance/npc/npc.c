@@ -8,6 +8,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "angle.h"
 #include "frames.h"
@@ -212,6 +213,36 @@ static void interpolate_end(const fsw_npc_config_t *c, const npc_traj_t *prev, n
     *x = y;
 }
 
+double npc_energy(const fsw_npc_config_t *c, double r_m, double v_mps)
+{
+    return 0.5 * v_mps * v_mps - c->gmu_m3s2 / r_m;
+}
+
+/* Appends (E, s) to the history; when full, keeps every other sample first (the stride of
+ * the later samples doubles, *stride). */
+static void hist_push(npc_prediction_t *o, uint32_t *stride, double e, double s)
+{
+    if (o->n_hist == FSW_NPC_HIST_MAX) {
+        for (uint32_t i = 0u; i < FSW_NPC_HIST_MAX / 2u; i++) {
+            o->hist_energy_jpkg[i] = o->hist_energy_jpkg[2u * i];
+            o->hist_dist_m[i] = o->hist_dist_m[2u * i];
+        }
+        o->n_hist = FSW_NPC_HIST_MAX / 2u;
+        *stride *= 2u;
+    }
+    o->hist_energy_jpkg[o->n_hist] = e;
+    o->hist_dist_m[o->n_hist] = s;
+    o->n_hist++;
+}
+
+/* Ground distance between two nearby predicted points (on the PC_GRE sphere). */
+static double ground_step_m(const fsw_npc_config_t *c, const npc_traj_t *a, const npc_traj_t *b)
+{
+    double dlat = b->lat_rad - a->lat_rad;
+    double dlon = (b->lon_rad - a->lon_rad) * cos(0.5 * (a->lat_rad + b->lat_rad));
+    return c->gre_m * sqrt(dlat * dlat + dlon * dlon);
+}
+
 npc_prediction_t npc_predict(const npc_state_t *st, const npc_traj_t *x0, const npc_profile_t *p)
 {
     const fsw_npc_config_t *c = &st->cfg;
@@ -223,6 +254,9 @@ npc_prediction_t npc_predict(const npc_state_t *st, const npc_traj_t *x0, const 
     bc.bank_rate_radps = x0->bank_rate_radps;
     bool pseudo = c->pseudo_ctrl_pc >= 0;
     uint32_t n = 0u;
+    uint32_t stride = 1u;
+    double dist_m = 0.0;
+    hist_push(&out, &stride, npc_energy(c, x.r_m, x.v_mps), 0.0);
     bool done = end_reached(c, &x);
     while (n < FSW_NPC_STEPS_MAX && !done) {
         double mag = x.v_mps > c->seg3_velocity_mps ? p->bank_hi_rad : p->bank_lo_rad;
@@ -238,6 +272,10 @@ npc_prediction_t npc_predict(const npc_state_t *st, const npc_traj_t *x0, const 
         done = end_reached(c, &x);
         if (done) {
             interpolate_end(c, &prev, &x);
+        }
+        dist_m += ground_step_m(c, &prev, &x);
+        if (done || n % stride == 0u) {
+            hist_push(&out, &stride, npc_energy(c, x.r_m, x.v_mps), dist_m);
         }
     }
     out.reached = done;
@@ -369,6 +407,10 @@ static npc_prediction_t correct(npc_state_t *st, const npc_traj_t *x, npc_profil
             best = pr;
             best_u = x1;
         }
+        double slope = (pr.miss_m - f0) / (x1 - x0);
+        if (isfinite(slope)) {
+            st->slope_m_per_rad = slope;
+        }
         double x2 =
             npc_secant_next(x0, f0, x1, pr.miss_m, c->bank_min_rad, c->bank_max_rad, c->trust_rad);
         x0 = x1;
@@ -456,6 +498,10 @@ void npc_step(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
         }
         out->reversal_time_s = t_rev;
         evals++;
+        st->n_hist = pr.n_hist;
+        memcpy(st->hist_energy_jpkg, pr.hist_energy_jpkg, sizeof st->hist_energy_jpkg);
+        memcpy(st->hist_dist_m, pr.hist_dist_m, sizeof st->hist_dist_m);
+        st->hist_drange0_m = out->drange_m;
         out->pred_miss_m = pr.miss_m;
         out->pred_crange_m = pr.crossrange_m;
         out->iterations = evals;
@@ -471,4 +517,45 @@ void npc_step(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
     out->k_rho = st->k_rho;
     out->k_ld = st->k_ld;
     out->reversals = st->reversals;
+}
+
+/* Ground distance flown at energy e along the stored prediction (energy decreases along it;
+ * clamped to its ends). */
+static double hist_dist_at(const npc_state_t *st, double e)
+{
+    uint32_t n = st->n_hist;
+    if (e >= st->hist_energy_jpkg[0]) {
+        return st->hist_dist_m[0];
+    }
+    for (uint32_t i = 1u; i < n; i++) {
+        double e1 = st->hist_energy_jpkg[i];
+        if (e >= e1) {
+            double e0 = st->hist_energy_jpkg[i - 1u];
+            double w = e0 > e1 ? (e0 - e) / (e0 - e1) : 1.0;
+            return st->hist_dist_m[i - 1u] + w * (st->hist_dist_m[i] - st->hist_dist_m[i - 1u]);
+        }
+    }
+    return st->hist_dist_m[n - 1u];
+}
+
+void npc_outer(const npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
+{
+    const fsw_npc_config_t *c = &st->cfg;
+    out->outer_err_m = 0.0;
+    out->outer_dcos = 0.0;
+    if ((st->segment != 2u && st->segment != 3u) || !(c->outer_gain > 0.0) || st->n_hist < 2u ||
+        !(st->slope_m_per_rad > 0.0)) {
+        return;
+    }
+    range_split_t rs = range_split(&st->ell, &st->ref, &st->target, &nav->geodetic);
+    double e = npc_energy(c, nav->radius_m, nav->velocity_mps);
+    double r_pred = st->hist_drange0_m - hist_dist_at(st, e);
+    double err = rs.downrange_m - r_pred;
+    double mag = st->bank_mag_rad;
+    double dcos = c->outer_gain * err * sin(mag) / st->slope_m_per_rad;
+    dcos = clampd(dcos, -c->outer_dcos_max, c->outer_dcos_max);
+    double cos_new = clampd(cos(mag) + dcos, cos(c->bank_max_rad), cos(c->bank_min_rad));
+    out->outer_err_m = err;
+    out->outer_dcos = cos_new - cos(mag);
+    out->bank_cmd_rad = st->sign * acos(cos_new);
 }

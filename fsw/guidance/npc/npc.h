@@ -36,6 +36,16 @@
  * times the range to go (npc_reversal_due). The bank the predictor flies follows the NPC's own copy
  * of the pseudo-controller (BNKMODE_PC, PSEUDO_CTRL_PC, MAXRATE_PC, MAXACCEL_PC; -1:
  * instantaneous).
+ * Outer loop between calls (every FSW frame, npc_outer): the predictor records the ground
+ * distance flown s versus the planet-relative specific energy E = V^2/2 - PC_GMU/r along the
+ * solution's prediction (FSW_NPC_HIST_MAX samples, decimated by two when full). The predicted
+ * range to go at energy E is R_p(E) = R_0 - s(E), R_0 the downrange to go when the prediction
+ * was made; each frame the error dR = R_actual - R_p(E_now) (> 0: a range deficit, the
+ * vehicle is short of the prediction) corrects the commanded bank magnitude phi through its
+ * cosine, d(cos phi) = K dR sin(phi) / (dmiss/dphi), with dmiss/dphi the corrector's last
+ * secant slope (> 0: more bank, less lift, more range left) and K = outer_gain, bounded by
+ * |d(cos phi)| <= outer_dcos_max and |phi| in [bank_min, bank_max]. The correction is not fed
+ * back into the solution: the next guidance call solves from the navigated state again.
  */
 #ifndef EDL_NPC_H
 #define EDL_NPC_H
@@ -70,6 +80,10 @@ typedef struct {
     double miss_m;       /* downrange_m - PC_ENG_START */
     uint32_t steps;
     bool reached; /* end condition met within FSW_NPC_STEPS_MAX */
+    /* outer-loop history: ground distance flown vs specific energy, from the start */
+    uint32_t n_hist;
+    double hist_energy_jpkg[FSW_NPC_HIST_MAX];
+    double hist_dist_m[FSW_NPC_HIST_MAX];
 } npc_prediction_t;
 
 typedef struct {
@@ -88,6 +102,12 @@ typedef struct {
     geodetic_t target;                /* geodetic target on the ellipsoid */
     bank_controller_state_t bc;       /* the NPC's copy of the pseudo-controller */
     bank_controller_config_t bc_pred; /* controller model run inside the predictor */
+    /* Outer loop: the last solution's predicted history (npc_outer). */
+    uint32_t n_hist;
+    double hist_energy_jpkg[FSW_NPC_HIST_MAX];
+    double hist_dist_m[FSW_NPC_HIST_MAX];
+    double hist_drange0_m;  /* downrange to go when that prediction was made */
+    double slope_m_per_rad; /* last secant d(miss)/d(bank) (0: none yet) */
 } npc_state_t;
 
 typedef struct {
@@ -108,6 +128,8 @@ typedef struct {
     double k_rho, k_ld;     /* estimator outputs */
     uint32_t iterations;    /* predictions run this call (the cost) */
     uint32_t reversals;
+    double outer_err_m; /* outer loop: actual minus predicted range to go (this frame) */
+    double outer_dcos;  /* outer loop: correction applied to cos(bank) (this frame) */
 } npc_output_t;
 
 /* 0 ok; -1 bad table or period. */
@@ -154,5 +176,14 @@ bool npc_reversal_due(double xc_hold_m, double xc_flip_m, double range_to_go_m, 
 
 /* One guidance cycle. */
 void npc_step(npc_state_t *st, const nav_state_t *nav, npc_output_t *out);
+
+/* Specific energy (J/kg) of the planet-relative state: V^2/2 - PC_GMU/r. */
+double npc_energy(const fsw_npc_config_t *c, double r_m, double v_mps);
+
+/* Outer loop, every FSW frame after npc_step (see above): sets out->bank_cmd_rad,
+ * out->outer_err_m and out->outer_dcos from the stored history, in segments 2 and 3 only
+ * (elsewhere, with outer_gain 0 or without a history or a positive slope, it leaves the
+ * command of the last cycle). */
+void npc_outer(const npc_state_t *st, const nav_state_t *nav, npc_output_t *out);
 
 #endif

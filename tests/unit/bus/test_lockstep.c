@@ -36,7 +36,7 @@
 #define REPLY_NS    20000000LL /* 20 ms per attempt */
 #define MAX_RESENDS 2u
 #define FRAMES      20u
-#define IMAGE_BYTES_EXPECTED 1364u /* the FSW table image (tests/unit/fsw/test_fsw_config.c) */
+#define IMAGE_BYTES_EXPECTED 1380u /* the FSW table image (tests/unit/fsw/test_fsw_config.c) */
 
 typedef struct {
     bus_t *plant_end;

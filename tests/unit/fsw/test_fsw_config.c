@@ -23,7 +23,7 @@
 /* 12 header bytes + body + 4 CRC bytes. Body: core i64 + 3 u32 + 2 f64 + u32 + 4 f64 (72);
  * use_trim u32 (4); pseudo-controller i64 + 2 f64 + 2 u32 (32); theoretical 16 f64 + 5 u32
  * (148); gravity turn 9 f64 + 5 u32 (92). */
-#define IMAGE_BYTES 1364u /* 364 + the HYPAS block (168) + the NPC block (832) */
+#define IMAGE_BYTES 1380u /* 364 + the HYPAS block (168) + the NPC block (848) */
 
 static fsw_config_t mars_config(void)
 {

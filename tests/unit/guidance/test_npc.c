@@ -297,6 +297,11 @@ static void test_reversal_logic(void **state)
 }
 
 /* A navigated sample on the equator, flying east at v with sensed drag accel_mps2. */
+static double clampd_test(double v, double lo, double hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
 static nav_state_t equator_nav(const fsw_npc_config_t *c, double lon_rad, double alt_m, double v,
                                double accel_mps2)
 {
@@ -403,6 +408,84 @@ static void test_table_round_trip(void **state)
     assert_int_equal(fsw_config_validate(&c), FSW_CONFIG_E_RANGE);
 }
 
+/* Outer loop (npc_outer) on a synthetic history: the vehicle 1 km short of the predicted range
+ * at its energy (a range deficit) lowers the bank, d(cos) = K dR sin(phi) / slope exactly;
+ * a 1 km surplus raises it; a 100 km deficit is held at outer_dcos_max; nothing outside
+ * segments 2-3 or without a secant slope. The predictor's own history: energy decreasing,
+ * distance flown lift up equal to the end point's great-circle distance (0.1 %). */
+static void test_outer_loop(void **state)
+{
+    (void)state;
+    planet_t p;
+    sphere_planet(&p);
+    fsw_npc_config_t c = sphere_table(&p);
+    c.target_lon_rad = 0.1;
+    c.bank_min_rad = 15.0 * DYN_TEST_DEG2RAD;
+    c.bank_max_rad = 165.0 * DYN_TEST_DEG2RAD;
+    c.outer_gain = 0.5;
+    c.outer_dcos_max = 0.1;
+    npc_state_t st;
+    assert_int_equal(npc_init(&st, &c, 1.0), 0);
+    nav_state_t nav = equator_nav(&c, 0.05, 30000.0, 3000.0, 2.0);
+    const double r_go = c.gre_m * 0.05; /* downrange to go on the equator */
+    const double e = npc_energy(&c, nav.radius_m, nav.velocity_mps);
+    st.have_ref = true;
+    st.ref = (geodetic_t){0.0, 0.0, 0.0};
+    st.segment = 3u;
+    st.bank_mag_rad = 60.0 * DYN_TEST_DEG2RAD;
+    st.sign = -1.0;
+    st.slope_m_per_rad = 50000.0;
+    st.n_hist = 3u;
+    const double eh[3] = {e + 2.0e5, e + 1.0e5, e - 3.0e5};
+    const double sh[3] = {0.0, 40000.0, 200000.0}; /* s(e) = 80 km */
+    for (int i = 0; i < 3; i++) {
+        st.hist_energy_jpkg[i] = eh[i];
+        st.hist_dist_m[i] = sh[i];
+    }
+    const double deficits[3] = {1000.0, -1000.0, 100000.0};
+    for (int k = 0; k < 3; k++) {
+        st.hist_drange0_m = r_go - deficits[k] + 80000.0;
+        npc_output_t o = {0};
+        o.bank_cmd_rad = -1.0; /* the cycle's command, replaced */
+        npc_outer(&st, &nav, &o);
+        double want = clampd_test(0.5 * deficits[k] * sin(st.bank_mag_rad) / 50000.0, -0.1, 0.1);
+        print_message("deficit %8.0f m: error %.3f m, d(cos) %+.5f, bank %.3f deg\n", deficits[k],
+                      o.outer_err_m, o.outer_dcos, o.bank_cmd_rad / DYN_TEST_DEG2RAD);
+        assert_true(fabs(o.outer_err_m - deficits[k]) < 1.0);
+        assert_true(fabs(o.outer_dcos - want) < 1e-6);
+        assert_true(fabs(cos(o.bank_cmd_rad) - (0.5 + want)) < 1e-6);
+        assert_true(o.bank_cmd_rad < 0.0); /* the sign is kept */
+        assert_true((fabs(o.bank_cmd_rad) < st.bank_mag_rad) == (deficits[k] > 0.0));
+    }
+    npc_output_t o = {0};
+    o.bank_cmd_rad = -1.0;
+    st.slope_m_per_rad = 0.0;
+    npc_outer(&st, &nav, &o);
+    assert_true(o.bank_cmd_rad == -1.0 && o.outer_dcos == 0.0);
+    st.slope_m_per_rad = 50000.0;
+    st.segment = 4u;
+    npc_outer(&st, &nav, &o);
+    assert_true(o.bank_cmd_rad == -1.0 && o.outer_dcos == 0.0);
+    /* the predictor's history, lift up: the ground track is a great circle */
+    npc_traj_t x = entry_traj(&p);
+    npc_profile_t prof = {0.0, 0.0, 1.0, 1.0, 1.0};
+    npc_prediction_t pr = npc_predict(&st, &x, &prof);
+    assert_true(pr.reached && pr.n_hist >= 2u && pr.n_hist <= FSW_NPC_HIST_MAX);
+    for (uint32_t i = 1u; i < pr.n_hist; i++) {
+        assert_true(pr.hist_energy_jpkg[i] < pr.hist_energy_jpkg[i - 1u]);
+        assert_true(pr.hist_dist_m[i] > pr.hist_dist_m[i - 1u]);
+    }
+    double gc =
+        c.gre_m * acos(sin(x.lat_rad) * sin(pr.end.lat_rad) +
+                       cos(x.lat_rad) * cos(pr.end.lat_rad) * cos(pr.end.lon_rad - x.lon_rad));
+    double s_end = pr.hist_dist_m[pr.n_hist - 1u];
+    print_message("history: %u samples over %u steps, distance flown %.1f m, great circle %.1f m\n",
+                  pr.n_hist, pr.steps, s_end, gc);
+    assert_true(fabs(s_end - gc) < 1e-3 * gc);
+    assert_true(fabs(pr.hist_energy_jpkg[pr.n_hist - 1u] -
+                     npc_energy(&c, pr.end.r_m, pr.end.v_mps)) < 1e-6);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -414,6 +497,7 @@ int main(void)
         cmocka_unit_test(test_reversal_logic),
         cmocka_unit_test(test_table_round_trip),
         cmocka_unit_test(test_segments),
+        cmocka_unit_test(test_outer_loop),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
