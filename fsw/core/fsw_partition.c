@@ -39,6 +39,13 @@ static bool engines_commanded(const fsw_partition_t *p)
     return p->gt_out.engine_on && p->sequencer.phase != FSW_PHASE_TOUCHDOWN;
 }
 
+/* NPC segment 4 (report §5.2.2): engines at PC_ENG_START, throttle PC_ENG_MULT. */
+static bool npc_engines_commanded(const fsw_partition_t *p)
+{
+    return p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_NPC &&
+           p->guidance_out.npc.engine_on != 0u && p->sequencer.phase != FSW_PHASE_TOUCHDOWN;
+}
+
 static void fill_commands(const fsw_partition_t *p, fsw_commands_t *out)
 {
     memset(out, 0, sizeof *out);
@@ -50,6 +57,14 @@ static void fill_commands(const fsw_partition_t *p, fsw_commands_t *out)
         out->engine_on = 1u;
         out->throttle = p->gt_out.eta;
         memcpy(out->thrust_dir_pcpf, p->gt_out.thrust_dir_pcpf, sizeof out->thrust_dir_pcpf);
+    } else if (npc_engines_commanded(p)) {
+        /* thrust against the planet-relative velocity, from this frame's navigation */
+        vec3_t d = vec3_scale(vec3_unit(p->nav.vel_pcpf_mps), -1.0);
+        out->engine_on = 1u;
+        out->throttle = p->guidance_out.npc.throttle;
+        out->thrust_dir_pcpf[0] = d.x;
+        out->thrust_dir_pcpf[1] = d.y;
+        out->thrust_dir_pcpf[2] = d.z;
     }
     out->staging_request = p->staging_request;
     out->phase = (uint32_t)p->sequencer.phase;

@@ -8,6 +8,9 @@
 #    keeps the nominal): miss <= 5 km;
 #  * the outer loop between calls (outer_gain 0.3): the nominal miss is not worse than with it
 #    off (outer_gain 0) beyond 25 m (both inside the corrector's 200 m PC_RNG_RES deadband);
+#  * segment 4 flown (scenarios/mars_human_npc_terminal.yaml): the engines start once PC_TRANGE
+#    <= PC_ENG_START, thrust = PC_ENG_MULT x 2 MN along -V_rel, the propellant bookkeeping
+#    holds (mass lost = propellant used = integral of T/(g0 Isp)), the miss is reported;
 #  * every run: |CTRL_BNKDOT| <= 20 deg/s, at least one reversal, the NPC predictions per cycle
 #    within the iteration bound (iter_max 4 + 1 reversal prediction).
 # The miss is measured independently of the FSW: great circle on the mean sphere from the
@@ -36,6 +39,9 @@ for c in nominal density_low3 density_high3 ld_plus10 ld_minus10 no_outer; do
   "$edl" run "$work/$c.yaml" --out "$work/$c" --quiet >"$work/$c.log" 2>&1 ||
     { echo "FAIL: $c run exited $?"; cat "$work/$c.log"; exit 1; }
 done
+cp "$src/scenarios/mars_human_npc_terminal.yaml" "$work/terminal.yaml"
+"$edl" run "$work/terminal.yaml" --out "$work/terminal" --quiet >"$work/terminal.log" 2>&1 ||
+  { echo "FAIL: terminal run exited $?"; cat "$work/terminal.log"; exit 1; }
 /usr/bin/python3 - "$work" <<'PY'
 import csv, json, math, sys
 w = sys.argv[1]
@@ -48,7 +54,7 @@ def check(ok, what):
     print(("ok   " if ok else "FAIL ") + what)
     if not ok:
         fails.append(what)
-def miss_of(c):
+def miss_of(c, lat_t=lat_t, lon_t=lon_t):
     f = json.load(open(f"{w}/{c}/summary.json"))["final"]
     lat_d = math.radians(f["latitude_deg"])
     lat_c = math.atan2((b * b) / (a * a) * math.sin(lat_d), math.cos(lat_d))
@@ -82,6 +88,36 @@ for c, limit in [("nominal", 1000.0), ("density_low3", 5000.0), ("density_high3"
         k = float(last["pc_k_ld"])
         want = 1.1 if c == "ld_plus10" else 0.9
         check(abs(k - want) < 0.01, f"{c}: L/D estimate {k:.4f} recovers {want}")
+# segment 4 flown with the engines (human-class, target 0.3 N 22.4 E geocentric)
+s = json.load(open(f"{w}/terminal/summary.json"))
+tr = list(csv.DictReader(open(f"{w}/terminal/trajectory.csv")))
+fr = list(csv.DictReader(open(f"{w}/terminal/fsw.csv")))
+miss_t = miss_of("terminal", math.radians(0.3), math.radians(22.4))
+on = [r for r in fr if int(r["pc_engine_on"]) == 1]
+check(len(on) > 0 and all(int(r["pc_segment"]) == 4 for r in on), "terminal: engines on, in segment 4")
+if on:
+    t0 = float(on[0]["time_s"])
+    prev = [r for r in fr if float(r["time_s"]) < t0]
+    v0 = float(on[0]["nav_velocity_mps"])
+    check(float(on[0]["pc_trange_m"]) <= 3000.0 and
+          (not prev or float(prev[-1]["pc_trange_m"]) > 3000.0 - v0 * 1.1),
+          f"terminal: engine start at PC_TRANGE {float(on[0]['pc_trange_m']):.1f} m <= PC_ENG_START 3000 m")
+    check(all(abs(float(r["pc_throttle"]) - 0.6) < 1e-12 for r in on), "terminal: throttle PC_ENG_MULT 0.6")
+burn = [r for r in tr if float(r["thrust_n"]) > 0.0]
+thr = [float(r["thrust_n"]) for r in burn]
+check(len(thr) > 0 and all(abs(t - 1.2e6) < 1e-6 * 1.2e6 for t in thr),
+      f"terminal: plant thrust {max(thr) if thr else 0:.1f} N = 0.6 x 2 MN")
+used = s["propellant_used_kg"]
+flow = s["propellant_flow_integral_kg"]
+lost = 62000.0 - s["final"]["mass_kg"] - s["jettisoned_kg"]
+check(used > 0.0 and abs(used - flow) < 1e-6 * used and abs(lost - used) < 1e-6 * used,
+      f"terminal: propellant {used:.3f} kg used, {flow:.3f} kg by T/(g0 Isp), mass lost {lost:.3f} kg")
+speed = s["final"]["velocity_mps"]
+check(s["stop_reason"] != "time_s" and (speed <= 20.0 + 1e-6 or s["final"]["altitude_m"] <= 1.0),
+      f"terminal: stop {s['stop_reason']} at {s['final']['altitude_m']:.1f} m, {speed:.2f} m/s")
+t_burn = float(burn[-1]["time_s"]) - float(burn[0]["time_s"]) if burn else 0.0
+print(f"terminal: miss {miss_t:.1f} m at the stop, engines on for {t_burn:.1f} s, "
+      f"{used:.1f} kg of propellant")
 m_on, m_off = miss_of("nominal"), miss_of("no_outer")
 print(f"outer loop: nominal miss {m_on:.1f} m with it, {m_off:.1f} m without (outer_gain 0)")
 check(m_on <= m_off + 25.0, f"outer loop: miss {m_on:.1f} m not worse than {m_off:.1f} m + 25 m")

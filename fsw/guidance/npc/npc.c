@@ -446,7 +446,8 @@ static void terminal(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
     out->bank_cmd_rad = clampd(-c->azi_res_gain * delaz, -c->bank_max_rad, c->bank_max_rad);
     double auth = c->rng_res_m > 0.0 ? clampd(out->drange_m / c->rng_res_m, -1.0, 1.0) : 0.0;
     out->alpha_cmd_rad = c->alpha_nom_rad + c->galpha_rad * auth;
-    out->engine_on = out->trange_m <= c->eng_start_m ? 1u : 0u;
+    st->engine_lit = st->engine_lit || out->trange_m <= c->eng_start_m;
+    out->engine_on = st->engine_lit ? 1u : 0u;
     out->throttle = out->engine_on != 0u ? c->eng_mult : 0.0;
 }
 

@@ -27,8 +27,9 @@
  * Segments: 1 bank 0 until |a| >= seg1_accel_g (estimators run); 2 solve the bank flown above
  * seg3_velocity with bank_nominal below it; 3 below seg3_velocity solve the single bank to the
  * end condition; 4 (h <= PC_DALT) terminal descent: bank from the azimuth error (PC_AZI_RES_GAIN),
- * alpha = PC_GALPHA * clamp(downrange / PC_RNG_RES, -1, 1), engines at range <= PC_ENG_START,
- * throttle PC_ENG_MULT.
+ * alpha = PC_GALPHA * clamp(downrange / PC_RNG_RES, -1, 1), engines at range <= PC_ENG_START
+ * (latched on), throttle PC_ENG_MULT; the partition commands the thrust along -V_rel
+ * (planet-fixed axes), as the gravity turn does.
  * Reversals: one more prediction with the sign flipped now gives, with the held-sign one, the
  * time of the single reversal that nulls the predicted final crossrange (npc_reversal_time, a
  * linear estimate, reported); the sign flips once a reversal now no longer carries the final
@@ -108,6 +109,7 @@ typedef struct {
     double hist_dist_m[FSW_NPC_HIST_MAX];
     double hist_drange0_m;  /* downrange to go when that prediction was made */
     double slope_m_per_rad; /* last secant d(miss)/d(bank) (0: none yet) */
+    bool engine_lit;        /* segment 4: the engines started (latched) */
 } npc_state_t;
 
 typedef struct {

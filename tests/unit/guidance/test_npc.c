@@ -322,7 +322,8 @@ static nav_state_t equator_nav(const fsw_npc_config_t *c, double lon_rad, double
 
 /* Segments: 1 (bank 0) until 1.25 g, then 2 with a solved bank inside the limits and at most
  * iter_max + 1 predictions; 3 below seg3_velocity; 4 at PC_DALT: alpha = nominal + PC_GALPHA
- * * clamp(downrange / PC_RNG_RES), engines and PC_ENG_MULT once the range is PC_ENG_START. */
+ * * clamp(downrange / PC_RNG_RES), engines and PC_ENG_MULT once the range is PC_ENG_START,
+ * latched on. */
 static void test_segments(void **state)
 {
     (void)state;
@@ -371,6 +372,11 @@ static void test_segments(void **state)
     nav = equator_nav(&c, lon, 8000.0, 400.0, 0.5 * 9.80665);
     npc_step(&st, &nav, &o);
     assert_true(fabs(o.alpha_cmd_rad - (c.alpha_nom_rad - 0.5 * c.galpha_rad)) < 1e-3);
+    /* 6 km past it (range > PC_ENG_START): the engines stay lit */
+    lon = c.target_lon_rad + 6000.0 / p.eq_radius_m;
+    nav = equator_nav(&c, lon, 7000.0, 300.0, 0.5 * 9.80665);
+    npc_step(&st, &nav, &o);
+    assert_true(o.trange_m > c.eng_start_m && o.engine_on == 1u && o.throttle == 0.8);
 }
 
 /* The NPC block round-trips the FSW table bit for bit (f64 scalars, f32 tables) and a bad
