@@ -171,7 +171,7 @@ typedef struct {
     uint32_t digest_crc32;               /* CRC-32 of the file's bytes (summary metadata) */
 
     scenario_hypas_t hypas; /* fsw.guidance mode hypas and its target orbit */
-    scenario_npc_t npc; /* fsw.guidance {mode: npc} (scenario_npc.c) */
+    scenario_npc_t npc;     /* fsw.guidance {mode: npc} (scenario_npc.c) */
 } scenario_t;
 
 /* The names the atmosphere keys accept, NULL-terminated: perturbation.mode in IATMFL3 order

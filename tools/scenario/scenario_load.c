@@ -161,8 +161,8 @@ static void load_initial(const scn_map_t *root, scenario_t *out)
 
 static void load_guidance(const scn_map_t *fsw, scenario_t *out)
 {
-    static const char *const modes[] = {"none", "constant_bank", "theoretical", "hypas", "npc",
-                                        NULL};
+    static const char *const modes[] = {"none",  "constant_bank", "theoretical",
+                                        "hypas", "npc",           NULL};
     static const char *const later[] = {"gravity_turn", NULL};
     static const scn_range_t bank_deg = {-180.0, 180.0, false, false};
     scn_map_t g;
