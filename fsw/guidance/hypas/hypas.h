@@ -14,7 +14,7 @@
  *       at which equilibrium glide needs cos(bank) = cos_ref (e.g. -0.75, 75 % lift down).
  *   capture -> exit once a level exit now would leave with an apoapsis at or below target,
  *     2 a - r <= r_at, a from vis-viva with the speed less the drag still to come.
- *   exit: cos(bank) = CP1 - K_hdot,exit (rdot - rdot_ref) / q, the reference radial rate
+ *   exit: cos(bank) = CP1 - K_hdot_exit * (rdot - rdot_ref) / q, the reference radial rate
  *     from Kepler at the current radius (guidance notes §1, reconstruction): speed at the exit
  *     after the remaining drag loss, V' = V exp(-D T / V), T = int_0^inf exp(-(h(t) - h)/H) dt
  *     the drag exposure of the climb out of the exponential atmosphere with h(t) = h + rdot t
