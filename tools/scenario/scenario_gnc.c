@@ -70,54 +70,18 @@ void scn_gnc_load_controller(const scn_map_t *fsw, scenario_t *out)
     g->osmode = os == 3 ? 0u : (uint32_t)os;
 }
 
-static const char *const THEORETICAL_KEYS[] = {"bank_init_deg",
-                                               "decel_target_g",
-                                               "capture_decel_g",
-                                               "natural_frequency_radps",
-                                               "damping",
-                                               "scale_height_m",
-                                               "lift_drag",
-                                               "vel_liftup_mps",
-                                               "vel_ha_mps",
-                                               "bank_gain_ha",
-                                               "bank_limit_ha_deg",
-                                               "guid_pick_bnkdir",
-                                               "bnkdir",
-                                               "ha_init",
-                                               "lock_azim_pd",
-                                               "set_delaz_past_targ",
-                                               "target",
-                                               "crossrange_offset_m",
-                                               "delaz_deadband_deg",
-                                               NULL};
+/* The keys of fsw.guidance that belong to the theoretical guidance. */
+#define THEORETICAL_KEY_NAMES                                                                      \
+    "bank_init_deg", "decel_target_g", "capture_decel_g", "natural_frequency_radps", "damping",    \
+        "scale_height_m", "lift_drag", "vel_liftup_mps", "vel_ha_mps", "bank_gain_ha",             \
+        "bank_limit_ha_deg", "guid_pick_bnkdir", "bnkdir", "ha_init", "lock_azim_pd",              \
+        "set_delaz_past_targ", "target", "crossrange_offset_m", "delaz_deadband_deg"
+
+static const char *const THEORETICAL_KEYS[] = {THEORETICAL_KEY_NAMES, NULL};
 
 /* fsw.guidance accepts the constant_bank keys and these. */
-const char *const SCN_GNC_GUIDANCE_KEYS[] = {"mode",
-                                             "npc",
-                                             "bank_deg",
-                                             "alpha_deg",
-                                             "use_trim",
-                                             "bank_init_deg",
-                                             "decel_target_g",
-                                             "capture_decel_g",
-                                             "natural_frequency_radps",
-                                             "damping",
-                                             "scale_height_m",
-                                             "lift_drag",
-                                             "vel_liftup_mps",
-                                             "vel_ha_mps",
-                                             "bank_gain_ha",
-                                             "bank_limit_ha_deg",
-                                             "guid_pick_bnkdir",
-                                             "bnkdir",
-                                             "ha_init",
-                                             "lock_azim_pd",
-                                             "set_delaz_past_targ",
-                                             "target",
-                                             "crossrange_offset_m",
-                                             "delaz_deadband_deg",
-                                             "hypas",
-                                             NULL};
+const char *const SCN_GNC_GUIDANCE_KEYS[] = {
+    "mode", "npc", "bank_deg", "alpha_deg", "use_trim", THEORETICAL_KEY_NAMES, "hypas", NULL};
 
 void scn_gnc_not_theoretical(const scn_map_t *g)
 {
