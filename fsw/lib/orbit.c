@@ -46,12 +46,14 @@ int orbit_correction_dv(double mu_m3s2, const orbit_elements_t *o, double ra_tar
     double ra = o->apoapsis_radius_m;
     double a1 = 0.5 * (ra + rp_target_m); /* after the apoapsis burn */
     double a2 = 0.5 * (rp_target_m + ra_target_m);
+    double va0 = vis_viva(mu_m3s2, ra, o->semi_major_axis_m);
     double va1 = vis_viva(mu_m3s2, ra, a1);
-    out->periapsis_raise_mps = fabs(va1 - vis_viva(mu_m3s2, ra, o->semi_major_axis_m));
+    /* one burn at the apoapsis turns va0 into va1 in the target plane (law of cosines) */
+    double apo_burn = sqrt(fmax(va0 * va0 + va1 * va1 - 2.0 * va0 * va1 * cos(fabs(di_rad)), 0.0));
+    out->periapsis_raise_mps = fabs(va1 - va0);
+    out->plane_change_mps = apo_burn - out->periapsis_raise_mps;
     out->apoapsis_correction_mps =
         fabs(vis_viva(mu_m3s2, rp_target_m, a2) - vis_viva(mu_m3s2, rp_target_m, a1));
-    out->plane_change_mps = 2.0 * va1 * sin(0.5 * fabs(di_rad));
-    out->total_mps =
-        out->periapsis_raise_mps + out->apoapsis_correction_mps + out->plane_change_mps;
+    out->total_mps = apo_burn + out->apoapsis_correction_mps;
     return 0;
 }

@@ -23,9 +23,11 @@ typedef struct {
 int orbit_from_state(double mu_m3s2, vec3_t r_m, vec3_t v_mps, orbit_elements_t *out);
 
 /* Impulsive corrections from an elliptic orbit to a target (guidance notes §1, vis-viva):
- * raise (or lower) the periapsis to rp* with a burn at the apoapsis, then correct the
- * apoapsis to ra* with a burn at the new periapsis, and change the plane by di at the apoapsis
- * after the first burn (2 v sin(di/2), not combined with the in-plane burns). */
+ * raise (or lower) the periapsis to rp* and change the plane by di in one burn at the apoapsis
+ * (va0 to va1 across the angle di: sqrt(va0^2 + va1^2 - 2 va0 va1 cos di), the usual way to
+ * pay for a plane change where the speed is lowest), then correct the apoapsis to ra* with a
+ * burn at the new periapsis. periapsis_raise is the in-plane part |va1 - va0| and
+ * plane_change what the plane change adds to that burn, so the three parts sum to total. */
 typedef struct {
     double periapsis_raise_mps;
     double apoapsis_correction_mps;
