@@ -33,13 +33,13 @@ fsw:
       scale_height_m: 7000
       lift_drag: 0.28
       ballistic_coeff_kgm2: 45
-      capture_decel_g: 0.02
+      capture_decel_g: 0.002
       hdot_gain_pa_s_per_m: 30
-      exit_hdot_gain_pa_s_per_m: 30
+      exit_hdot_gain_pa_s_per_m: 100
       limit_bank: true
       bank_min_deg: 15
       bank_max_deg: 165
-      corridor_deg: 0.3
+      corridor_deg: -0.6
       corridor_deg_per_kmps: 0.1
       target: {apoapsis_alt_m: 300000, periapsis_alt_m: 300000, inclination_deg: 28.5}
   controller: {mode: bank_pc, max_rate_dps: 30, max_accel_dps2: 10}

@@ -3,7 +3,8 @@
 #   HYPAS (CNES Mars Sample Return Orbiter / Premier; Hall, Noca & Bailey 2005, J. Spacecraft
 #   Rockets 42:309): 70 deg sphere-cone, L/D 0.25, ballistic coefficient ~100 kg/m^2, entry
 #   ~5.7 km/s inertial at 125 km, low circular target orbit (here 400 km).
-# Approximations: constant C_D, C_L (2.65 m diameter, mass 810 kg); entry flight-path angle and
+# Approximations: constant C_D, C_L (2.65 m diameter, mass 810 kg); entry flight-path angle
+#   (-10.0 deg, the centre of the full lift-up / lift-down corridor -10.78 ... -9.22 deg) and
 #   gains ours; the mean Mars profile of data/atmos/mars_mean.txt, no winds.
 scenario: mars_aerocapture
 planet: mars
@@ -23,7 +24,7 @@ initial:
   latitude_deg: 0
   longitude_deg: 0
   velocity_mps: 5700
-  fpa_deg: -9.6
+  fpa_deg: -10.0
   azimuth_deg: 45
 fsw:
   frame_hz: 10
@@ -33,13 +34,13 @@ fsw:
       scale_height_m: 11100
       lift_drag: 0.25
       ballistic_coeff_kgm2: 100
-      capture_decel_g: 0.02
+      capture_decel_g: 0.002
       hdot_gain_pa_s_per_m: 30
-      exit_hdot_gain_pa_s_per_m: 30
+      exit_hdot_gain_pa_s_per_m: 200
       limit_bank: true
       bank_min_deg: 15
       bank_max_deg: 165
-      corridor_deg: 0.3
+      corridor_deg: -0.2
       corridor_deg_per_kmps: 0.1
       target: {apoapsis_alt_m: 400000, periapsis_alt_m: 400000, inclination_deg: 45}
   controller: {mode: bank_pc, max_rate_dps: 30, max_accel_dps2: 10}

@@ -4,8 +4,8 @@
 #   ellipsled, L/D 0.8, ballistic coefficient ~895 kg/m^2, entry ~29 km/s inertial at
 #   1000 km, target apoapsis ~430 000 km (Triton science orbit).
 # Approximations: constant C_D, C_L; mass 2720 kg on C_D S = 3.04 m^2 gives beta 895; entry
-#   flight-path angle and gains ours; the mean Neptune profile of data/atmos/neptune_mean.txt,
-#   no winds.
+#   flight-path angle (-12.8 deg, the centre of the corridor -13.94 ... -11.71 deg) and gains
+#   ours; the mean Neptune profile of data/atmos/neptune_mean.txt, no winds.
 scenario: neptune_aerocapture
 planet: neptune
 rotation: true
@@ -24,7 +24,7 @@ initial:
   latitude_deg: 0
   longitude_deg: 0
   velocity_mps: 29000
-  fpa_deg: -12.2
+  fpa_deg: -12.8
   azimuth_deg: 70
 fsw:
   frame_hz: 10
@@ -34,14 +34,14 @@ fsw:
       scale_height_m: 50000
       lift_drag: 0.8
       ballistic_coeff_kgm2: 895
-      capture_decel_g: 0.02
+      capture_decel_g: 0.002
       hdot_gain_pa_s_per_m: 30
-      exit_hdot_gain_pa_s_per_m: 30
+      exit_hdot_gain_pa_s_per_m: 500
       limit_bank: true
       bank_min_deg: 15
       bank_max_deg: 165
-      corridor_deg: 0.3
-      corridor_deg_per_kmps: 0.05
+      corridor_deg: -1.6
+      corridor_deg_per_kmps: 0.08
       target: {apoapsis_alt_m: 430000000, periapsis_alt_m: 3000000, inclination_deg: 20}
   controller: {mode: bank_pc, max_rate_dps: 30, max_accel_dps2: 10}
 plant: {dt_s: 0.01}

@@ -35,15 +35,15 @@ fsw:
     hypas:
       scale_height_m: 40000
       hdot_gain_pa_s_per_m: 30
-      exit_hdot_gain_pa_s_per_m: 30
+      exit_hdot_gain_pa_s_per_m: 100
       lift_drag: 0.25
       ballistic_coeff_kgm2: 90
-      capture_decel_g: 0.005
+      capture_decel_g: 0.002
       limit_bank: true
       bank_min_deg: 15
       bank_max_deg: 165
-      corridor_deg: 0.5
-      corridor_deg_per_kmps: 0.3
+      corridor_deg: -0.4
+      corridor_deg_per_kmps: 0.35
       target: {apoapsis_alt_m: 1700000, periapsis_alt_m: 1700000, inclination_deg: 10}
   controller: {mode: bank_pc, max_rate_dps: 30, max_accel_dps2: 10}
 plant: {dt_s: 0.01}

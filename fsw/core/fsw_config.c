@@ -334,7 +334,7 @@ static int hypas_valid(const fsw_config_t *cfg)
            finite_in(cfg->hp_rho_gain, 1e-6, 1.0) && finite_in(cfg->hp_hs_dh_min_m, 1.0, 1e5) &&
            finite_in(cfg->hp_bank_min_rad, 0.0, pi) &&
            finite_in(cfg->hp_bank_max_rad, cfg->hp_bank_min_rad, pi) &&
-           finite_in(cfg->hp_corridor_c0_rad, 0.0, pi) &&
+           finite_in(cfg->hp_corridor_c0_rad, -pi, pi) &&
            finite_in(cfg->hp_corridor_c1_radpmps, 0.0, 1.0);
 }
 

@@ -63,6 +63,7 @@ void scn_hypas_load(const scn_map_t *guidance, scenario_t *out)
     static const scn_range_t pos = {0.0, INFINITY, true, false};
     static const scn_range_t nonneg = {0.0, INFINITY, false, false};
     static const scn_range_t bank = {0.0, 180.0, false, false};
+    static const scn_range_t corridor = {-180.0, 180.0, false, false};
     static const scn_range_t unit = {-1.0, 1.0, false, false};
     static const scn_range_t gain = {0.0, 1.0, true, false};
     scenario_hypas_t *t = &out->hypas;
@@ -99,7 +100,7 @@ void scn_hypas_load(const scn_map_t *guidance, scenario_t *out)
         scn_error(h.ctx, scn_map_value(&h, "bank_max_deg"), "fsw.guidance.hypas.bank_max_deg",
                   "below bank_min_deg");
     }
-    (void)scn_get_number(&h, "corridor_deg", false, bank, &c0);
+    (void)scn_get_number(&h, "corridor_deg", false, corridor, &c0);
     (void)scn_get_number(&h, "corridor_deg_per_kmps", false, nonneg, &c1);
     load_target(&h, t);
     t->initial_phase = (uint32_t)phase;

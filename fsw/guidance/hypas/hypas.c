@@ -7,7 +7,9 @@
 #include <math.h>
 #include <stddef.h>
 
-#define HYPAS_PI 3.14159265358979323846
+#define HYPAS_PI               3.14159265358979323846
+#define HYPAS_PULLOUT_HANDOVER 0.5 /* D / D_ref at which the pull-out hands over to tracking */
+#define HYPAS_EXIT_BISECTIONS  24  /* resolution f(0) / 2^24 */
 
 static double clip(double x, double lo, double hi)
 {
@@ -25,6 +27,7 @@ int hypas_init(hypas_state_t *st, const fsw_config_t *cfg)
     st->iflag_rev = cfg->hp_iflag_rev;
     st->ibnknum = 0u;
     st->bnk_sum = 0u;
+    st->pulling_out = true;
     st->bank_cmd_rad = st->bank_sign * cfg->hp_phi_no_wedge_rad;
     st->density.rho_kgm3 = 0.0;
     st->density.hs_m = cfg->hp_hsguid_m;
@@ -118,6 +121,41 @@ void hypas_lateral(hypas_state_t *st, double wedge_rad, double aimax_rad, double
     }
 }
 
+double hypas_exit_rdot_ref_climb(const fsw_config_t *cfg, double r_m, double v_mps, double d_mps2,
+                                 double hs_m, bool *feasible)
+{
+    bool ok = false;
+    double hi = hypas_exit_rdot_ref(cfg, r_m, v_mps, 0.0, d_mps2, hs_m, &ok);
+    double lo = 0.0;
+    if (feasible != NULL) {
+        *feasible = ok;
+    }
+    /* f(x) = rdot_ref with the drag loss of a climb at x falls as x grows (less loss, more
+     * energy, flatter orbit), so f(x) = x has one root in [0, f(0)]: bisect it */
+    for (int i = 0; ok && i < HYPAS_EXIT_BISECTIONS; i++) {
+        double mid = 0.5 * (lo + hi);
+        bool mid_ok = false;
+        double f = hypas_exit_rdot_ref(cfg, r_m, v_mps, mid, d_mps2, hs_m, &mid_ok);
+        if (mid_ok && f > mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    return ok ? 0.5 * (lo + hi) : 0.0;
+}
+
+double hypas_pullout_cos(double lift_drag, double g_eff_mps2, double rdot_mps, double d_mps2,
+                         double d_ref_mps2, double hs_m)
+{
+    double span = lift_drag * hs_m * (d_ref_mps2 - d_mps2);
+    if (!(span > 0.0)) {
+        return 1.0; /* at or below the reference drag already: all the lift up there is */
+    }
+    double drop_m = hs_m * log(d_ref_mps2 / fmax(d_mps2, 1e-9)); /* h - h_ref */
+    return (0.5 * rdot_mps * rdot_mps + g_eff_mps2 * drop_m) / span;
+}
+
 /* Vertical channel: cos(bank) of the active phase; fills CP1..3 and the references. */
 static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypas_output_t *out)
 {
@@ -130,15 +168,25 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
     bool feasible = false;
     if (st->phase == (uint32_t)HYPAS_CAPTURE) { /* a level exit now would do, or climbing */
         (void)hypas_exit_rdot_ref(c, r, v, fmax(rdot, 0.0), d, st->density.hs_m, &feasible);
-        st->phase = feasible || rdot > 0.0 ? (uint32_t)HYPAS_EXIT : st->phase;
+        st->phase = feasible || (rdot > 0.0 && !st->pulling_out) ? (uint32_t)HYPAS_EXIT : st->phase;
     }
-    double rdot_ref = hypas_exit_rdot_ref(c, r, v, rdot, d, st->density.hs_m, NULL);
+    double rdot_ref = hypas_exit_rdot_ref_climb(c, r, v, d, st->density.hs_m, NULL);
     out->cp1 = hypas_eq_glide_cos(c->hp_lift_drag, g, v, r, d);
     out->drag_ref_n = d_ref * nav->mass_kg;
     if (st->phase == (uint32_t)HYPAS_CAPTURE) {
         out->rdot_ref_mps = 0.0;
-        out->cp2 = c->hp_gain_drag * (d - d_ref) / fmax(d, 1e-9);
-        out->cp3 = -c->hp_gain_hdot * rdot / q;
+        if (st->pulling_out && (rdot >= 0.0 || d >= HYPAS_PULLOUT_HANDOVER * d_ref)) {
+            st->pulling_out = false; /* the dive is over: hold the reference drag */
+        }
+        if (st->pulling_out) { /* CP1 carries the whole pull-out bank */
+            out->cp1 =
+                hypas_pullout_cos(c->hp_lift_drag, g - v * v / r, rdot, d, d_ref, st->density.hs_m);
+            out->cp2 = 0.0;
+            out->cp3 = 0.0;
+        } else {
+            out->cp2 = c->hp_gain_drag * (d - d_ref) / fmax(d, 1e-9);
+            out->cp3 = -c->hp_gain_hdot * rdot / q;
+        }
     } else {
         out->rdot_ref_mps = rdot_ref;
         out->cp2 = 0.0;
@@ -150,15 +198,19 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
         out->href_est_m =
             nav->geodetic.alt_m + st->density.hs_m * log(st->density.rho_kgm3 / rho_ref);
     }
-    return clip(out->cp1 + out->cp2 + out->cp3, -1.0, 1.0);
+    return out->cp1 + out->cp2 + out->cp3;
 }
 
-/* Bank magnitude from cos(bank), limited when HP_FLAG1. */
+/* Bank magnitude from the vertical channel's cos(bank) (not clipped). With HP_FLAG1 it is kept
+ * within [bank_min, bank_max] for lateral authority, except when the vertical channel is
+ * saturated (|cos| >= 1): then all the lift goes up or down, as the corridor's bounds fly. */
 static double limited_bank(const fsw_config_t *c, double cos_cmd, uint32_t *flag1)
 {
-    double bank = acos(cos_cmd);
+    double bank = acos(clip(cos_cmd, -1.0, 1.0));
+    bool saturated = fabs(cos_cmd) >= 1.0;
     *flag1 = 0u;
-    if (c->hp_flag1 != 0u && (bank < c->hp_bank_min_rad || bank > c->hp_bank_max_rad)) {
+    if (c->hp_flag1 != 0u && !saturated &&
+        (bank < c->hp_bank_min_rad || bank > c->hp_bank_max_rad)) {
         bank = clip(bank, c->hp_bank_min_rad, c->hp_bank_max_rad);
         *flag1 = 1u;
     }
@@ -182,7 +234,7 @@ void hypas_step(hypas_state_t *st, const nav_state_t *nav, hypas_output_t *out)
     vec3_t h = vec3_cross(nav->pos_pci_m, nav->vel_pci_mps);
     double inc = acos(clip(h.z / fmax(vec3_norm(h), 1e-9), -1.0, 1.0));
     o.wedge_rad = inc - c->hp_target_inc_rad;
-    o.aimax_rad = c->hp_corridor_c0_rad + c->hp_corridor_c1_radpmps * nav->velocity_mps;
+    o.aimax_rad = fmax(c->hp_corridor_c0_rad + c->hp_corridor_c1_radpmps * nav->velocity_mps, 0.0);
     o.aimin_rad = -o.aimax_rad;
     double mag = c->hp_phi_no_wedge_rad;
     if (in_atmosphere && st->phase != (uint32_t)HYPAS_ENTRY) {

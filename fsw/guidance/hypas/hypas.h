@@ -1,12 +1,20 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * HYPAS, the Hybrid Predictor-corrector Aerocapture Scheme (report §5.2.1, Tables 5.2.1.1-2;
- * Cerimele & Gamble, AIAA 85-0348). Analytic and non-iterative; one pass per guidance cycle.
+ * Cerimele & Gamble, AIAA 85-0348). Analytic: one pass per guidance cycle, whose only loop is
+ * the fixed 24-step bisection of the exit reference below.
  *
  * Phases (HP_AC_PHASE): 0 entry (fly HP_PHI_NO_WEDGE until the drag exceeds the capture
  * level), 1 capture, 2 exit. Vertical channel, with D the drag acceleration from the sensed
  * acceleration, D = |a_s| / sqrt(1 + (L/D)^2), V and r inertial:
- *   capture: cos(bank) = CP1 + CP2 + CP3,
+ *   capture, first the pull-out (ours, in the spirit of the "predictor" in the name): while
+ *     descending with D < D_ref / 2, CP1 is the constant bank that would stop the descent just
+ *     as the drag reaches D_ref, from rdot d(rdot)/dh = (L/D) D cos(bank) - g_eff integrated over
+ *     an exponential atmosphere (speed loss neglected):
+ *       cos(bank) = (rdot^2 / 2 + g_eff H ln(D_ref / D)) / ((L/D) H (D_ref - D)),
+ *     g_eff = g - V^2/r; beyond +-1 when even full lift up (down) would not do (CP2 = CP3 = 0).
+ *     Then, latched, the equilibrium-glide tracking of the report:
+ *   cos(bank) = CP1 + CP2 + CP3,
  *     CP1 = cos(bank_eq) = (g - V^2/r) / ((L/D) D)           equilibrium glide
  *     CP2 = K_D (D - D_ref) / D                              drag error (= K_q (q - q_ref)/q)
  *     CP3 = -K_hdot (rdot - rdot_ref) / q, rdot_ref = 0      radial-rate error
@@ -23,17 +31,21 @@
  *     climb and stays finite at rdot = 0 (d ln V / dh = -rho / (2 beta sin gamma) with D and
  *     rdot both scaled by the loss, hence the exponential); then
  *     a = 1 / (2/r - V'^2/mu), e = r_at/a - 1, h = sqrt(mu a (1 - e^2)),
- *     gamma = acos(h / (r V')), rdot_ref = V' sin(gamma). Below the capture drag level on the
- *     way out the last command is held. r_at is the target apoapsis radius, i_t the target
- *     inclination.
+ *     gamma = acos(h / (r V')), rdot_ref = V' sin(gamma). The loss is that of a climb at
+ *     rdot_ref itself (the fixed point, bisected a fixed number of times): with the loss of the
+ *     current rate the reference would jump as the rate changes. Below the capture drag level
+ *     on the way out the last command is held. r_at is the target apoapsis radius, i_t the
+ *     target inclination.
  * Density and scale height on board: rho = 2 beta D / V_rel^2 filtered with gain k, H from
  * two estimates at least dh_min apart, H = -dh / ln(rho2/rho1) (kept within 1/4..4 HP_HSGUID);
  * HP_HREF_EST = h + H ln(rho / rho_ref), the altitude of the reference drag.
- * Lateral channel: wedge = i - i_t (signed inclination error); corridor HP_AIMAX = c0 + c1 V_rel,
+ * Lateral channel: wedge = i - i_t (signed inclination error); corridor HP_AIMAX =
+ * max(c0 + c1 V_rel, 0) (c0 may be negative, so the corridor closes towards the exit speed),
  * HP_AIMIN = -HP_AIMAX; the bank side reverses when the wedge is outside the corridor and the
  * current side drives it further out (a bank to the right changes cos i as +v_z). HP_IFLAG_REV
  * is 1 from a reversal until the wedge is back in the corridor. With HP_FLAG1 the bank
- * magnitude is limited to [bank_min, bank_max] to keep lateral authority.
+ * magnitude is limited to [bank_min, bank_max] to keep lateral authority, except while the
+ * vertical channel is saturated (|cos| >= 1), when it flies full lift up or down.
  * The POST2 source was not available: this is a reconstruction from the report and the
  * public descriptions; the exit-phase targeting is ours.
  */
@@ -63,6 +75,7 @@ typedef struct {
     uint32_t iflag_rev;
     uint32_t ibnknum;
     uint32_t bnk_sum;
+    bool pulling_out;    /* capture: still diving towards the reference drag */
     double bank_cmd_rad; /* last command (held on the way out) */
     hypas_density_t density;
 } hypas_state_t;
@@ -95,12 +108,27 @@ int hypas_init(hypas_state_t *st, const fsw_config_t *cfg);
  * radius r (not clipped). */
 double hypas_eq_glide_cos(double lift_drag, double g_mps2, double v_mps, double r_m, double d_mps2);
 
+/* Capture-phase pull-out bank: the constant cos(bank) that brings the radial rate rdot (< 0) to
+ * zero just as the drag reaches d_ref, in an exponential atmosphere of scale height hs, with the
+ * net downward acceleration g_eff = g - V^2/r (speed loss neglected); above 1 (or below -1)
+ * when even full lift up (down) would not. */
+double hypas_pullout_cos(double lift_drag, double g_eff_mps2, double rdot_mps, double d_mps2,
+                         double d_ref_mps2, double hs_m);
+
 /* Exit-phase reference radial rate for target apoapsis radius ra at radius r, inertial speed v,
  * drag d, scale height hs and the current radial rate rdot (drag loss to the exit at that
  * rate, see above); 0 when even a level exit overshoots the
  * target. *feasible (may be NULL) tells whether 2a - r <= ra. */
 double hypas_exit_rdot_ref(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
                            double d_mps2, double hs_m, bool *feasible);
+
+/* The exit reference radial rate flown consistently: the rate x at which
+ * hypas_exit_rdot_ref(..., rdot = x, ...) = x, so the drag loss is that of the climb the
+ * reference asks for rather than of the current rate (a fixed number of bisections, no
+ * convergence test); 0 and *feasible false when even the loss of a level exit leaves too much
+ * energy. */
+double hypas_exit_rdot_ref_climb(const fsw_config_t *cfg, double r_m, double v_mps, double d_mps2,
+                                 double hs_m, bool *feasible);
 
 /* Drag exposure time T (s) of the climb out of an exponential atmosphere of scale height hs
  * from radial rate rdot under the net upward acceleration accel (floored at 1e-6 m/s^2):

@@ -2,9 +2,11 @@
  * test_hypas.c - cmocka tests of HYPAS aerocapture guidance (report §5.2.1, guidance notes §1)
  * and of the orbit tools it relies on: the equilibrium-glide bank against the force balance;
  * orbit elements from a state vector against Kepler; the exit-phase reference radial rate
- * against the orbit it should produce; the density / scale-height estimator on sensed
- * accelerations synthesised from an exponential atmosphere; the bank reversal triggered on the
- * cycle the wedge leaves the corridor; the correction dV against a Hohmann transfer.
+ * against the orbit it should produce, and its fixed point with the loss of its own climb; the
+ * capture pull-out bank against an integration of the vertical dynamics; the density / scale-height
+ * estimator on sensed accelerations synthesised from an exponential atmosphere; the bank reversal
+ * triggered on the cycle the wedge leaves the corridor; the correction dV against a Hohmann
+ * transfer.
  */
 #include <math.h>
 #include <setjmp.h>
@@ -112,6 +114,60 @@ static void test_exit_rdot_ref_hits_target(void **state)
     assert_true(with_drag > no_drag);
 }
 
+/* Pull-out bank: flying the constant cos(bank) it returns through an exponential atmosphere
+ * (D = D0 exp(-(h - h0)/H), rdot'' = (L/D) D cos(bank) - g_eff, speed loss neglected as in the
+ * law) must stop the descent just as the drag reaches D_ref; an early or late stop shows as a
+ * peak drag away from D_ref. Beyond +-1 when full lift up / down cannot. */
+static void test_pullout_bank_stops_at_reference_drag(void **state)
+{
+    (void)state;
+    const double ld = 0.25, hs = 7000.0, d_ref = 30.0;
+    const double cases[][3] = {{-300.0, 0.5, -1.0}, {-400.0, 0.5, -2.0}, {-250.0, 1.0, -1.5}};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        double rdot0 = cases[k][0], d0 = cases[k][1], g_eff = cases[k][2];
+        double cos_b = hypas_pullout_cos(ld, g_eff, rdot0, d0, d_ref, hs);
+        assert_true(fabs(cos_b) < 1.0);
+        double dh = 0.0, rdot = rdot0, dt = 1e-3, d = d0;
+        while (rdot < 0.0) { /* semi-implicit Euler to the bottom */
+            d = d0 * exp(-dh / hs);
+            rdot += (ld * d * cos_b - g_eff) * dt;
+            dh += rdot * dt;
+        }
+        print_message("  rdot0 %.0f m/s, D0 %.1f, g_eff %.1f: cos %.4f, drag at the bottom %.3f "
+                      "(D_ref %.1f)\n",
+                      rdot0, d0, g_eff, cos_b, d, d_ref);
+        assert_true(fabs(d - d_ref) < 0.01 * d_ref);
+    }
+    /* far too fast a descent: not even full lift up stops it in time */
+    assert_true(hypas_pullout_cos(ld, -5.0, -2000.0, 0.5, d_ref, hs) > 1.0);
+    /* barely descending, high above the reference, centrifugal relief: dive with lift down */
+    assert_true(hypas_pullout_cos(ld, -9.0, -5.0, 0.1, d_ref, hs) < -1.0);
+    /* at or past the reference drag: all lift up */
+    assert_true(hypas_pullout_cos(ld, -5.0, -100.0, d_ref, d_ref, hs) == 1.0);
+}
+
+/* The consistent exit reference is a fixed point: the drag loss of a climb at the returned
+ * rate gives back that rate (to the bisection's resolution), and it lies between the
+ * references computed with the loss of a level climb and of a much faster one. */
+static void test_exit_rdot_ref_climb_fixed_point(void **state)
+{
+    (void)state;
+    fsw_config_t c = hp_table();
+    double r = R_TITAN + 250e3, v = 1900.0, d = 0.3, hs = 40000.0;
+    bool feasible = false, ok = false;
+    double x = hypas_exit_rdot_ref_climb(&c, r, v, d, hs, &feasible);
+    assert_true(feasible);
+    double f = hypas_exit_rdot_ref(&c, r, v, x, d, hs, &ok);
+    print_message("  fixed point %.6f m/s, reference at it %.6f m/s\n", x, f);
+    assert_true(ok);
+    assert_true(fabs(f - x) < 1e-3);
+    assert_true(x < hypas_exit_rdot_ref(&c, r, v, 0.0, d, hs, NULL));
+    assert_true(x > hypas_exit_rdot_ref(&c, r, v, 2000.0, d, hs, NULL));
+    /* too much energy even with the loss of a level exit: 0, infeasible */
+    assert_true(hypas_exit_rdot_ref_climb(&c, r, 2600.0, 0.0, hs, &feasible) == 0.0);
+    assert_false(feasible);
+}
+
 /* Exit drag exposure T = int exp(-(rdot t + a t^2/2)/H) dt against its analytic limits and a
  * direct quadrature: H / rdot for a fast climb (a -> 0), sqrt(pi H / (2 a)) at rdot = 0. */
 static void test_exit_drag_time(void **state)
@@ -184,7 +240,7 @@ static void test_reversal_at_corridor_edge(void **state)
 }
 
 /* Correction dV: from a 300 x 1700 km orbit to 1700 km circular is the second Hohmann burn;
- * a plane change alone is 2 v sin(di/2). */
+ * a plane change alone is 2 v sin(di/2); both at once, one burn. */
 static void test_correction_dv_hohmann(void **state)
 {
     (void)state;
@@ -201,6 +257,15 @@ static void test_correction_dv_hohmann(void **state)
     assert_int_equal(orbit_correction_dv(GM_TITAN, &circ, ra, ra, 1.0 * D2R, &dv), 0);
     assert_true(fabs(dv.plane_change_mps - 2.0 * sqrt(GM_TITAN / ra) * sin(0.5 * D2R)) < 1e-9);
     assert_true(fabs(dv.total_mps - dv.plane_change_mps) < 1e-9);
+    /* periapsis raise and plane change in one apoapsis burn: the law of cosines, cheaper than
+     * the two burns apart and dearer than the raise alone */
+    assert_int_equal(orbit_correction_dv(GM_TITAN, &o, ra, ra, 1.0 * D2R, &dv), 0);
+    double va0 = sqrt(GM_TITAN * (2.0 / ra - 1.0 / a)), va1 = sqrt(GM_TITAN / ra);
+    double combined = sqrt(va0 * va0 + va1 * va1 - 2.0 * va0 * va1 * cos(1.0 * D2R));
+    assert_true(fabs(dv.total_mps - combined) < 1e-9);
+    assert_true(fabs(dv.periapsis_raise_mps + dv.plane_change_mps - combined) < 1e-9);
+    assert_true(combined < hohmann + 2.0 * va1 * sin(0.5 * D2R));
+    assert_true(combined > hohmann);
 }
 
 int main(void)
@@ -209,6 +274,8 @@ int main(void)
         cmocka_unit_test(test_equilibrium_glide_bank),
         cmocka_unit_test(test_orbit_elements_vs_kepler),
         cmocka_unit_test(test_exit_rdot_ref_hits_target),
+        cmocka_unit_test(test_pullout_bank_stops_at_reference_drag),
+        cmocka_unit_test(test_exit_rdot_ref_climb_fixed_point),
         cmocka_unit_test(test_exit_drag_time),
         cmocka_unit_test(test_density_estimator),
         cmocka_unit_test(test_reversal_at_corridor_edge),
