@@ -7,12 +7,13 @@ outcome (captured / escape / impact / in_atmosphere), exit apoapsis altitude and
 against the scenario's target, plane error and the correction dV of summary.json, then a
 summary (fraction captured, fraction within the dV budget, apoapsis error spread).
 
-  --corridor     first computes the theoretical entry corridor of the same vehicle: the
-                 steepest flight-path angle at which full lift up (constant bank 0) still
-                 leaves the atmosphere with an apoapsis at or above the target, and the
-                 shallowest at which full lift down (bank 180) still captures with an
-                 apoapsis at or below it (bisection to --tol-deg); the guided cases are then
-                 spread over that corridor (--points, ends included) instead of --fpa-deg.
+  --corridor     first computes, for each atmosphere mode, the theoretical entry corridor
+                 of the same vehicle in that atmosphere: the steepest flight-path angle at
+                 which full lift up (constant bank 0) still leaves the atmosphere with an
+                 apoapsis at or above the target, and the shallowest at which full lift
+                 down (bank 180) still captures with an apoapsis at or below it (bisection
+                 to --tol-deg); the guided cases of that mode are then spread over its
+                 corridor (--points, ends included) instead of --fpa-deg.
   --fpa-deg      entry flight-path angles (comma list; default: the scenario's)
   --atmos        atmosphere perturbation modes (mean, low1, high1, low3, high3, perturbed...)
   --ld-offsets   L/D offsets added to the plant's C_L/C_D (guidance keeps its own L/D)
@@ -84,12 +85,13 @@ def bisect(ok, good, bad, tol):
     return good
 
 
-def corridor(edl, base, workdir, target_apo, tol, fpa0):
+def corridor(edl, base, workdir, target_apo, tol, fpa0, mode, seed):
     count = [0]
 
     def flown(fpa, bank):
         count[0] += 1
-        s = run_case(edl, base, workdir, "corr%d" % count[0], fpa, "mean", 0.0, 1, bank)
+        name = "corr_%s_%d_%d" % (mode, seed, count[0])
+        s = run_case(edl, base, workdir, name, fpa, mode, 0.0, seed, bank)
         return outcome(s)
 
     def lift_up_ok(fpa):  # exits with enough energy
@@ -103,6 +105,10 @@ def corridor(edl, base, workdir, target_apo, tol, fpa0):
     steep = bisect(lift_up_ok, fpa0 + 3.0, fpa0 - 10.0, tol) if lift_up_ok(fpa0 + 3.0) else None
     shallow = bisect(lift_down_ok, fpa0 - 3.0, fpa0 + 5.0, tol) if lift_down_ok(fpa0 - 3.0) else None
     return steep, shallow
+
+
+def fmt_deg(x):
+    return "-" if x is None else "%.3f" % x
 
 
 def main():
@@ -128,17 +134,22 @@ def main():
     target = hp["target"]["apoapsis_alt_m"]
     fpa0 = float(base["initial"]["fpa_deg"])
     with tempfile.TemporaryDirectory(prefix="hypas_sweep_") as work:
-        fpas = a.fpa_deg or [fpa0]
+        modes, seeds = a.atmos.split(","), [int(x) for x in a.seeds.split(",")]
+        fpas = {(m, sd): a.fpa_deg or [fpa0] for m in modes for sd in seeds}
         if a.corridor:
-            steep, shallow = corridor(a.edl, base, work, target, a.tol_deg, fpa0)
-            print("corridor (full lift up / full lift down, mean atmosphere): steep %s deg, "
-                  "shallow %s deg" % (steep, shallow))
-            if steep is None or shallow is None or steep > shallow:
-                sys.exit("no entry corridor found around %.2f deg" % fpa0)
+            def one(key):
+                return key, corridor(a.edl, base, work, target, a.tol_deg, fpa0, *key)
+            with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+                bounds = list(pool.map(one, list(fpas)))
             n = max(a.points, 2)
-            fpas = [steep + (shallow - steep) * i / (n - 1) for i in range(n)]
-        cases = [(f, m, l, int(s)) for f in fpas for m in a.atmos.split(",")
-                 for l in a.ld_offsets for s in a.seeds.split(",")]
+            for (m, sd), (steep, shallow) in bounds:
+                print("corridor (full lift up / full lift down), atmosphere %s seed %d: steep %s "
+                      "deg, shallow %s deg" % (m, sd, fmt_deg(steep), fmt_deg(shallow)))
+                if steep is None or shallow is None or steep > shallow:
+                    sys.exit("no entry corridor found around %.2f deg" % fpa0)
+                fpas[(m, sd)] = [steep + (shallow - steep) * i / (n - 1) for i in range(n)]
+        cases = [(f, m, l, sd) for (m, sd) in fpas for f in fpas[(m, sd)] for l in a.ld_offsets]
+        cases.sort(key=lambda c: (modes.index(c[1]), c[3], c[2], c[0]))
         with ThreadPoolExecutor(max_workers=a.jobs) as pool:
             sums = list(pool.map(lambda c: run_case(a.edl, base, work, "case%d" % c[0], *c[1]),
                                  enumerate(cases)))

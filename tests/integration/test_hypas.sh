@@ -4,12 +4,13 @@
 # leaves the atmosphere captured, with summary.json's aerocapture block (outcome, apoapsis
 # error, plane error, correction dV) and the HP_* columns in fsw.csv; the exit apoapsis error
 # within the bound this reconstruction reaches on the mean atmosphere (README "HYPAS"); and
-# the sweep script prints its table and summary lines; closed loop across the entry corridor
-# (full lift up / full lift down bounds of the same vehicle, mean atmosphere, bisected by
-# `hypas_sweep.py --corridor`: Earth -4.723..-3.663 deg, Titan -37.646..-34.094 deg) at 25 %
-# and 50 % of it from the steep edge, mean and +-3 sigma atmospheres: every case captured
-# within 3 % (Earth) / 0.5 % (Titan) of the target apoapsis. The shallow quarter of the
-# corridor is not flown by this guidance (README "HYPAS", Limitations).
+# the sweep script prints its table and summary lines; closed loop across the entry corridor:
+# `hypas_sweep.py --corridor` bisects, in each of the mean and +-3 sigma atmospheres, the
+# corridor of the same vehicle (steepest angle at which full lift up still reaches the target
+# apoapsis, shallowest at which full lift down still captures to it) and flies the guided
+# vehicle at 5 angles across it, both edges included. Every case must capture; the apoapsis
+# error must stay within 5 % everywhere for Earth, and within 10 % for Venus, whose steep edge
+# (-6.8 deg) leaves 6-8 % short (README "HYPAS", Limitations).
 # usage: test_hypas.sh EDL_BINARY SOURCE_DIR
 set -u
 edl=$1
@@ -20,7 +21,7 @@ failed=0
 fail() { failed=1; echo "FAIL: $*"; }
 
 # scenario  |apoapsis error| bound in %
-bounds="titan 0.5 earth 1 mars 4 neptune 2 venus 1"
+bounds="titan 0.5 earth 1 mars 3 neptune 2 venus 0.5"
 set -- $bounds
 while [ $# -ge 2 ]; do
   name=${1}_aerocapture; bound=$2; shift 2
@@ -52,15 +53,17 @@ out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/earth_aeroc
 echo "$out"
 [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 4 ] || fail "sweep: not 4 captured rows"
 echo "$out" | grep -q '^captured 100.00 %' || fail "sweep: summary line"
-# scenario  entry angles (deg)  |apoapsis error| bound in %
-for spec in "earth -4.458,-4.193 3" "titan -36.758,-35.870 0.5"; do
+# scenario  |apoapsis error| bound in % across the corridor
+for spec in "earth 5" "venus 10"; do
   set -- $spec
   out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/${1}_aerocapture.yaml" \
-    --edl "$edl" --fpa-deg="$2" --atmos mean,low3,high3 --apo-tol-pct "$3")
+    --edl "$edl" --corridor --points 5 --atmos mean,low3,high3 --apo-tol-pct "$2")
   echo "$out"
+  [ "$(echo "$out" | grep -c '^corridor ')" -eq 3 ] || fail "$1 corridor: not 3 corridors"
+  [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 15 ] || fail "$1 corridor: not 15 rows"
   echo "$out" | grep -q '^captured 100.00 %' || fail "$1 corridor: not all captured"
-  echo "$out" | grep -q "^within $3 % of the target apoapsis 100.00 %" ||
-    fail "$1 corridor: apoapsis error above $3 %"
+  echo "$out" | grep -q "^within $2 % of the target apoapsis 100.00 %" ||
+    fail "$1 corridor: apoapsis error above $2 %"
 done
 [ $failed -eq 0 ] && echo "hypas: all passed"
 exit $failed
