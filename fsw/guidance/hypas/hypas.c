@@ -170,7 +170,6 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
         (void)hypas_exit_rdot_ref(c, r, v, fmax(rdot, 0.0), d, st->density.hs_m, &feasible);
         st->phase = feasible || (rdot > 0.0 && !st->pulling_out) ? (uint32_t)HYPAS_EXIT : st->phase;
     }
-    double rdot_ref = hypas_exit_rdot_ref_climb(c, r, v, d, st->density.hs_m, NULL);
     out->cp1 = hypas_eq_glide_cos(c->hp_lift_drag, g, v, r, d);
     out->drag_ref_n = d_ref * nav->mass_kg;
     if (st->phase == (uint32_t)HYPAS_CAPTURE) {
@@ -187,10 +186,10 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
             out->cp2 = c->hp_gain_drag * (d - d_ref) / fmax(d, 1e-9);
             out->cp3 = -c->hp_gain_hdot * rdot / q;
         }
-    } else {
-        out->rdot_ref_mps = rdot_ref;
+    } else { /* the exit reference (a bisection) only where it is flown */
+        out->rdot_ref_mps = hypas_exit_rdot_ref_climb(c, r, v, d, st->density.hs_m, NULL);
         out->cp2 = 0.0;
-        out->cp3 = -c->hp_gain_hdot_exit * (rdot - rdot_ref) / q;
+        out->cp3 = -c->hp_gain_hdot_exit * (rdot - out->rdot_ref_mps) / q;
     }
     if (st->density.valid && d_ref > 0.0) {
         double v_rel = fmax(nav->velocity_mps, 1.0);
