@@ -13,6 +13,7 @@ add_library(edl_fsw STATIC
   guidance/theoretical/theoretical.c
   guidance/gravity_turn/gravity_turn.c
   guidance/hypas/hypas.c
+  guidance/hypas/hypas_profile.c
   guidance/npc/npc.c
   core/fsw_config_npc.c
   control/bank_controller.c)

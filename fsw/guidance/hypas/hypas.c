@@ -9,7 +9,7 @@
 
 #define HYPAS_PI               3.14159265358979323846
 #define HYPAS_PULLOUT_HANDOVER 0.5 /* D / D_ref at which the pull-out hands over to tracking */
-#define HYPAS_EXIT_BISECTIONS  24  /* resolution f(0) / 2^24 */
+#define HYPAS_EXIT_BISECTIONS  24  /* resolution V / 2^24 */
 
 static double clip(double x, double lo, double hi)
 {
@@ -34,6 +34,7 @@ int hypas_init(hypas_state_t *st, const fsw_config_t *cfg)
     st->density.h_last_m = 0.0;
     st->density.rho_last_kgm3 = 0.0;
     st->density.valid = false;
+    hypas_profile_init(&st->profile, fmax(cfg->hp_hs_dh_min_m, cfg->hp_hsguid_m / 8.0));
     return 0;
 }
 
@@ -124,15 +125,12 @@ void hypas_lateral(hypas_state_t *st, double wedge_rad, double aimax_rad, double
 double hypas_exit_rdot_ref_climb(const fsw_config_t *cfg, double r_m, double v_mps, double d_mps2,
                                  double hs_m, bool *feasible)
 {
-    bool ok = false;
-    double hi = hypas_exit_rdot_ref(cfg, r_m, v_mps, 0.0, d_mps2, hs_m, &ok);
-    double lo = 0.0;
-    if (feasible != NULL) {
-        *feasible = ok;
-    }
-    /* f(x) = rdot_ref with the drag loss of a climb at x falls as x grows (less loss, more
-     * energy, flatter orbit), so f(x) = x has one root in [0, f(0)]: bisect it */
-    for (int i = 0; ok && i < HYPAS_EXIT_BISECTIONS; i++) {
+    /* g(x) = f(x) - x with f(x) the reference for the loss of a climb at x: g(0) = f(0) >= 0 and
+     * g(V) <= 0 (f never exceeds the speed), so [0, V] brackets the root. f falls with x where
+     * the vehicle would climb out even level, but below circular speed a level climb never ends
+     * (f(0) ~ 0, all the speed lost) and f first rises: hence V, not f(0), as the upper end. */
+    double lo = 0.0, hi = fmax(v_mps, 0.0);
+    for (int i = 0; i < HYPAS_EXIT_BISECTIONS; i++) {
         double mid = 0.5 * (lo + hi);
         bool mid_ok = false;
         double f = hypas_exit_rdot_ref(cfg, r_m, v_mps, mid, d_mps2, hs_m, &mid_ok);
@@ -142,7 +140,13 @@ double hypas_exit_rdot_ref_climb(const fsw_config_t *cfg, double r_m, double v_m
             hi = mid;
         }
     }
-    return ok ? 0.5 * (lo + hi) : 0.0;
+    double x = 0.5 * (lo + hi);
+    bool ok = false;
+    (void)hypas_exit_rdot_ref(cfg, r_m, v_mps, x, d_mps2, hs_m, &ok);
+    if (feasible != NULL) {
+        *feasible = ok;
+    }
+    return ok ? x : 0.0;
 }
 
 double hypas_pullout_cos(double lift_drag, double g_eff_mps2, double rdot_mps, double d_mps2,
@@ -166,8 +170,11 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
     double q = fmax(c->hp_beta_kgm2 * d, 1e-6); /* q = beta D */
     double d_ref = fmax((g - v * v / r) / (c->hp_lift_drag * c->hp_cos_ref), 0.0);
     bool feasible = false;
+    /* the climb out sees the column the descent measured; the local estimate without one */
+    double hs_exit = hypas_profile_column_height(&st->profile, nav->geodetic.alt_m, c->hp_hsguid_m);
+    hs_exit = hs_exit > 0.0 ? hs_exit : st->density.hs_m;
     if (st->phase == (uint32_t)HYPAS_CAPTURE) { /* a level exit now would do, or climbing */
-        (void)hypas_exit_rdot_ref(c, r, v, fmax(rdot, 0.0), d, st->density.hs_m, &feasible);
+        (void)hypas_exit_rdot_ref(c, r, v, fmax(rdot, 0.0), d, hs_exit, &feasible);
         st->phase = feasible || (rdot > 0.0 && !st->pulling_out) ? (uint32_t)HYPAS_EXIT : st->phase;
     }
     out->cp1 = hypas_eq_glide_cos(c->hp_lift_drag, g, v, r, d);
@@ -178,8 +185,10 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
             st->pulling_out = false; /* the dive is over: hold the reference drag */
         }
         if (st->pulling_out) { /* CP1 carries the whole pull-out bank */
-            out->cp1 =
-                hypas_pullout_cos(c->hp_lift_drag, g - v * v / r, rdot, d, d_ref, st->density.hs_m);
+            /* the layer below is not measured yet: half the a-priori scale height, half the
+             * estimate from the layer above */
+            double hs_below = 0.5 * (c->hp_hsguid_m + st->density.hs_m);
+            out->cp1 = hypas_pullout_cos(c->hp_lift_drag, g - v * v / r, rdot, d, d_ref, hs_below);
             out->cp2 = 0.0;
             out->cp3 = 0.0;
         } else {
@@ -187,7 +196,7 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
             out->cp3 = -c->hp_gain_hdot * rdot / q;
         }
     } else { /* the exit reference (a bisection) only where it is flown */
-        out->rdot_ref_mps = hypas_exit_rdot_ref_climb(c, r, v, d, st->density.hs_m, NULL);
+        out->rdot_ref_mps = hypas_exit_rdot_ref_climb(c, r, v, d, hs_exit, NULL);
         out->cp2 = 0.0;
         out->cp3 = -c->hp_gain_hdot_exit * (rdot - out->rdot_ref_mps) / q;
     }
@@ -226,6 +235,9 @@ void hypas_step(hypas_state_t *st, const nav_state_t *nav, hypas_output_t *out)
     hypas_output_t o = {0};
     if (in_atmosphere) {
         hypas_density_update(c, &st->density, d, nav->velocity_mps, nav->geodetic.alt_m);
+        if (st->phase != (uint32_t)HYPAS_EXIT) {
+            hypas_profile_record(&st->profile, nav->geodetic.alt_m, st->density.rho_kgm3);
+        }
         if (st->phase == (uint32_t)HYPAS_ENTRY) {
             st->phase = (uint32_t)HYPAS_CAPTURE;
         }

@@ -13,6 +13,8 @@
  *     an exponential atmosphere (speed loss neglected):
  *       cos(bank) = (rdot^2 / 2 + g_eff H ln(D_ref / D)) / ((L/D) H (D_ref - D)),
  *     g_eff = g - V^2/r; beyond +-1 when even full lift up (down) would not do (CP2 = CP3 = 0).
+ *     H there is half the a-priori HP_HSGUID, half the on-board estimate: the layer below has
+ *     not been measured yet.
  *     Then, latched, the equilibrium-glide tracking of the report:
  *   cos(bank) = CP1 + CP2 + CP3,
  *     CP1 = cos(bank_eq) = (g - V^2/r) / ((L/D) D)           equilibrium glide
@@ -33,7 +35,9 @@
  *     a = 1 / (2/r - V'^2/mu), e = r_at/a - 1, h = sqrt(mu a (1 - e^2)),
  *     gamma = acos(h / (r V')), rdot_ref = V' sin(gamma). The loss is that of a climb at
  *     rdot_ref itself (the fixed point, bisected a fixed number of times): with the loss of the
- *     current rate the reference would jump as the rate changes. Below the capture drag level
+ *     current rate the reference would jump as the rate changes. H in the exit (and in the
+ *     capture -> exit test) is the column height of the density profile measured on the way
+ *     down (hypas_profile.h), the local estimate until there is one. Below the capture drag level
  *     on the way out the last command is held. r_at is the target apoapsis radius, i_t the
  *     target inclination.
  * Density and scale height on board: rho = 2 beta D / V_rel^2 filtered with gain k, H from
@@ -56,6 +60,7 @@
 #include <stdint.h>
 
 #include "fsw_config.h"
+#include "hypas_profile.h"
 #include "nav.h"
 
 typedef enum { HYPAS_ENTRY = 0, HYPAS_CAPTURE = 1, HYPAS_EXIT = 2 } hypas_phase_t;
@@ -78,6 +83,7 @@ typedef struct {
     bool pulling_out;    /* capture: still diving towards the reference drag */
     double bank_cmd_rad; /* last command (held on the way out) */
     hypas_density_t density;
+    hypas_profile_t profile; /* densities of the descent, for the exit */
 } hypas_state_t;
 
 typedef struct {

@@ -7,3 +7,4 @@ edl_unit_test(test_hypas SOURCES test_hypas.c LIBS edl_fsw)
 # NPC: predictor against the plant's dynamics (same models), corrector, estimators, reversals.
 edl_unit_test(test_npc SOURCES test_npc.c ../dynamics/dyn_test_util.c LIBS edl_fsw edl_dynamics)
 target_include_directories(test_npc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../dynamics)
+edl_unit_test(test_hypas_profile SOURCES test_hypas_profile.c LIBS edl_fsw)
