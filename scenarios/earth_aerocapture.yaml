@@ -3,7 +3,8 @@
 # Where the numbers come from (published values, rounded): AFE (Cerimele & Gamble 1985,
 #   AIAA 85-0348; Gamble et al. 1988): L/D ~0.28, ballistic coefficient ~45 kg/m^2 (mass
 #   1700 kg), entry ~9.9 km/s inertial at 122 km, exit to a ~300 km apoapsis.
-# Approximations: constant C_D, C_L; entry flight-path angle, gains ours; the US76 model
+# Approximations: constant C_D, C_L; entry flight-path angle, gains ours; entry azimuth 61.5 deg
+#   puts the entry in the 28.5 deg target plane (the approach targets the plane); the US76 model
 #   (data/atmos/us76_upper.txt above 86 km), no winds.
 scenario: earth_aerocapture
 planet: earth
@@ -24,7 +25,7 @@ initial:
   longitude_deg: 0
   velocity_mps: 9900
   fpa_deg: -4.6
-  azimuth_deg: 60
+  azimuth_deg: 61.5
 fsw:
   frame_hz: 10
   guidance:

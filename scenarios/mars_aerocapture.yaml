@@ -5,7 +5,9 @@
 #   ~5.7 km/s inertial at 125 km, low circular target orbit (here 400 km).
 # Approximations: constant C_D, C_L (2.65 m diameter, mass 810 kg); entry flight-path angle
 #   (-10.0 deg, the centre of the full lift-up / lift-down corridor -10.78 ... -9.22 deg) and
-#   gains ours; the mean Mars profile of data/atmos/mars_mean.txt, no winds.
+#   gains ours; a-priori scale height 8 km, the mean profile's near the 44 km pull-out (the
+#   11.1 km often quoted is the surface value); the mean Mars profile of
+#   data/atmos/mars_mean.txt, no winds.
 scenario: mars_aerocapture
 planet: mars
 rotation: true
@@ -31,7 +33,7 @@ fsw:
   guidance:
     mode: hypas
     hypas:
-      scale_height_m: 11100
+      scale_height_m: 8000
       lift_drag: 0.25
       ballistic_coeff_kgm2: 100
       capture_decel_g: 0.002
