@@ -8,9 +8,8 @@
 # `hypas_sweep.py --corridor` bisects, in each of the mean and +-3 sigma atmospheres, the
 # corridor of the same vehicle (steepest angle at which full lift up still reaches the target
 # apoapsis, shallowest at which full lift down still captures to it) and flies the guided
-# vehicle at 5 angles across it, both edges included. Every case must capture; the apoapsis
-# error must stay within 5 % everywhere for Earth, and within 10 % for Venus, whose steep edge
-# (-6.8 deg) leaves 6-8 % short (README "HYPAS", Limitations).
+# vehicle at 5 angles across it, both edges included. Every case of every body must capture
+# within 2 % of the target apoapsis (the issue's bound for the nominal cases).
 # usage: test_hypas.sh EDL_BINARY SOURCE_DIR
 set -u
 edl=$1
@@ -21,7 +20,7 @@ failed=0
 fail() { failed=1; echo "FAIL: $*"; }
 
 # scenario  |apoapsis error| bound in %
-bounds="titan 0.5 earth 1 mars 3 neptune 2 venus 0.5"
+bounds="titan 0.5 earth 0.5 mars 2 neptune 1 venus 0.5"
 set -- $bounds
 while [ $# -ge 2 ]; do
   name=${1}_aerocapture; bound=$2; shift 2
@@ -53,17 +52,16 @@ out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/earth_aeroc
 echo "$out"
 [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 4 ] || fail "sweep: not 4 captured rows"
 echo "$out" | grep -q '^captured 100.00 %' || fail "sweep: summary line"
-# scenario  |apoapsis error| bound in % across the corridor
-for spec in "earth 5" "venus 10"; do
-  set -- $spec
-  out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/${1}_aerocapture.yaml" \
-    --edl "$edl" --corridor --points 5 --atmos mean,low3,high3 --apo-tol-pct "$2")
+# every body across its corridor, within 2 % of the target apoapsis
+for body in earth venus mars neptune titan; do
+  out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/${body}_aerocapture.yaml" \
+    --edl "$edl" --corridor --points 5 --atmos mean,low3,high3 --apo-tol-pct 2)
   echo "$out"
-  [ "$(echo "$out" | grep -c '^corridor ')" -eq 3 ] || fail "$1 corridor: not 3 corridors"
-  [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 15 ] || fail "$1 corridor: not 15 rows"
-  echo "$out" | grep -q '^captured 100.00 %' || fail "$1 corridor: not all captured"
-  echo "$out" | grep -q "^within $2 % of the target apoapsis 100.00 %" ||
-    fail "$1 corridor: apoapsis error above $2 %"
+  [ "$(echo "$out" | grep -c '^corridor ')" -eq 3 ] || fail "$body corridor: not 3 corridors"
+  [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 15 ] || fail "$body corridor: not 15 rows"
+  echo "$out" | grep -q '^captured 100.00 %' || fail "$body corridor: not all captured"
+  echo "$out" | grep -q "^within 2 % of the target apoapsis 100.00 %" ||
+    fail "$body corridor: apoapsis error above 2 %"
 done
 [ $failed -eq 0 ] && echo "hypas: all passed"
 exit $failed
