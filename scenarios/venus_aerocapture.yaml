@@ -36,7 +36,7 @@ fsw:
       lift_drag: 0.25
       ballistic_coeff_kgm2: 114
       capture_decel_g: 0.002
-      hdot_gain_pa_s_per_m: 30
+      hdot_gain_pa_s_per_m: 75
       exit_hdot_gain_pa_s_per_m: 150
       limit_bank: true
       bank_min_deg: 15

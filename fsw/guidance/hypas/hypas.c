@@ -149,6 +149,16 @@ double hypas_exit_rdot_ref_climb(const fsw_config_t *cfg, double r_m, double v_m
     return ok ? x : 0.0;
 }
 
+bool hypas_capture_to_exit(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
+                           double d_mps2, double hs_m, bool pulling_out)
+{
+    bool level_exit_reaches = false;
+    (void)hypas_exit_rdot_ref(cfg, r_m, v_mps, fmax(rdot_mps, 0.0), d_mps2, hs_m,
+                              &level_exit_reaches);
+    bool hyperbolic = 0.5 * v_mps * v_mps >= cfg->hp_gm_m3s2 / r_m;
+    return level_exit_reaches || (hyperbolic && rdot_mps > 0.0 && !pulling_out);
+}
+
 double hypas_pullout_cos(double lift_drag, double g_eff_mps2, double rdot_mps, double d_mps2,
                          double d_ref_mps2, double hs_m)
 {
@@ -169,13 +179,12 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
     double g = c->hp_gm_m3s2 / (r * r);
     double q = fmax(c->hp_beta_kgm2 * d, 1e-6); /* q = beta D */
     double d_ref = fmax((g - v * v / r) / (c->hp_lift_drag * c->hp_cos_ref), 0.0);
-    bool feasible = false;
     /* the climb out sees the column the descent measured; the local estimate without one */
     double hs_exit = hypas_profile_column_height(&st->profile, nav->geodetic.alt_m, c->hp_hsguid_m);
     hs_exit = hs_exit > 0.0 ? hs_exit : st->density.hs_m;
-    if (st->phase == (uint32_t)HYPAS_CAPTURE) { /* a level exit now would do, or climbing */
-        (void)hypas_exit_rdot_ref(c, r, v, fmax(rdot, 0.0), d, hs_exit, &feasible);
-        st->phase = feasible || (rdot > 0.0 && !st->pulling_out) ? (uint32_t)HYPAS_EXIT : st->phase;
+    if (st->phase == (uint32_t)HYPAS_CAPTURE &&
+        hypas_capture_to_exit(c, r, v, rdot, d, hs_exit, st->pulling_out)) {
+        st->phase = (uint32_t)HYPAS_EXIT;
     }
     out->cp1 = hypas_eq_glide_cos(c->hp_lift_drag, g, v, r, d);
     out->drag_ref_n = d_ref * nav->mass_kg;

@@ -23,7 +23,13 @@
  *     D_ref = (g - V^2/r) / ((L/D) cos_ref)                  updated every cycle: the drag
  *       at which equilibrium glide needs cos(bank) = cos_ref (e.g. -0.75, 75 % lift down).
  *   capture -> exit once a level exit now would leave with an apoapsis at or below target,
- *     2 a - r <= r_at, a from vis-viva with the speed less the drag still to come.
+ *     2 a - r <= r_at, a from vis-viva with the speed less the drag still to come; or at once
+ *     if, after the pull-out, the vehicle climbs on a hyperbolic orbit (V^2/2 >= mu/r): it
+ *     would escape, and the exit's reference (0 while the target is out of reach) holds it
+ *     down harder than the drag tracking. A bound vehicle that climbs stays in capture: its
+ *     energy is shed near the bottom of the pass, where drag lowers the apoapsis but hardly
+ *     the periapsis; an exit phase from there would shed it in a slow climb, whose drag
+ *     lowers the periapsis and so costs correction dV (Venus nominal 84 -> 76 m/s).
  *   exit: cos(bank) = CP1 - K_hdot_exit * (rdot - rdot_ref) / q, the reference radial rate
  *     from Kepler at the current radius (guidance notes §1, reconstruction): speed at the exit
  *     after the remaining drag loss, V' = V exp(-D T / V), T = int_0^inf exp(-(h(t) - h)/H) dt
@@ -120,6 +126,12 @@ double hypas_eq_glide_cos(double lift_drag, double g_mps2, double v_mps, double 
  * when even full lift up (down) would not. */
 double hypas_pullout_cos(double lift_drag, double g_eff_mps2, double rdot_mps, double d_mps2,
                          double d_ref_mps2, double hs_m);
+
+/* Capture -> exit (see above): a level exit at the current radial rate (floored at 0) would
+ * reach an apoapsis at or below the target, or the vehicle climbs (rdot > 0) after the pull-out
+ * on a hyperbolic orbit. r, v inertial; d drag; hs the exit scale height. */
+bool hypas_capture_to_exit(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
+                           double d_mps2, double hs_m, bool pulling_out);
 
 /* Exit-phase reference radial rate for target apoapsis radius ra at radius r, inertial speed v,
  * drag d, scale height hs and the current radial rate rdot (drag loss to the exit at that

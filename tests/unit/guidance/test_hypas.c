@@ -5,8 +5,8 @@
  * against the orbit it should produce, and its fixed point with the loss of its own climb; the
  * capture pull-out bank against an integration of the vertical dynamics; the density / scale-height
  * estimator on sensed accelerations synthesised from an exponential atmosphere; the bank reversal
- * triggered on the cycle the wedge leaves the corridor; the correction dV against a Hohmann
- * transfer.
+ * triggered on the cycle the wedge leaves the corridor; the capture -> exit rule on bound and
+ * hyperbolic climbs; the correction dV against a Hohmann transfer.
  */
 #include <math.h>
 #include <setjmp.h>
@@ -239,6 +239,24 @@ static void test_reversal_at_corridor_edge(void **state)
     assert_true(st.bank_sign < 0.0);
 }
 
+/* Capture -> exit at Titan, 300 km up (escape speed sqrt(2 mu / r) = 2499 m/s), light drag:
+ * climbing at 3000 m/s (hyperbolic) after the pull-out goes to the exit at once, not while
+ * still pulling out or descending; climbing bound at 2300 m/s (a level exit: 13 300 km apoapsis,
+ * above the 1700 km target) stays in capture; bound at 1800 m/s (level exit apoapsis 524 km)
+ * goes to the exit, climbing or not. */
+static void test_capture_to_exit(void **state)
+{
+    (void)state;
+    fsw_config_t c = hp_table();
+    double r = R_TITAN + 3.0e5, d = 0.06, hs = 40000.0;
+    assert_true(hypas_capture_to_exit(&c, r, 3000.0, 10.0, d, hs, false));
+    assert_false(hypas_capture_to_exit(&c, r, 3000.0, 10.0, d, hs, true));
+    assert_false(hypas_capture_to_exit(&c, r, 3000.0, -10.0, d, hs, false));
+    assert_false(hypas_capture_to_exit(&c, r, 2300.0, 10.0, d, hs, false));
+    assert_true(hypas_capture_to_exit(&c, r, 1800.0, 10.0, d, hs, false));
+    assert_true(hypas_capture_to_exit(&c, r, 1800.0, -10.0, d, hs, true));
+}
+
 /* Correction dV: from a 300 x 1700 km orbit to 1700 km circular is the second Hohmann burn;
  * a plane change alone is 2 v sin(di/2); both at once, one burn. */
 static void test_correction_dv_hohmann(void **state)
@@ -279,6 +297,7 @@ int main(void)
         cmocka_unit_test(test_exit_drag_time),
         cmocka_unit_test(test_density_estimator),
         cmocka_unit_test(test_reversal_at_corridor_edge),
+        cmocka_unit_test(test_capture_to_exit),
         cmocka_unit_test(test_correction_dv_hohmann),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
