@@ -41,8 +41,8 @@
  *     a = 1 / (2/r - V'^2/mu), e = r_at/a - 1, h = sqrt(mu a (1 - e^2)),
  *     gamma = acos(h / (r V')), rdot_ref = V' sin(gamma). The loss is that of a climb at
  *     rdot_ref itself (the fixed point, bisected a fixed number of times): with the loss of the
- *     current rate the reference would jump as the rate changes. H in the exit (and in the
- *     capture -> exit test) is the column height of the density profile measured on the way
+ *     current rate the reference would jump as the rate changes. H in the exit phase, and in
+ *     the capture -> exit test, is the column height of the density profile measured on the way
  *     down (hypas_profile.h), the local estimate until there is one. Below the capture drag level
  *     on the way out the last command is held. r_at is the target apoapsis radius, i_t the
  *     target inclination.
@@ -127,7 +127,7 @@ double hypas_eq_glide_cos(double lift_drag, double g_mps2, double v_mps, double 
 double hypas_pullout_cos(double lift_drag, double g_eff_mps2, double rdot_mps, double d_mps2,
                          double d_ref_mps2, double hs_m);
 
-/* Capture -> exit (see above): a level exit at the current radial rate (floored at 0) would
+/* Capture -> exit, see above: a level exit at the current radial rate (floored at 0) would
  * reach an apoapsis at or below the target, or the vehicle climbs (rdot > 0) after the pull-out
  * on a hyperbolic orbit. r, v inertial; d drag; hs the exit scale height. */
 bool hypas_capture_to_exit(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
