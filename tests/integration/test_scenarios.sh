@@ -4,7 +4,8 @@
 # and edl-fsw processes over Cyclone DDS), the three outputs present with the DESIGN §9
 # columns, summary.json equal to its golden (tests/regression/<scenario>.json), and a second
 # run over the in-process transport bit-identical to the first (lockstep results do not
-# depend on the transport, DESIGN §3).
+# depend on the transport, DESIGN §3), and both files byte-identical to the reviewed digests in
+# tests/regression/csv_digests.sha256 (tests/regression/make_csv_digests.sh).
 # usage: test_scenarios.sh EDL_BINARY SOURCE_DIR
 set -u
 edl=$1
@@ -36,6 +37,10 @@ for scn in "$src"/scenarios/*.yaml; do
   for f in trajectory.csv fsw.csv; do
     cmp -s "$work/$name/$f" "$work/${name}_inproc/$f"
     check "$name $f bit-identical over dds and inproc" $? "$(sha256sum "$work/$name/$f" "$work/${name}_inproc/$f")"
+    want=$(grep "  $name/$f\$" "$src/tests/regression/csv_digests.sha256" | cut -d' ' -f1)
+    got=$(sha256sum <"$work/$name/$f" | cut -d' ' -f1)
+    [ -n "$want" ] && [ "$got" = "$want" ]
+    check "$name $f matches its digest" $? "sha256 $got, golden ${want:-missing} (tests/regression/make_csv_digests.sh)"
   done
 done
 
