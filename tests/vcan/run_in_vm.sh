@@ -19,7 +19,7 @@
 # EDL_VCAN_VERBOSE=1 prints the whole console (kernel messages too); EDL_VCAN_FORCE_VM=1 ignores
 # --host-native; EDL_VCAN_KERNEL=<ver> picks the kernel; EDL_VCAN_QEMU_EXTRA adds QEMU options;
 # EDL_VCAN_BZIMAGE=1 boots the vmlinuz instead of the extracted vmlinux, cached in
-# EDL_VCAN_CACHE (default ~/.cache/edl-vcan).
+# EDL_VCAN_CACHE (default ~/.cache/edl-vcan); EDL_VCAN_ACCEL=kvm|tcg forces the accelerator.
 set -euo pipefail
 
 prog=run_in_vm
@@ -349,58 +349,89 @@ echo "$prog: mode=vm kernel=$kver ($kernel_img) initramfs=${initrd_mb} MB (${roo
   "prepared in $(elapsed "$t_start" "$t_built") s"
 
 # ---------------------------------------------------------------- boot
-accel=(-accel tcg -cpu max)
+# KVM when /dev/kvm is usable (EDL_VCAN_ACCEL=tcg|kvm forces one). Some hosts, themselves
+# virtual machines, offer a /dev/kvm whose nested KVM cannot emulate every instruction the
+# guest kernel uses ("KVM internal error ... emulation failure"): the boot then stops that run
+# and retries it under TCG, and a marker in the cache makes later runs on this host and kernel
+# go to TCG at once.
+kvm_marker=$cache/kvm-failed-host-$(uname -r)-guest-$kver
 accel_name=tcg
-if [ -w /dev/kvm ] && [ -r /dev/kvm ]; then accel=(-accel kvm -cpu host); accel_name=kvm; fi
-qemu=(qemu-system-x86_64 "${accel[@]}" -m "$mem_mb" -smp "$smp" -nodefaults -no-reboot
-  -kernel "$kernel_img" -initrd "$work/initrd.gz"
-  -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off")
-# shellcheck disable=SC2206 # word splitting wanted: extra QEMU options for debugging
-qemu+=(${EDL_VCAN_QEMU_EXTRA:-})
-if [ "${EDL_VCAN_SHELL:-0}" = 1 ]; then
-  echo "$prog: EDL_VCAN_SHELL=1: console on this terminal (Ctrl-A X quits QEMU)"
-  "${qemu[@]}" -nographic -serial mon:stdio
-  exit 0
-fi
-
+if [ -w /dev/kvm ] && [ -r /dev/kvm ] && [ ! -e "$kvm_marker" ]; then accel_name=kvm; fi
+case "${EDL_VCAN_ACCEL:-auto}" in
+auto) ;;
+kvm | tcg) accel_name=$EDL_VCAN_ACCEL ;;
+*) die "EDL_VCAN_ACCEL must be auto, kvm or tcg (not '$EDL_VCAN_ACCEL')" ;;
+esac
 console=$work/console.log
 fifo=$work/console.fifo
-: > "$console"
-mkfifo "$fifo"
-timeout -k 5 "$timeout_s" "${qemu[@]}" -display none -monitor none -serial stdio < /dev/null > "$fifo" 2>&1 &
-qemu_pid=$!
-
-status="" t_ready="" guest_ready="" guest_end="" errors=() in_out=0
 verbose=${EDL_VCAN_VERBOSE:-0}
-: > "$work/out.b64"
-while IFS= read -r line; do
-  line=${line//$'\r'/}
-  printf '%s\n' "$line" >> "$console"
-  if [ "$in_out" = 1 ]; then
-    if [ "$line" = EDL-VCAN-OUT-END ]; then in_out=0; else printf '%s\n' "$line" >> "$work/out.b64"; fi
-    continue
+
+# Boots the guest once under $accel_name; sets status, t_ready, guest_ready, guest_end, errors,
+# qemu_rc, kvm_failed and t_end.
+boot_guest() {
+  local accel=(-accel tcg -cpu max)
+  if [ "$accel_name" = kvm ]; then accel=(-accel kvm -cpu host); fi
+  local qemu=(qemu-system-x86_64 "${accel[@]}" -m "$mem_mb" -smp "$smp" -nodefaults -no-reboot
+    -kernel "$kernel_img" -initrd "$work/initrd.gz"
+    -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off")
+  # shellcheck disable=SC2206 # word splitting wanted: extra QEMU options for debugging
+  qemu+=(${EDL_VCAN_QEMU_EXTRA:-})
+  if [ "${EDL_VCAN_SHELL:-0}" = 1 ]; then
+    echo "$prog: EDL_VCAN_SHELL=1: console on this terminal (Ctrl-A X quits QEMU)"
+    "${qemu[@]}" -nographic -serial mon:stdio
+    exit 0
   fi
-  case "$line" in
-  "EDL-VCAN| "*) printf '%s\n' "${line#EDL-VCAN| }" ;;
-  "EDL-VCAN|"*) printf '%s\n' "${line#EDL-VCAN|}" ;;
-  EDL-VCAN-READY*)
-    t_ready=$(now)
-    guest_ready=${line#EDL-VCAN-READY }
-    echo "$prog: guest ready: boot $(elapsed "$t_built" "$t_ready") s host wall (${guest_ready} s guest uptime), accel=$accel_name smp=$smp"
-    ;;
-  EDL-VCAN-EXIT*)
-    read -r _ status guest_end <<< "$line"
-    ;;
-  EDL-VCAN-OUT-BEGIN) in_out=1 ;;
-  EDL-VCAN-ERROR*) errors+=("${line#EDL-VCAN-ERROR }"); echo "$prog: guest: ${line#EDL-VCAN-ERROR }" >&2 ;;
-  EDL-VCAN-KMSG\|*) echo "$prog: kernel: ${line#EDL-VCAN-KMSG|}" >&2 ;;
-  *) if [ "$verbose" = 1 ]; then printf '[console] %s\n' "$line"; fi ;;
-  esac
-done < "$fifo"
-qemu_rc=0
-wait "$qemu_pid" || qemu_rc=$?
-qemu_pid=""
-t_end=$(now)
+  : > "$console"
+  rm -f "$fifo"
+  mkfifo "$fifo"
+  timeout -k 5 "$timeout_s" "${qemu[@]}" -display none -monitor none -serial stdio < /dev/null > "$fifo" 2>&1 &
+  qemu_pid=$!
+  status="" t_ready="" guest_ready="" guest_end="" errors=() in_out=0 kvm_failed=0
+  : > "$work/out.b64"
+  while IFS= read -r line; do
+    line=${line//$'\r'/}
+    printf '%s\n' "$line" >> "$console"
+    if [ "$in_out" = 1 ]; then
+      if [ "$line" = EDL-VCAN-OUT-END ]; then in_out=0; else printf '%s\n' "$line" >> "$work/out.b64"; fi
+      continue
+    fi
+    case "$line" in
+    "EDL-VCAN| "*) printf '%s\n' "${line#EDL-VCAN| }" ;;
+    "EDL-VCAN|"*) printf '%s\n' "${line#EDL-VCAN|}" ;;
+    EDL-VCAN-READY*)
+      t_ready=$(now)
+      guest_ready=${line#EDL-VCAN-READY }
+      echo "$prog: guest ready: boot $(elapsed "$t_built" "$t_ready") s host wall (${guest_ready} s guest uptime), accel=$accel_name smp=$smp"
+      ;;
+    EDL-VCAN-EXIT*)
+      read -r _ status guest_end <<< "$line"
+      ;;
+    EDL-VCAN-OUT-BEGIN) in_out=1 ;;
+    EDL-VCAN-ERROR*) errors+=("${line#EDL-VCAN-ERROR }"); echo "$prog: guest: ${line#EDL-VCAN-ERROR }" >&2 ;;
+    EDL-VCAN-KMSG\|*) echo "$prog: kernel: ${line#EDL-VCAN-KMSG|}" >&2 ;;
+    *"KVM internal error"* | *"emulation failure"*)
+      if [ "$accel_name" = kvm ] && [ -z "$t_ready" ] && [ "$kvm_failed" = 0 ]; then
+        kvm_failed=1
+        kill "$qemu_pid" 2>/dev/null || true # the vCPU is stopped for good: do not wait
+      fi
+      ;;
+    *) if [ "$verbose" = 1 ]; then printf '[console] %s\n' "$line"; fi ;;
+    esac
+  done < "$fifo"
+  qemu_rc=0
+  wait "$qemu_pid" || qemu_rc=$?
+  qemu_pid=""
+  t_end=$(now)
+}
+
+boot_guest
+if [ "$kvm_failed" = 1 ] && [ "${EDL_VCAN_ACCEL:-auto}" = auto ]; then
+  echo "$prog: KVM could not run the guest on this host (emulation failure); booting again under TCG" >&2
+  mkdir -p "$cache" && : > "$kvm_marker" || true
+  accel_name=tcg
+  t_built=$(now)
+  boot_guest
+fi
 
 if [ -n "$out_dir" ] && [ -s "$work/out.b64" ]; then
   base64 -d "$work/out.b64" | tar -xzf - -C "$out_dir" || die "could not unpack the guest's output files into $out_dir"
