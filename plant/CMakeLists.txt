@@ -1,9 +1,12 @@
 # SPDX-License-Identifier: Apache-2.0
-# Plant: planet constants, gravity, atmospheres, aerodynamics, dynamics, events, the edl-plant app.
+# Plant: the models (planet constants, gravity, atmospheres, aerodynamics, trim, dynamics), then
+# the host side above them: scenario/ (scenario -> models and FSW table) and run/ (flying a run,
+# writing its outputs).
 add_subdirectory(planet)
 add_subdirectory(gravity)
 add_subdirectory(atmos)
 add_subdirectory(aero)
 add_subdirectory(trim)
 add_subdirectory(dynamics)
-add_subdirectory(app)
+add_subdirectory(scenario)
+add_subdirectory(run)

@@ -1,14 +1,11 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Sim and monotonic clocks (see rt_clock.h).
+ * The sim clock (see rt_clock.h): integer nanoseconds, no OS. The monotonic clock is in
+ * rt_clock_posix.c.
  */
-#define _POSIX_C_SOURCE 200809L
-
 #include "rt_clock.h"
 
-#include <errno.h>
 #include <stddef.h>
-#include <time.h>
 
 static int64_t sim_now(void *ctx)
 {
@@ -37,31 +34,4 @@ void rt_sim_clock_set_frame(rt_sim_clock_t *sim, uint32_t frame, int64_t period_
 void rt_sim_clock_advance(rt_sim_clock_t *sim, int64_t dt_ns)
 {
     sim->t_ns += dt_ns;
-}
-
-int64_t rt_monotonic_now_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000000000LL + (int64_t)ts.tv_nsec;
-}
-
-static int64_t mono_now(void *ctx)
-{
-    (void)ctx;
-    return rt_monotonic_now_ns();
-}
-
-static void mono_sleep_until(void *ctx, int64_t deadline_ns)
-{
-    (void)ctx;
-    struct timespec ts = {(time_t)(deadline_ns / 1000000000LL), (long)(deadline_ns % 1000000000LL)};
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {
-    }
-}
-
-rt_clock_t rt_monotonic_clock(void)
-{
-    rt_clock_t c = {mono_now, mono_sleep_until, NULL};
-    return c;
 }

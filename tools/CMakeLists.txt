@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-add_subdirectory(cli)
-add_subdirectory(scenario)
+# tools/: the command-line programs only (their libraries live in the layers below).
 add_subdirectory(edl)
 add_subdirectory(can)
 add_subdirectory(gen)

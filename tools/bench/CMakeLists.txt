@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 add_executable(edl-bench edl_bench.c)
-target_link_libraries(edl-bench PRIVATE edl_run_common)
+target_link_libraries(edl-bench PRIVATE edl_plant_run)
 if(EDL_WITH_CAN)
   # The raw SocketCAN round trip of a Sensors/Commands-sized exchange (run inside the vcan VM).
   add_executable(edl-can-pingpong can_pingpong.c)
@@ -13,4 +13,4 @@ add_executable(edl-aero-bench edl_aero_bench.c)
 target_link_libraries(edl-aero-bench PRIVATE edl_aero)
 # edl-bench-timing: the FSW base-frame loop on the rt/ executive against cyclictest (rt-tests).
 add_executable(edl-bench-timing timing_bench.c)
-target_link_libraries(edl-bench-timing PRIVATE edl_run_common edl_rt)
+target_link_libraries(edl-bench-timing PRIVATE edl_plant_run edl_rt)

@@ -16,7 +16,7 @@
 #include <cmocka.h>
 
 #include "fsw_app.h"
-#include "plant_app.h"
+#include "plant_run.h"
 
 #define FRAMES_ANSWERED 50u
 

@@ -10,7 +10,7 @@
 
 #include <stddef.h>
 
-#include "plant_app.h"
+#include "plant_setup.h"
 
 /* Fills ps->fsw_config.npc from the scenario and the plant's models. */
 void plant_setup_npc(plant_setup_t *ps);

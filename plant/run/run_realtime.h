@@ -12,7 +12,7 @@
 #include "cli_rt.h"
 #include "fsw_app.h"
 #include "lockstep_rt.h"
-#include "plant_app.h"
+#include "plant_run.h"
 #include "rt_knobs.h"
 
 #define RUN_TIMING_PLANT_FILE "timing_plant.json"

@@ -8,7 +8,7 @@
 #define EDL_INPROC_RUN_H
 
 #include "fsw_app.h"
-#include "plant_app.h"
+#include "plant_run.h"
 
 /* 0 when the bus could be opened (results in res / fsw_res), -1 otherwise. */
 int inproc_run(plant_setup_t *ps, plant_run_options_t *opt, plant_result_t *res,

@@ -8,7 +8,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#include "plant_app.h"
+#include "plant_run.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -11,7 +11,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "plant_app.h"
+#include "plant_run.h"
 
 #define EXIT_RUN_FAILED 1
 #define EXIT_BAD_INPUT  2

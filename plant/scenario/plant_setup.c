@@ -3,7 +3,7 @@
  * Plant set-up: scenario -> planet constants, gravity, atmosphere, aerodynamics, initial state
  * and the FSW configuration table image (DESIGN §5: the table is built on the host).
  */
-#include "plant_app.h"
+#include "plant_setup.h"
 #include "plant_setup_npc.h"
 
 #include <stdio.h>

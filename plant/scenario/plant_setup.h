@@ -1,0 +1,39 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * Plant set-up: turns a validated scenario into the plant's models (planet, gravity,
+ * atmosphere, aerodynamics, initial state) and the FSW configuration table image (DESIGN §5:
+ * the table is built on the host). Every check that can fail on bad input happens here, before
+ * anything is written, so bad input leaves no output behind.
+ */
+#ifndef EDL_PLANT_SETUP_H
+#define EDL_PLANT_SETUP_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "aero.h"
+#include "atmos.h"
+#include "dynamics.h"
+#include "fsw_config.h"
+#include "planet.h"
+#include "scenario.h"
+
+typedef struct {
+    scenario_t scenario;
+    planet_t planet;
+    atmos_model_t atmos;
+    atmos_pert_t atmos_pert; /* restarted from the seed by every plant_run */
+    aero_model_t aero;
+    aero_db_t aero_db; /* vehicle.aero is a database: the model aero points at */
+    dyn_env_t env;
+    dyn_state_t initial;
+    fsw_config_t fsw_config;
+    uint8_t fsw_table[FSW_CONFIG_IMAGE_MAX];
+    size_t fsw_table_len;
+} plant_setup_t;
+
+/* 0 ok; -1 with a message (bad input: the driver exits 2). */
+int plant_setup(plant_setup_t *ps, const scenario_t *scn, const char *data_dir, char *err,
+                size_t err_len);
+
+#endif
