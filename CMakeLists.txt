@@ -1,7 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
-# EDL-HIL top-level build. Layout: DESIGN.md §1. C11, -Wall -Wextra, Release by default.
+# EDL-HIL top-level build (docs/design.md §1). C11, -Wall -Wextra, Release by default. Layers,
+# bottom up: fsw/lib, idl (generated messages and table blocks), rt, bus, fsw (partition, app),
+# plant (models, scenario, run), tools (executables only). EDL_FSW_ONLY builds just the
+# embedded-safe part (fsw/lib, the table codec, the portable executive, the FSW side of the
+# lockstep protocol and the partition) with no libyaml, cJSON, threads, DDS or SocketCAN.
 cmake_minimum_required(VERSION 3.20)
-project(edl_hil VERSION 0.1.0 LANGUAGES C)
+project(edl_hil VERSION 0.3.0 LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -10,6 +14,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Release or Debug)" FORCE)
 endif()
 
+option(EDL_FSW_ONLY "Build only the embedded-safe FSW partition and what it needs" OFF)
 option(EDL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(EDL_WITH_DDS "Build the Cyclone DDS transport (Debian: cyclonedds-dev, cyclonedds-tools)" ON)
 option(EDL_WITH_CAN "Build the SocketCAN transport (Linux; Debian: libsocketcan-dev)" ON)
@@ -22,24 +27,31 @@ if(EDL_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Where the shipped data files live; EDL_DATA_DIR in the environment overrides it at run time.
-set(EDL_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
-add_compile_definitions(EDL_VERSION="${PROJECT_VERSION}" EDL_DEFAULT_DATA_DIR="${EDL_DATA_DIR}")
-
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
-pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+# The description generator (idl/gen/edlgen.py): Python 3.11 or later, standard library only.
+find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
 find_library(MATH_LIB m REQUIRED)
-find_package(Threads REQUIRED)
 
-if(EDL_WITH_DDS)
-  find_package(CycloneDDS REQUIRED)
-  add_subdirectory(idl)
+if(NOT EDL_FSW_ONLY)
+  # Where the shipped data files live; EDL_DATA_DIR in the environment overrides it at run time.
+  add_compile_definitions(EDL_VERSION="${PROJECT_VERSION}"
+    EDL_DEFAULT_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+  pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+  find_package(Threads REQUIRED)
+  if(EDL_WITH_DDS)
+    find_package(CycloneDDS REQUIRED)
+  endif()
 endif()
 
-add_subdirectory(fsw)
-add_subdirectory(bus)
+add_subdirectory(fsw/lib)
+add_subdirectory(idl)
 add_subdirectory(rt)
+add_subdirectory(bus)
+add_subdirectory(fsw)
+if(EDL_FSW_ONLY)
+  return()
+endif()
 add_subdirectory(plant)
 add_subdirectory(tools)
 

@@ -1,9 +1,19 @@
 # SPDX-License-Identifier: Apache-2.0
-# bus/: transport-neutral API (bus.h), backends, lockstep protocol (DESIGN §3-§4).
-add_library(edl_bus STATIC bus.c bus_inproc.c bus_dds_domain.c lockstep.c lockstep_rt.c can_catalogue.c
-  can_codec.c cli_bus.c)
-target_include_directories(edl_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(edl_bus PUBLIC edl_fsw edl_fswlib edl_rt Threads::Threads)
+# bus/ (docs/design.md §3-§4). edl_bus_core: the FSW side of the lockstep protocol, transport-free
+# and embedded-safe (in the FSW-only build). edl_bus: the transport-neutral API (bus.h), the
+# in-process, Cyclone DDS and SocketCAN backends, the CAN codec, the plant side of the protocol
+# and the bus command-line options. Neither depends on the FSW partition.
+add_library(edl_bus_core STATIC lockstep_fsw.c)
+target_include_directories(edl_bus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(edl_bus_core PUBLIC edl_idl_core edl_fswlib)
+
+if(EDL_FSW_ONLY)
+  return()
+endif()
+
+add_library(edl_bus STATIC bus.c bus_inproc.c bus_dds_domain.c lockstep.c lockstep_rt.c
+  can_catalogue.c can_codec.c cli_bus.c)
+target_link_libraries(edl_bus PUBLIC edl_bus_core edl_idl_host edl_rt Threads::Threads)
 
 if(EDL_WITH_DDS)
   # The shipped loopback-only configuration, compiled in as a C string (one source of truth:

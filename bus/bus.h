@@ -90,7 +90,7 @@ typedef struct {
 } bus_can_rx_counters_t;
 
 typedef struct {
-    uint64_t tx_frames[8], rx_frames[8]; /* per catalogue entry (can_catalogue order) */
+    uint64_t tx_frames[BUS_MSG_CHANNELS], rx_frames[BUS_MSG_CHANNELS]; /* per catalogue entry */
     bus_can_rx_counters_t rx;
     uint64_t enobufs_retries; /* transmit queue full: waited and retried */
     uint64_t error_frames;    /* CAN error frames received */

@@ -34,7 +34,7 @@ typedef struct {
     int fd;
     bus_can_options_t opt;
     char ifname[IF_NAMESIZE];
-    uint8_t counter[8]; /* per catalogue entry: next transfer counter */
+    uint8_t counter[BUS_MSG_CHANNELS]; /* per catalogue entry: next transfer counter */
     can_reassembler_t rx;
     bus_can_stats_t stats;
     FILE *log;
@@ -219,7 +219,7 @@ bus_status_t bus_can_open(const bus_can_options_t *opt, bus_t **out, char *err, 
     e->opt = *opt;
     snprintf(e->ifname, sizeof e->ifname, "%s", opt->ifname);
     e->opt.ifname = e->ifname;
-    uint32_t ids[8], masks[8];
+    uint32_t ids[BUS_MSG_CHANNELS], masks[BUS_MSG_CHANNELS];
     size_t nf = peer_filters(opt->role, ids, masks);
     e->fd = can_socket_open(e->ifname, !opt->classic, ids, masks, nf, err, err_len);
     if (e->fd >= 0 && opt->log_path != NULL && (e->log = fopen(opt->log_path, "w")) == NULL) {

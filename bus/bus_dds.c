@@ -6,8 +6,8 @@
  * VOLATILE -- nothing is ever dropped or overwritten, and the lockstep protocol bounds what
  * is in flight (one Sensors, one Commands, one FswTelemetry; a table of at most 32 segments).
  * Samples are converted to bus_msg_t by copying the header and the body, whose layouts are
- * the IDL's one for one (asserted below; field names and types checked by
- * tests/integration/check_idl.py). The domain is created from the project's loopback-only
+ * the IDL's one for one: both are generated from idl/messages.toml, and edl_dds_map.h asserts
+ * every member's offset at compile time. The domain is created from the project's loopback-only
  * configuration unless CYCLONEDDS_URI says otherwise.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -25,25 +25,6 @@
 #include "dds_loopback_config.h"
 #include "edl.h"
 
-/* Layout mirror checks: header first, then the C body at the same offsets. */
-#define MIRRORS(idl_t, first, last, body_t, body_last)                                             \
-    _Static_assert(                                                                                \
-        offsetof(idl_t, header) == 0 && sizeof(struct edl_Header) == sizeof(bus_header_t) &&       \
-            offsetof(idl_t, first) == sizeof(bus_header_t) &&                                      \
-            offsetof(idl_t, last) == sizeof(bus_header_t) + offsetof(body_t, body_last) &&         \
-            sizeof(idl_t) >= sizeof(bus_header_t) + sizeof(body_t),                                \
-        #idl_t " does not mirror " #body_t)
-MIRRORS(edl_Hello, role, table_crc, bus_hello_t, table_crc);
-MIRRORS(edl_TableLoad, table_len, bytes, bus_table_load_t, bytes);
-MIRRORS(edl_TableAck, table_crc, status, bus_table_ack_t, status);
-MIRRORS(edl_Sensors, t_ns, status_flags, fsw_sensors_t, status_flags);
-MIRRORS(edl_Commands, cmd, telemetry_follows, bus_commands_t, telemetry_follows);
-MIRRORS(edl_FswTelemetry, frame, rg_max_frame_us, fsw_telemetry_t, rg_max_frame_us);
-MIRRORS(edl_Stop, reason, reason, bus_stop_t, reason);
-_Static_assert(sizeof(edl_FswCommands) == sizeof(fsw_commands_t), "FswCommands mirror");
-_Static_assert(edl_PROTOCOL_VERSION == BUS_PROTOCOL_VERSION, "protocol version");
-_Static_assert(edl_TABLE_SEGMENT_BYTES == BUS_TABLE_SEGMENT_BYTES, "table segment size");
-
 typedef struct {
     bus_msg_type_t type;
     bus_role_t sender;
@@ -52,32 +33,16 @@ typedef struct {
     size_t body_size;
 } dds_channel_t;
 
-static const dds_channel_t CHANNELS[] = {
-    {BUS_MSG_HELLO, BUS_ROLE_PLANT, "edl_plant_hello", &edl_Hello_desc, sizeof(bus_hello_t)},
-    {BUS_MSG_HELLO, BUS_ROLE_FSW, "edl_fsw_hello", &edl_Hello_desc, sizeof(bus_hello_t)},
-    {BUS_MSG_TABLE_LOAD, BUS_ROLE_PLANT, "edl_table_load", &edl_TableLoad_desc,
-     sizeof(bus_table_load_t)},
-    {BUS_MSG_TABLE_ACK, BUS_ROLE_FSW, "edl_table_ack", &edl_TableAck_desc, sizeof(bus_table_ack_t)},
-    {BUS_MSG_SENSORS, BUS_ROLE_PLANT, "edl_sensors", &edl_Sensors_desc, sizeof(fsw_sensors_t)},
-    {BUS_MSG_COMMANDS, BUS_ROLE_FSW, "edl_commands", &edl_Commands_desc, sizeof(bus_commands_t)},
-    {BUS_MSG_TELEMETRY, BUS_ROLE_FSW, "edl_fsw_telemetry", &edl_FswTelemetry_desc,
-     sizeof(fsw_telemetry_t)},
-    {BUS_MSG_STOP, BUS_ROLE_PLANT, "edl_stop", &edl_Stop_desc, sizeof(bus_stop_t)},
-};
+/* The topics and the layout checks are generated from idl/messages.toml with the IDL itself. */
+#include "edl_dds_map.h"
+
+_Static_assert(edl_PROTOCOL_VERSION == BUS_PROTOCOL_VERSION, "protocol version");
+_Static_assert(edl_TABLE_SEGMENT_BYTES == BUS_TABLE_SEGMENT_BYTES, "table segment size");
+
+static const dds_channel_t CHANNELS[] = {EDL_DDS_CHANNELS_INIT};
 #define N_CHANNELS        (sizeof CHANNELS / sizeof CHANNELS[0])
 #define N_READS           4u /* each role reads four of the eight channels */
 #define CLOSE_ACK_WAIT_MS 500
-
-/* Big enough for any sample of edl.idl. */
-typedef union {
-    edl_Hello hello;
-    edl_TableLoad table_load;
-    edl_TableAck table_ack;
-    edl_Sensors sensors;
-    edl_Commands commands;
-    edl_FswTelemetry telemetry;
-    edl_Stop stop;
-} dds_sample_t;
 
 typedef struct {
     bus_t bus;

@@ -4,8 +4,8 @@
  * direction has a base CAN identifier (11-bit; lower = higher priority: Stop and Commands
  * first); frame i of a transfer goes out on base + i. A message travels as one transfer:
  * its payload (header {run_id, seq, t_ns} then the body fields in IDL order, little-endian,
- * doubles bit-exact) followed by the CRC-32 of the payload. The field lists below name the
- * IDL fields one for one; tests/integration/check_idl.py checks them against the IDL.
+ * doubles bit-exact) followed by the CRC-32 of the payload. The entries and their field lists
+ * are generated from idl/messages.toml with the DDS IDL, so the two transports cannot drift.
  */
 #ifndef EDL_CAN_CATALOGUE_H
 #define EDL_CAN_CATALOGUE_H
@@ -14,27 +14,14 @@
 #include <stdint.h>
 
 #include "bus_msg.h"
+#include "edl_host_desc.h"
 
 #define CAN_ID_STRIDE   0x80u /* identifiers per message: at most 128 frames a transfer */
 #define CAN_PAYLOAD_MAX 1024u /* bytes of the largest message payload (checked at start) */
 
-typedef enum { CAN_F_U8 = 1, CAN_F_U32 = 4, CAN_F_I64 = 8, CAN_F_F64 = 9 } can_field_type_t;
-
-typedef struct {
-    const char *name; /* the IDL field name ("cmd.bank_rad" for a nested struct) */
-    size_t offset;    /* in the C body struct */
-    can_field_type_t type;
-    uint32_t count; /* array length (1 for a scalar) */
-} can_field_t;
-
-typedef struct {
-    bus_msg_type_t type;
-    bus_role_t sender;
-    const char *name; /* IDL struct */
-    uint32_t base_id;
-    const can_field_t *fields;
-    size_t n_fields;
-} can_message_t;
+/* One catalogue entry: a message and its sender, its base identifier and field list
+ * (generated from idl/messages.toml, edl_host_desc.h). */
+typedef edl_msg_info_t can_message_t;
 
 /* The catalogue, in priority (identifier) order; n set to its length. */
 const can_message_t *can_catalogue(size_t *n);

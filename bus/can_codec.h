@@ -53,7 +53,7 @@ typedef struct {
 typedef struct {
     bus_role_t peer; /* accept only messages this role sends */
     bool fd;
-    can_rx_slot_t slot[8]; /* one per catalogue entry */
+    can_rx_slot_t slot[BUS_MSG_CHANNELS]; /* one per catalogue entry */
     can_rx_counters_t counters;
 } can_reassembler_t;
 

@@ -8,7 +8,8 @@
 #include <string.h>
 
 #include "crc32.h"
-#include "fsw_config.h"
+#include "edl_host_desc.h"
+#include "edl_table.h"
 
 #define HELLO_PERIOD_NS 100000000LL /* re-send Hello every 100 ms until the FSW answers */
 
@@ -19,15 +20,6 @@ void lockstep_plant_init(lockstep_plant_t *lp, bus_t *bus, uint32_t run_id,
     lp->bus = bus;
     lp->run_id = run_id;
     lp->timing = *timing;
-}
-
-int lockstep_is_own_run(const bus_msg_t *msg, uint32_t run_id, lockstep_counters_t *counters)
-{
-    if (msg->header.run_id != run_id) {
-        counters->foreign_ignored++;
-        return 0;
-    }
-    return 1;
 }
 
 static lockstep_status_t send_or_fail(lockstep_plant_t *lp, const bus_msg_t *msg, const char *what)
@@ -120,6 +112,38 @@ static lockstep_status_t handshake(lockstep_plant_t *lp, const uint8_t *table, s
     return LOCKSTEP_E_TIMEOUT;
 }
 
+void lockstep_describe_ack(const bus_table_ack_t *ack, char *text, size_t len)
+{
+    const edl_module_info_t *m = edl_module_by_id((uint16_t)ack->block_id);
+    const char *block = m != NULL ? m->name : "?";
+    const char *field = m != NULL && ack->field >= 0 && (uint32_t)ack->field < m->block->n_fields
+                            ? m->keys[ack->field].name
+                            : "?";
+    switch (ack->status) {
+    case FSW_TABLE_E_VERSION:
+        snprintf(text, len, "table format version %u, this FSW knows version %u",
+                 ack->block_version, ack->expected_version);
+        break;
+    case FSW_TABLE_E_BLOCK_VERSION:
+        snprintf(text, len, "block %s (id %u) version %u, this FSW knows version %u", block,
+                 ack->block_id, ack->block_version, ack->expected_version);
+        break;
+    case FSW_TABLE_E_BLOCK_UNKNOWN:
+    case FSW_TABLE_E_BLOCK_SIZE:
+    case FSW_TABLE_E_LAYOUT:
+        snprintf(text, len, "%s: block %s (id %u)", fsw_table_strerror(ack->status), block,
+                 ack->block_id);
+        break;
+    case FSW_TABLE_E_RANGE:
+    case FSW_TABLE_E_CHECK:
+        snprintf(text, len, "%s: %s.%s", fsw_table_strerror(ack->status), block, field);
+        break;
+    default:
+        snprintf(text, len, "%s", fsw_table_strerror(ack->status));
+        break;
+    }
+}
+
 static lockstep_status_t send_table(lockstep_plant_t *lp, const uint8_t *table, size_t len)
 {
     uint32_t count = (uint32_t)((len + BUS_TABLE_SEGMENT_BYTES - 1u) / BUS_TABLE_SEGMENT_BYTES);
@@ -160,11 +184,12 @@ lockstep_status_t lockstep_plant_start(lockstep_plant_t *lp, const uint8_t *tabl
             if (ack.body.table_ack.table_crc == crc && ack.body.table_ack.status == 0u) {
                 return LOCKSTEP_OK;
             }
+            char why[160];
+            lockstep_describe_ack(&ack.body.table_ack, why, sizeof why);
             snprintf(lp->error, sizeof lp->error,
                      "%s: FSW rejected its table: %s (status %u; CRC 0x%08x echoed, 0x%08x sent)",
-                     bus_transport_name(lp->bus),
-                     fsw_config_strerror((fsw_config_status_t)ack.body.table_ack.status),
-                     ack.body.table_ack.status, ack.body.table_ack.table_crc, crc);
+                     bus_transport_name(lp->bus), why, ack.body.table_ack.status,
+                     ack.body.table_ack.table_crc, crc);
             return LOCKSTEP_E_REJECTED;
         }
         if (bs != BUS_E_TIMEOUT) {

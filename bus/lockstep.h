@@ -14,19 +14,13 @@
 #include <stdint.h>
 
 #include "bus.h"
+#include "lockstep_fsw.h"
 
 typedef struct {
     int64_t reply_timeout_ns;   /* per attempt */
     uint32_t max_resends;       /* attempts after the first before aborting */
     int64_t startup_timeout_ns; /* whole Hello + table phase */
 } lockstep_timing_t;
-
-typedef struct {
-    uint64_t foreign_ignored; /* samples with another run id */
-    uint64_t stale_ignored;   /* samples of this run with an old sequence number */
-    uint64_t unexpected;      /* messages of a type not expected at that point */
-    uint64_t resends;         /* Sensors re-sent after a timeout */
-} lockstep_counters_t;
 
 typedef struct {
     bus_t *bus;
@@ -56,7 +50,7 @@ lockstep_status_t lockstep_plant_frame(lockstep_plant_t *lp, uint32_t seq, int64
 
 lockstep_status_t lockstep_plant_stop(lockstep_plant_t *lp, bus_stop_reason_t reason);
 
-/* Sample filter shared by both sides: 1 if msg belongs to run_id, else counts it. */
-int lockstep_is_own_run(const bus_msg_t *msg, uint32_t run_id, lockstep_counters_t *counters);
+/* The TableAck verdict in words: the status, and the block, field or versions it names. */
+void lockstep_describe_ack(const bus_table_ack_t *ack, char *text, size_t len);
 
 #endif

@@ -1,32 +1,32 @@
 # SPDX-License-Identifier: Apache-2.0
-# Flight-software partition (DESIGN §5). Everything but app/ builds with no OS, heap or stdio:
-# edl_fsw is compiled with -ffreestanding-friendly flags (no libc beyond math/string).
-add_subdirectory(lib)
+# The flight-software partition (docs/design.md §5): core (partition, nav), the modules of
+# fsw/modules.cmake (every .c of each module folder) and the slot dispatch generated from them.
+# Everything but app/ builds with no OS, heap or stdio. fsw/lib is added by the top level (the
+# layers below use it).
+include(${CMAKE_CURRENT_SOURCE_DIR}/modules.cmake)
+set(module_sources)
+set(module_dirs)
+foreach(m IN LISTS EDL_FSW_MODULES)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/*.c)
+  list(APPEND module_sources ${srcs})
+  list(APPEND module_dirs ${CMAKE_CURRENT_SOURCE_DIR}/${m})
+endforeach()
 
 add_library(edl_fsw STATIC
-  core/fsw_config.c
   core/fsw_partition.c
-  core/fsw_sequencer.c
   nav/nav.c
-  guidance/guidance.c
-  guidance/constant_bank/constant_bank.c
-  guidance/theoretical/theoretical.c
-  guidance/gravity_turn/gravity_turn.c
-  guidance/hypas/hypas.c
-  guidance/hypas/hypas_profile.c
-  guidance/npc/npc.c
-  core/fsw_config_npc.c
-  control/bank_controller.c)
+  control/bank_controller.c
+  ${module_sources}
+  ${EDL_GEN_DIR}/fsw/fsw_modules.c)
 target_include_directories(edl_fsw PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/core
   ${CMAKE_CURRENT_SOURCE_DIR}/nav
-  ${CMAKE_CURRENT_SOURCE_DIR}/guidance
-  ${CMAKE_CURRENT_SOURCE_DIR}/guidance/constant_bank
-  ${CMAKE_CURRENT_SOURCE_DIR}/guidance/theoretical
-  ${CMAKE_CURRENT_SOURCE_DIR}/guidance/gravity_turn
-  ${CMAKE_CURRENT_SOURCE_DIR}/guidance/hypas
-  ${CMAKE_CURRENT_SOURCE_DIR}/guidance/npc
-  ${CMAKE_CURRENT_SOURCE_DIR}/control)
-target_link_libraries(edl_fsw PUBLIC edl_fswlib ${MATH_LIB})
+  ${CMAKE_CURRENT_SOURCE_DIR}/control
+  ${module_dirs}
+  ${EDL_GEN_DIR}/fsw)
+target_link_libraries(edl_fsw PUBLIC edl_idl_core edl_fswlib ${MATH_LIB})
+add_dependencies(edl_fsw edl_generated)
 
-add_subdirectory(app)
+if(NOT EDL_FSW_ONLY)
+  add_subdirectory(app)
+endif()

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * Anchor of the edl_idl library: the library's code is the idlc-generated edl.c (topic
- * descriptors of idl/edl.idl); this file only gives CMake a source of its own.
+ * descriptors of the edl.idl that idl/gen/edlgen.py generates); this file only gives CMake a source
+ * of its own.
  */
 #include "edl.h"

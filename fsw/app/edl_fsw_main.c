@@ -12,6 +12,7 @@
 
 #include <getopt.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "bus.h"
@@ -111,18 +112,25 @@ static int parse(int argc, char **argv, fsw_cli_t *cli)
 static int run_realtime(const fsw_cli_t *cli, bus_t *bus, const rt_knobs_report_t *knobs,
                         fsw_app_result_t *res)
 {
-    static fsw_rt_t rt;
-    fsw_rt_options_t ro = {cli->rt.catch_up > 0u ? RT_POLICY_CATCH_UP : RT_POLICY_SKIP,
-                           cli->rt.catch_up};
-    fsw_app_run_realtime(bus, &cli->app, &ro, res, &rt);
-    if (cli->timing_json == NULL || rt.app == NULL || !rt.app->configured) {
-        return 0;
+    fsw_app_t *app = calloc(1u, sizeof *app);
+    fsw_rt_t *rt = calloc(1u, sizeof *rt);
+    int rc = 0;
+    if (app == NULL || rt == NULL) {
+        snprintf(res->message, sizeof res->message, "out of memory");
+        res->exit_code = 1;
+    } else {
+        fsw_rt_options_t ro = {cli->rt.catch_up > 0u ? RT_POLICY_CATCH_UP : RT_POLICY_SKIP,
+                               cli->rt.catch_up};
+        fsw_app_run_realtime(app, bus, &cli->app, &ro, res, rt);
+        if (cli->timing_json != NULL && app->core.configured &&
+            fsw_rt_write_timing(cli->timing_json, knobs, rt) != 0) {
+            fprintf(stderr, "edl-fsw: cannot write %s\n", cli->timing_json);
+            rc = -1;
+        }
     }
-    if (fsw_rt_write_timing(cli->timing_json, knobs, &rt) != 0) {
-        fprintf(stderr, "edl-fsw: cannot write %s\n", cli->timing_json);
-        return -1;
-    }
-    return 0;
+    free(rt);
+    free(app);
+    return rc;
 }
 
 int main(int argc, char **argv)

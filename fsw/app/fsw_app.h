@@ -1,9 +1,10 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * The FSW application layer (the only part of fsw/ that touches the OS and the bus): answers
- * the plant's Hello, assembles and checks the segmented config table, then serves one
- * Sensors -> Commands (+ FswTelemetry) exchange per base frame until Stop (DESIGN §3).
- * A re-sent Sensors(k) gets the cached Commands(k): the partition never steps a frame twice.
+ * The FSW application layer (the only part of fsw/ that touches the OS and the bus): the
+ * FSW side of the lockstep protocol (bus/lockstep_fsw.h) on a bus endpoint, with the
+ * partition behind it: the table it assembles is decoded and checked here and starts the
+ * partition's rate groups; each Sensors(k) runs one base frame (docs/design.md §3). A re-sent
+ * Sensors(k) gets the cached Commands(k): the partition never steps a frame twice.
  */
 #ifndef EDL_FSW_APP_H
 #define EDL_FSW_APP_H
@@ -14,7 +15,7 @@
 #include "bus.h"
 #include "fsw_exec.h"
 #include "fsw_partition.h"
-#include "lockstep.h"
+#include "lockstep_fsw.h"
 
 typedef struct {
     uint32_t run_id;            /* serve only this run (0: the first plant that says Hello) */
@@ -30,25 +31,15 @@ typedef struct {
     char message[256]; /* why it ended */
 } fsw_app_result_t;
 
-/* The app's state: the partition, the table being assembled and the frame cache. */
+/* The app's state: the protocol (bus/lockstep_fsw.h), the partition and its executive. */
 typedef struct {
     bus_t *bus;
-    uint32_t run_id;
-    bool have_run; /* run_id is set: pinned at init or adopted from the first Hello */
-    uint8_t table[BUS_TABLE_SEGMENT_BYTES * BUS_TABLE_SEGMENTS_MAX];
-    uint32_t table_len;
-    uint32_t table_crc;     /* CRC-32 announced by the transfer being assembled */
-    uint32_t segments_seen; /* bit mask of received segment indices */
+    lockstep_fsw_t core; /* Hello, table, frames, re-sends, Stop */
+    fsw_table_t table;   /* the last table decoded */
     fsw_partition_t partition;
     rt_exec_t exec;           /* the partition's rate groups (fsw_exec.h) */
     rt_sim_clock_t sim_clock; /* lockstep: set from each Sensors' frame */
     fsw_exec_io_t exec_io;
-    bool configured;
-    fsw_config_status_t table_status; /* verdict on the last table assembled */
-    uint32_t next_seq;                /* the frame expected next */
-    bus_msg_t last_commands;          /* cache for re-sent Sensors */
-    bus_msg_t last_telemetry;
-    bool last_has_telemetry;
     bool done; /* Stop received or a failure: res says which */
 } fsw_app_t;
 

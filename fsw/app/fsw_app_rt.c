@@ -42,7 +42,7 @@ static void job_bus_in(void *ctx, uint32_t frame)
     while (!rt->done && (st = bus_recv(app->bus, &m, 0)) != BUS_E_TIMEOUT) {
         if (st != BUS_OK) {
             finish(rt, 1, bus_strerror(st));
-        } else if (lockstep_is_own_run(&m, app->run_id, &rt->res->counters)) {
+        } else if (lockstep_is_own_run(&m, app->core.run_id, &rt->res->counters)) {
             take(rt, &m);
         }
     }
@@ -98,7 +98,7 @@ static void job_bus_out(void *ctx, uint32_t frame)
 static int start_up(fsw_rt_t *rt, const fsw_app_options_t *opt)
 {
     fsw_app_t *app = rt->app;
-    while (!app->configured) {
+    while (!app->core.configured) {
         fsw_app_poll_t p = fsw_app_poll(app, opt->startup_timeout_ns, rt->res);
         if (p != FSW_APP_BUSY) {
             if (p == FSW_APP_IDLE) {
@@ -118,20 +118,19 @@ static int start_up(fsw_rt_t *rt, const fsw_app_options_t *opt)
                      bus_strerror(st));
             return -1;
         }
-        if (lockstep_is_own_run(&m, app->run_id, &rt->res->counters)) {
+        if (lockstep_is_own_run(&m, app->core.run_id, &rt->res->counters)) {
             take(rt, &m);
         }
     }
     return rt->done ? -1 : 0;
 }
 
-void fsw_app_run_realtime(bus_t *bus, const fsw_app_options_t *opt, const fsw_rt_options_t *ro,
-                          fsw_app_result_t *res, fsw_rt_t *rt)
+void fsw_app_run_realtime(fsw_app_t *app, bus_t *bus, const fsw_app_options_t *opt,
+                          const fsw_rt_options_t *ro, fsw_app_result_t *res, fsw_rt_t *rt)
 {
-    static fsw_app_t app; /* one run per process */
-    fsw_app_init(&app, bus, opt->run_id, res);
+    fsw_app_init(app, bus, opt->run_id, res);
     memset(rt, 0, sizeof *rt);
-    rt->app = &app;
+    rt->app = app;
     rt->res = res;
     rt->frame_timeout_ns = opt->frame_timeout_ns;
     bus_status_t peer = bus_wait_peer(bus, opt->startup_timeout_ns);
@@ -146,16 +145,16 @@ void fsw_app_run_realtime(bus_t *bus, const fsw_app_options_t *opt, const fsw_rt
     }
     rt_clock_t mono = rt_monotonic_clock();
     fsw_exec_hooks_t hooks = {job_bus_in, job_bus_out, rt};
-    if (fsw_exec_init(&app.exec, &mono, &app.exec_io, &app.partition, ro->policy, ro->max_catch_up,
-                      &hooks) != 0) {
+    if (fsw_exec_init(&app->exec, &mono, &app->exec_io, &app->partition, ro->policy,
+                      ro->max_catch_up, &hooks) != 0) {
         snprintf(res->message, sizeof res->message, "the executive refused the table's rates");
         return;
     }
     int64_t first = mono.now_ns(mono.ctx);
     rt->last_fresh_ns = first;
-    rt_exec_start(&app.exec, first + app.exec.period_ns / 4);
+    rt_exec_start(&app->exec, first + app->exec.period_ns / 4);
     while (!rt->done) {
-        (void)rt_exec_tick(&app.exec);
+        (void)rt_exec_tick(&app->exec);
     }
 }
 

@@ -42,9 +42,10 @@ typedef struct {
     fsw_rt_counters_t counters;
 } fsw_rt_t;
 
-/* The whole process life in real time (like fsw_app_run). rt is filled for the report. */
-void fsw_app_run_realtime(bus_t *bus, const fsw_app_options_t *opt, const fsw_rt_options_t *ro,
-                          fsw_app_result_t *res, fsw_rt_t *rt);
+/* The whole process life in real time (like fsw_app_run) on the caller's app state, which
+ * rt keeps pointing at for the report (fsw_rt_json). */
+void fsw_app_run_realtime(fsw_app_t *app, bus_t *bus, const fsw_app_options_t *opt,
+                          const fsw_rt_options_t *ro, fsw_app_result_t *res, fsw_rt_t *rt);
 
 /* The FSW object of timing.json: wake-up latency, per-group execution time and budget
  * overruns, slips, the Sensors counters. */

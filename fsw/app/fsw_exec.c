@@ -37,7 +37,7 @@ static void job_telemetry(void *ctx, uint32_t frame)
     (void)frame;
     fsw_exec_io_t *io = ctx;
     fsw_telemetry_t *t = &io->telemetry;
-    fsw_part_telemetry(io->partition, &io->sensors, t);
+    fsw_part_telemetry(io->partition, t);
     const rt_exec_t *ex = io->exec;
     uint64_t over = 0u;
     for (uint32_t i = 0u; i < ex->n_groups; i++) {
@@ -65,7 +65,7 @@ int fsw_exec_init(rt_exec_t *ex, const rt_clock_t *clock, fsw_exec_io_t *io, fsw
     memset(io, 0, sizeof *io);
     io->partition = p;
     io->exec = ex;
-    const fsw_config_t *cfg = &p->cfg;
+    const fsw_core_config_t *cfg = &p->core;
     int64_t period = (int64_t)cfg->frame_period_ns;
     if (rt_exec_init(ex, clock, period, policy, max_catch_up) != 0) {
         return -1;

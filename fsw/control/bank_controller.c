@@ -16,24 +16,6 @@
 
 #include "angle.h"
 
-bank_controller_config_t bank_controller_config(const fsw_config_t *table)
-{
-    bank_controller_config_t c;
-    c.mode = (fsw_controller_mode_t)table->controller_mode;
-    c.frame_s = (double)table->frame_period_ns * 1.0e-9;
-    c.substeps = 1u;
-    c.dt_s = c.frame_s;
-    c.max_accel_radps2 = table->ctrl_maxaccel_radps2;
-    c.max_rate_radps = table->ctrl_maxrate_radps;
-    c.osmode = (fsw_ctrl_osmode_t)table->ctrl_osmode;
-    c.idir = table->ctrl_idir;
-    if (c.mode == FSW_CONTROLLER_PSEUDO && table->ctrl_dt_ns > 0) {
-        c.substeps = (uint32_t)(table->frame_period_ns / table->ctrl_dt_ns);
-        c.dt_s = (double)table->ctrl_dt_ns * 1.0e-9;
-    }
-    return c;
-}
-
 int bank_controller_init(bank_controller_state_t *st, const bank_controller_config_t *cfg)
 {
     if (st == NULL || cfg == NULL || !(cfg->frame_s > 0.0) || !(cfg->dt_s > 0.0)) {

@@ -15,7 +15,19 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "fsw_config.h"
+#define FSW_CTRL_SUBSTEPS_MAX 1000u /* controller steps per base frame (loop bound) */
+
+typedef enum {
+    FSW_CONTROLLER_PERFECT = 0, /* the bank follows the command each frame */
+    FSW_CONTROLLER_PSEUDO = 1   /* bank pseudo-controller, report §5.4.1 */
+} fsw_controller_mode_t;
+
+/* CTRL_OSMODE 0/1/2 (the report's -1 "perfect" is FSW_CONTROLLER_PERFECT). */
+typedef enum {
+    FSW_CTRL_OS_NORMAL = 0,
+    FSW_CTRL_OS_NO_OVERSHOOT = 1,
+    FSW_CTRL_OS_NO_WRONG_WAY = 2
+} fsw_ctrl_osmode_t;
 
 typedef struct {
     fsw_controller_mode_t mode;
@@ -35,9 +47,6 @@ typedef struct {
     double bank_cmd_rad;    /* CTRL_BNKCMD */
     bool started;
 } bank_controller_state_t;
-
-/* Controller configuration from the FSW table (the pseudo fields only in pseudo mode). */
-bank_controller_config_t bank_controller_config(const fsw_config_t *table);
 
 /* 0 ok; -1 on an unknown mode, a non-positive period or bad pseudo-controller limits. */
 int bank_controller_init(bank_controller_state_t *st, const bank_controller_config_t *cfg);

@@ -7,200 +7,196 @@
 #include <stddef.h>
 #include <string.h>
 
-fsw_status_t fsw_init(fsw_partition_t *p, const fsw_config_t *table)
+#include "vec3.h"
+
+static fsw_table_status_t check_status(fsw_table_code_t code, uint32_t block_id, int32_t field)
+{
+    fsw_table_status_t s = fsw_table_status(code);
+    s.block_id = block_id;
+    s.field = field;
+    return s;
+}
+
+fsw_table_status_t fsw_table_check(const fsw_table_t *t)
+{
+    if (t == NULL) {
+        return fsw_table_status(FSW_TABLE_E_SIZE);
+    }
+    fsw_table_status_t s = fsw_table_validate(t);
+    if (s.code != FSW_TABLE_OK) {
+        return s;
+    }
+    if (!(t->core.polar_radius_m >= 0.5 * t->core.eq_radius_m &&
+          t->core.polar_radius_m <= t->core.eq_radius_m)) {
+        return check_status(FSW_TABLE_E_CHECK, EDL_MODULE_CORE, (int32_t)CORE_F_POLAR_RADIUS_M);
+    }
+    uint16_t id = 0u;
+    int32_t field = fsw_modules_check(t, &id);
+    return field >= 0 ? check_status(FSW_TABLE_E_CHECK, id, field) : s;
+}
+
+static int init_perfect(fsw_partition_t *p)
+{
+    bank_controller_config_t c;
+    memset(&c, 0, sizeof c);
+    c.mode = FSW_CONTROLLER_PERFECT;
+    c.frame_s = (double)p->core.frame_period_ns * 1.0e-9;
+    c.dt_s = c.frame_s;
+    c.substeps = 1u;
+    return bank_controller_init(&p->perfect, &c);
+}
+
+static int init_slots(fsw_partition_t *p, const fsw_table_t *t)
+{
+    int rc = fsw_guidance_init(&p->guidance, t->module[EDL_SLOT_GUIDANCE], &t->guidance, &t->core);
+    rc |= fsw_terminal_init(&p->terminal, t->module[EDL_SLOT_TERMINAL], &t->terminal, &t->core);
+    rc |= fsw_control_init(&p->control, t->module[EDL_SLOT_CONTROL], &t->control, &t->core);
+    rc |= init_perfect(p);
+    return rc;
+}
+
+fsw_status_t fsw_init(fsw_partition_t *p, const fsw_table_t *table)
 {
     if (p == NULL || table == NULL) {
         return FSW_E_CONFIG;
     }
     memset(p, 0, sizeof *p);
-    if (fsw_config_validate(table) != FSW_CONFIG_OK) {
+    if (fsw_table_check(table).code != FSW_TABLE_OK) {
         return FSW_E_CONFIG;
     }
-    p->cfg = *table;
-    p->nav_cfg.ellipsoid.eq_radius_m = table->eq_radius_m;
-    p->nav_cfg.ellipsoid.polar_radius_m = table->polar_radius_m;
-    p->nav_cfg.g0_mps2 = table->g0_mps2;
-    bank_controller_config_t ctrl = bank_controller_config(table);
-    if (guidance_init(&p->guidance, table) != GUIDANCE_OK ||
-        bank_controller_init(&p->controller, &ctrl) != 0) {
+    p->core = table->core;
+    memcpy(p->module, table->module, sizeof p->module);
+    p->nav_cfg.ellipsoid.eq_radius_m = table->core.eq_radius_m;
+    p->nav_cfg.ellipsoid.polar_radius_m = table->core.polar_radius_m;
+    p->nav_cfg.g0_mps2 = table->core.g0_mps2;
+    p->phase = (uint32_t)FSW_PHASE_INIT;
+    if (init_slots(p, table) != 0) {
         return FSW_E_CONFIG;
     }
-    if (table->terminal_mode == (uint32_t)FSW_TERMINAL_GRAVITY_TURN &&
-        gravity_turn_init(&p->gravity_turn, table) != 0) {
-        return FSW_E_CONFIG;
-    }
-    sequencer_init(&p->sequencer, table);
     p->configured = true;
     return FSW_OK;
 }
 
-static bool engines_commanded(const fsw_partition_t *p)
+void fsw_reset(fsw_partition_t *p)
 {
-    return p->gt_out.engine_on && p->sequencer.phase != FSW_PHASE_TOUCHDOWN;
+    fsw_guidance_reset(&p->guidance, p->module[EDL_SLOT_GUIDANCE]);
+    fsw_terminal_reset(&p->terminal, p->module[EDL_SLOT_TERMINAL]);
+    fsw_control_reset(&p->control, p->module[EDL_SLOT_CONTROL]);
+    (void)init_perfect(p); /* accepted at fsw_init: cannot fail now */
+    memset(&p->nav, 0, sizeof p->nav);
+    memset(&p->guidance_out, 0, sizeof p->guidance_out);
+    memset(&p->terminal_out, 0, sizeof p->terminal_out);
+    memset(&p->control_out, 0, sizeof p->control_out);
+    p->frame = 0u;
+    p->phase = (uint32_t)FSW_PHASE_INIT;
+    p->staging_request = 0u;
+    p->health = 0u;
+    p->bad_input_frames = 0u;
+    p->nav_ok = false;
+    p->guidance_ran = false;
 }
 
-/* NPC segment 4 (report §5.2.2): engines at PC_ENG_START, throttle PC_ENG_MULT. */
-static bool npc_engines_commanded(const fsw_partition_t *p)
+static bool engines_allowed(const fsw_partition_t *p)
 {
-    return p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_NPC &&
-           p->guidance_out.npc.engine_on != 0u && p->sequencer.phase != FSW_PHASE_TOUCHDOWN;
+    return p->phase != (uint32_t)FSW_PHASE_TOUCHDOWN;
 }
 
 static void fill_commands(const fsw_partition_t *p, fsw_commands_t *out)
 {
     memset(out, 0, sizeof *out);
-    out->bank_rad = p->controller.bank_rad;
-    out->bank_rate_radps = p->controller.bank_rate_radps;
+    out->bank_rad = p->control_out.bank_rad;
+    out->bank_rate_radps = p->control_out.bank_rate_radps;
     out->alpha_rad = p->guidance_out.alpha_cmd_rad;
     out->use_trim = p->guidance_out.use_trim;
-    if (engines_commanded(p)) {
+    if (p->terminal_out.engine_on != 0u && engines_allowed(p)) {
         out->engine_on = 1u;
-        out->throttle = p->gt_out.eta;
-        memcpy(out->thrust_dir_pcpf, p->gt_out.thrust_dir_pcpf, sizeof out->thrust_dir_pcpf);
-    } else if (npc_engines_commanded(p)) {
+        out->throttle = p->terminal_out.throttle;
+        memcpy(out->thrust_dir_pcpf, p->terminal_out.thrust_dir_pcpf, sizeof out->thrust_dir_pcpf);
+    } else if (p->guidance_out.engine_on != 0u && engines_allowed(p)) {
         /* thrust against the planet-relative velocity, from this frame's navigation */
         vec3_t d = vec3_scale(vec3_unit(p->nav.vel_pcpf_mps), -1.0);
         out->engine_on = 1u;
-        out->throttle = p->guidance_out.npc.throttle;
+        out->throttle = p->guidance_out.throttle;
         out->thrust_dir_pcpf[0] = d.x;
         out->thrust_dir_pcpf[1] = d.y;
         out->thrust_dir_pcpf[2] = d.z;
     }
     out->staging_request = p->staging_request;
-    out->phase = (uint32_t)p->sequencer.phase;
+    out->phase = p->phase;
     out->health = p->health;
 }
 
-static void fill_theoretical(const fsw_partition_t *p, fsw_telemetry_t *tlm)
-{
-    const theoretical_output_t *th = &p->guidance_out.th;
-    tlm->th_total_range_m = p->th_range.total_range_m;
-    tlm->th_crossrange_m = p->th_range.crossrange_m;
-    tlm->th_downrang_m = p->th_range.downrange_m;
-    tlm->th_targ_az_rad = p->th_range.targ_az_rad;
-    tlm->th_delaz_rad = p->th_range.delaz_rad;
-    tlm->th_guid_total_range_m = th->guid.total_range_m;
-    tlm->th_guid_crossrange_m = th->guid.crossrange_m;
-    tlm->th_guid_downrang_m = th->guid.downrange_m;
-    tlm->th_guid_targ_az_rad = th->guid.targ_az_rad;
-    tlm->th_guid_delaz_rad = th->guid.delaz_rad;
-    tlm->th_bnkcmd_rad = th->bank_cmd_rad;
-    tlm->th_lat_guid_init_rad = p->guidance.theoretical.init.lat_rad;
-    tlm->th_lon_guid_init_rad = p->guidance.theoretical.init.lon_rad;
-    tlm->th_drag_mps2 = th->drag_mps2;
-    tlm->th_drag_ref_mps2 = th->drag_ref_mps2;
-    tlm->th_reversals = th->reversals;
-}
-
-static void fill_gravity_turn(const fsw_partition_t *p, const fsw_sensors_t *in,
-                              fsw_telemetry_t *tlm)
-{
-    const gravity_turn_output_t *gt = &p->gt_out;
-    tlm->gt_mode = (uint32_t)gt->mode;
-    tlm->eta = engines_commanded(p) ? gt->eta : 0.0;
-    tlm->gt_accel_cmd_mps2 = gt->accel_cmd_mps2;
-    tlm->gt_thrust_cmd_n = gt->thrust_cmd_n;
-    tlm->gt_alt_loss_m = gt->alt_loss_m;
-    tlm->gt_time_to_go_s = gt->time_to_go_s;
-    tlm->gt_prop_pred_kg = gt->prop_pred_kg;
-    tlm->gt_altitude_m = p->nav.geodetic.alt_m;
-    tlm->gt_velr_mps = p->nav.velocity_mps;
-    tlm->gt_mass_kg = p->nav.mass_kg;
-    memcpy(tlm->gt_asmx_mps2, in->sensed_accel_pci_mps2, sizeof tlm->gt_asmx_mps2);
-}
-
-static void fill_hypas(const fsw_partition_t *p, fsw_telemetry_t *tlm)
-{
-    const hypas_output_t *hp = &p->guidance_out.hp;
-    tlm->hp_ac_phase = hp->ac_phase;
-    tlm->hp_flag1 = hp->flag1;
-    tlm->hp_iflag_rev = hp->iflag_rev;
-    tlm->hp_ibnknum = hp->ibnknum;
-    tlm->hp_bnk_sum = hp->bnk_sum;
-    tlm->hp_bnkcmd_rad = hp->bank_cmd_rad;
-    tlm->hp_cos_phi_cmd = hp->cos_phi_cmd;
-    tlm->hp_bnk_rate_radps = hp->bnk_rate_radps;
-    tlm->hp_phi_no_wedge_rad = hp->phi_no_wedge_rad;
-    tlm->hp_drag_ref_n = hp->drag_ref_n;
-    tlm->hp_rdot_ref_mps = hp->rdot_ref_mps;
-    tlm->hp_wedge_rad = hp->wedge_rad;
-    tlm->hp_cp1 = hp->cp1;
-    tlm->hp_cp2 = hp->cp2;
-    tlm->hp_cp3 = hp->cp3;
-    tlm->hp_aimin_rad = hp->aimin_rad;
-    tlm->hp_aimax_rad = hp->aimax_rad;
-    tlm->hp_rho_est_kgm3 = hp->rho_est_kgm3;
-    tlm->hp_hs_est_m = hp->hs_est_m;
-    tlm->hp_href_est_m = hp->href_est_m;
-}
-
-/* NPC outputs (report Table 5.2.2.3) of the last guidance cycle. */
-static void fill_npc(const fsw_partition_t *p, fsw_telemetry_t *tlm)
-{
-    const npc_output_t *o = &p->guidance_out.npc;
-    tlm->pc_segment = o->segment;
-    tlm->pc_bnkcmd_rad = o->bank_cmd_rad;
-    tlm->pc_alpha_cmd_rad = o->alpha_cmd_rad;
-    tlm->pc_alt_lan_m = o->alt_lan_m;
-    tlm->pc_ca = o->ca;
-    tlm->pc_cn = o->cn;
-    tlm->pc_cl = o->cl;
-    tlm->pc_cd = o->cd;
-    tlm->pc_drange_m = o->drange_m;
-    tlm->pc_crange_m = o->crange_m;
-    tlm->pc_trange_m = o->trange_m;
-    tlm->pc_razimuth_rad = o->razimuth_rad;
-    tlm->pc_pred_miss_m = o->pred_miss_m;
-    tlm->pc_pred_crange_m = o->pred_crange_m;
-    tlm->pc_k_rho = o->k_rho;
-    tlm->pc_k_ld = o->k_ld;
-    tlm->pc_iterations = o->iterations;
-    tlm->pc_reversals = o->reversals;
-    tlm->pc_engine_on = o->engine_on;
-    tlm->pc_throttle = o->throttle;
-}
-
-static void fill_telemetry(const fsw_partition_t *p, const fsw_sensors_t *in, fsw_telemetry_t *tlm)
+static void fill_telemetry(const fsw_partition_t *p, fsw_telemetry_t *tlm)
 {
     memset(tlm, 0, sizeof *tlm);
     tlm->frame = p->frame;
-    tlm->phase = (uint32_t)p->sequencer.phase;
+    tlm->phase = p->phase;
     tlm->guidance_bank_cmd_rad = p->guidance_out.bank_cmd_rad;
-    tlm->ctrl_bnkcmd_rad = p->controller.bank_cmd_rad;
-    tlm->ctrl_bnkang_rad = p->controller.bank_rad;
-    tlm->ctrl_bnkdot_radps = p->controller.bank_rate_radps;
+    tlm->ctrl_bnkcmd_rad = p->control_out.bank_cmd_rad;
+    tlm->ctrl_bnkang_rad = p->control_out.bank_rad;
+    tlm->ctrl_bnkdot_radps = p->control_out.bank_rate_radps;
     tlm->nav_altitude_m = p->nav.geodetic.alt_m;
     tlm->nav_velocity_mps = p->nav.velocity_mps;
     tlm->nav_sensed_accel_g = p->nav.sensed_accel_g;
     tlm->health = p->health;
-    if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_THEORETICAL) {
-        fill_theoretical(p, tlm);
-    }
-    if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_NPC) {
-        fill_npc(p, tlm);
-    }
-    if (p->cfg.terminal_mode == (uint32_t)FSW_TERMINAL_GRAVITY_TURN) {
-        fill_gravity_turn(p, in, tlm);
-    }
-    if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_HYPAS) {
-        fill_hypas(p, tlm);
-    }
+    fsw_tlm_in_t in;
+    in.nav = p->nav;
+    in.phase = p->phase;
+    fsw_guidance_telemetry(&p->guidance, p->module[EDL_SLOT_GUIDANCE], &in, tlm);
+    fsw_terminal_telemetry(&p->terminal, p->module[EDL_SLOT_TERMINAL], &in, tlm);
+    fsw_control_telemetry(&p->control, p->module[EDL_SLOT_CONTROL], &in, tlm);
 }
 
-/* One guidance cycle: terminal guidance, then the sequencer, then entry guidance. */
-static bool guidance_cycle(fsw_partition_t *p)
+static double cycle_s(const fsw_partition_t *p)
 {
-    double cycle_s = (double)p->cfg.frame_period_ns * 1.0e-9 * (double)p->cfg.guidance_divisor;
-    if (p->cfg.terminal_mode == (uint32_t)FSW_TERMINAL_GRAVITY_TURN) {
-        gravity_turn_step(&p->gravity_turn, &p->nav, cycle_s, &p->gt_out);
-        if (p->gt_out.mode != FSW_GT_PREDICT) {
-            p->staging_request |= p->cfg.gt_staging_mask;
-        }
+    return (double)p->core.frame_period_ns * 1.0e-9 * (double)p->core.guidance_divisor;
+}
+
+static uint32_t max_u32(uint32_t a, uint32_t b)
+{
+    return a > b ? a : b;
+}
+
+static fsw_guidance_in_t guidance_input(const fsw_partition_t *p, uint32_t floor)
+{
+    fsw_guidance_in_t in;
+    in.nav = p->nav;
+    in.phase_floor = floor;
+    in.cycle_s = cycle_s(p);
+    in.cycle_ran = p->guidance_ran;
+    in.frame = p->frame;
+    return in;
+}
+
+/* Entry guidance when the slot is empty: wings level, zero angle of attack. */
+static void no_guidance(fsw_guidance_out_t *out)
+{
+    memset(out, 0, sizeof *out);
+    out->phase = (uint32_t)FSW_PHASE_ENTRY;
+}
+
+/* One guidance cycle: terminal guidance and the phase floor it sets, then entry guidance. */
+static void guidance_cycle(fsw_partition_t *p)
+{
+    uint16_t terminal = p->module[EDL_SLOT_TERMINAL];
+    if (terminal != 0u) {
+        fsw_terminal_in_t tin = {p->nav, cycle_s(p)};
+        fsw_terminal_step(&p->terminal, terminal, &tin, &p->terminal_out);
+        p->staging_request |= p->terminal_out.staging_request;
     }
-    sequencer_input_t seq = {p->nav.velocity_mps, p->nav.geodetic.alt_m, p->nav.sensed_accel_mps2,
-                             (uint32_t)p->gt_out.mode};
-    fsw_phase_t phase = sequencer_step(&p->sequencer, &seq);
-    return guidance_step(&p->guidance, &p->nav, phase, &p->guidance_out) == GUIDANCE_OK;
+    uint32_t floor = p->terminal_out.phase;
+    if (max_u32(p->phase, floor) >= (uint32_t)FSW_PHASE_POWERED_DESCENT &&
+        p->nav.geodetic.alt_m <= 0.0) {
+        floor = (uint32_t)FSW_PHASE_TOUCHDOWN;
+    }
+    fsw_guidance_in_t in = guidance_input(p, floor);
+    uint16_t guidance = p->module[EDL_SLOT_GUIDANCE];
+    if (guidance != 0u) {
+        fsw_guidance_step(&p->guidance, guidance, &in, &p->guidance_out);
+    } else {
+        no_guidance(&p->guidance_out);
+    }
+    p->phase = max_u32(p->phase, max_u32(p->guidance_out.phase, floor));
 }
 
 /* ---- The frame's parts, as the rate groups run them (fsw_partition.h). ---- */
@@ -220,9 +216,7 @@ void fsw_part_guidance(fsw_partition_t *p)
 {
     if (p->nav_ok) {
         p->guidance_ran = true;
-        if (!guidance_cycle(p)) {
-            p->health |= FSW_HEALTH_BAD_INPUT;
-        }
+        guidance_cycle(p);
     }
 }
 
@@ -231,22 +225,23 @@ void fsw_part_control(fsw_partition_t *p)
     if (!p->nav_ok) {
         return;
     }
-    guidance_outer_step(&p->guidance, &p->nav, &p->guidance_out); /* NPC between its cycles */
-    if (p->cfg.guidance_mode == (uint32_t)FSW_GUIDANCE_THEORETICAL) {
-        /* TH_* every frame; on a guidance frame they are the TH_GUID_* just computed */
-        p->th_range = p->guidance_ran ? p->guidance_out.th.guid
-                                      : theoretical_range(&p->guidance.theoretical, &p->nav);
+    fsw_guidance_in_t gin = guidance_input(p, p->phase);
+    fsw_guidance_frame(&p->guidance, p->module[EDL_SLOT_GUIDANCE], &gin, &p->guidance_out);
+    fsw_control_in_t cin = {p->guidance_out.bank_cmd_rad, p->frame};
+    uint16_t control = p->module[EDL_SLOT_CONTROL];
+    if (control != 0u) {
+        fsw_control_step(&p->control, control, &cin, &p->control_out);
+    } else {
+        bank_controller_step(&p->perfect, cin.bank_cmd_rad);
+        p->control_out.bank_rad = p->perfect.bank_rad;
+        p->control_out.bank_rate_radps = p->perfect.bank_rate_radps;
+        p->control_out.bank_cmd_rad = p->perfect.bank_cmd_rad;
     }
-    if (p->frame == 0u && p->cfg.controller_mode == (uint32_t)FSW_CONTROLLER_PSEUDO) {
-        /* the vehicle is flown to the first command before the run starts */
-        bank_controller_reset(&p->controller, p->guidance_out.bank_cmd_rad);
-    }
-    bank_controller_step(&p->controller, p->guidance_out.bank_cmd_rad);
 }
 
-void fsw_part_telemetry(const fsw_partition_t *p, const fsw_sensors_t *in, fsw_telemetry_t *tlm)
+void fsw_part_telemetry(const fsw_partition_t *p, fsw_telemetry_t *tlm)
 {
-    fill_telemetry(p, in, tlm);
+    fill_telemetry(p, tlm);
 }
 
 void fsw_part_commands(fsw_partition_t *p, fsw_commands_t *out)
@@ -263,13 +258,13 @@ fsw_status_t fsw_step(fsw_partition_t *p, const fsw_sensors_t *in, fsw_commands_
         return FSW_E_NOT_READY;
     }
     fsw_part_nav(p, in);
-    if (p->frame % p->cfg.guidance_divisor == 0u) {
+    if (p->frame % p->core.guidance_divisor == 0u) {
         fsw_part_guidance(p);
     }
     fsw_part_control(p);
-    *tlm_due = (p->frame % p->cfg.telemetry_divisor) == 0u;
+    *tlm_due = (p->frame % p->core.telemetry_divisor) == 0u;
     if (*tlm_due) {
-        fsw_part_telemetry(p, in, tlm);
+        fsw_part_telemetry(p, tlm);
     }
     fsw_part_commands(p, out);
     return FSW_OK;

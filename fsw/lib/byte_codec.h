@@ -94,6 +94,43 @@ static inline uint32_t byte_get_u32(byte_reader_t *c)
     return v;
 }
 
+static inline void byte_put_u16(byte_writer_t *c, uint16_t v)
+{
+    if (byte_claim(&c->pos, c->cap, &c->overflow, 2u) != 0) {
+        c->buf[c->pos] = (uint8_t)v;
+        c->buf[c->pos + 1u] = (uint8_t)(v >> 8u);
+        c->pos += 2u;
+    }
+}
+
+static inline uint16_t byte_get_u16(byte_reader_t *c)
+{
+    uint16_t v = 0u;
+    if (byte_claim(&c->pos, c->cap, &c->overflow, 2u) != 0) {
+        v = (uint16_t)(c->buf[c->pos] | (uint16_t)(c->buf[c->pos + 1u] << 8u));
+        c->pos += 2u;
+    }
+    return v;
+}
+
+static inline void byte_put_u8(byte_writer_t *c, uint8_t v)
+{
+    if (byte_claim(&c->pos, c->cap, &c->overflow, 1u) != 0) {
+        c->buf[c->pos] = v;
+        c->pos += 1u;
+    }
+}
+
+static inline uint8_t byte_get_u8(byte_reader_t *c)
+{
+    uint8_t v = 0u;
+    if (byte_claim(&c->pos, c->cap, &c->overflow, 1u) != 0) {
+        v = c->buf[c->pos];
+        c->pos += 1u;
+    }
+    return v;
+}
+
 static inline void byte_put_i64(byte_writer_t *c, int64_t v)
 {
     byte_put_u64(c, (uint64_t)v);

@@ -7,7 +7,7 @@
 #ifndef EDL_NAV_H
 #define EDL_NAV_H
 
-#include "fsw_types.h"
+#include "edl_msg.h"
 #include "geodesy.h"
 #include "vec3.h"
 

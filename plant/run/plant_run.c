@@ -298,7 +298,7 @@ static void apply_commands(run_t *r, const fsw_commands_t *cmd, const dyn_aux_t 
 {
     r->controls.bank_rad = cmd->bank_rad;
     r->controls.alpha_rad = cmd->alpha_rad;
-    bool fuel = r->summary.propellant_used_kg < r->ps->scenario.gnc.propellant_kg;
+    bool fuel = r->summary.propellant_used_kg < r->ps->scenario.propulsion.propellant_kg;
     r->controls.engine_on = cmd->engine_on != 0u && fuel;
     r->controls.throttle = cmd->throttle;
     r->controls.thrust_dir_pcpf =
@@ -384,7 +384,7 @@ static void fly(run_t *r)
         return;
     }
     if (r->opt->realtime != NULL) {
-        lockstep_rt_init(r->opt->realtime, &r->lockstep, r->ps->fsw_config.frame_period_ns);
+        lockstep_rt_init(r->opt->realtime, &r->lockstep, r->ps->scenario.fsw.frame_period_ns);
     }
     int rc = 0;
     double loop_start_s = wall_now_s();
@@ -414,12 +414,13 @@ static void finish_summary(run_t *r)
     s->have_orbit = (vacuum || exited) && orbit_from_state(ps->planet.gm_m3s2, r->state.r_m,
                                                            r->state.v_mps, &s->orbit) == 0;
     s->orbit_ref_radius_m = ps->planet.eq_radius_m;
-    const scenario_hypas_t *h = &ps->scenario.hypas;
+    const scenario_slot_t *g = &ps->scenario.fsw.slot[EDL_SLOT_GUIDANCE];
+    const hypas_config_t *h = &ps->scenario.fsw.table.guidance.hypas;
     s->have_correction =
-        h->active && s->have_orbit &&
+        g->module != NULL && g->module->id == EDL_MODULE_HYPAS && s->have_orbit &&
         orbit_correction_dv(ps->planet.gm_m3s2, &s->orbit,
-                            s->orbit_ref_radius_m + h->target_apo_alt_m,
-                            s->orbit_ref_radius_m + h->target_peri_alt_m,
+                            s->orbit_ref_radius_m + g->key_si[HYPAS_F_TARGET_APO_RADIUS_M],
+                            s->orbit_ref_radius_m + g->extra[HYPAS_X_TARGET_PERI_ALT_M],
                             s->orbit.inclination_rad - h->target_inc_rad, &s->correction) == 0;
     s->ellipsoid = ps->env.ellipsoid;
     s->envelope_violations = aero_envelope_total(&ps->aero);

@@ -5,6 +5,8 @@
  */
 #include "run_output.h"
 
+#include "edl_host_desc.h"
+
 #include <errno.h>
 #include <math.h>
 #include <string.h>
@@ -153,22 +155,11 @@ int run_output_open(run_output_t *o, const char *dir, char *err, size_t err_len)
         fprintf(o->trajectory, "%s%s", i > 0 ? "," : "", traj_names[i]);
     }
     fputc('\n', o->trajectory);
-    fputs("time_s,frame,phase,guidance_bank_cmd_deg,ctrl_bnkcmd_deg,ctrl_bnkang_deg,"
-          "ctrl_bnkdot_dps,nav_altitude_m,nav_velocity_mps,nav_sensed_accel_g,health,"
-          "th_total_range_m,th_crossrange_m,th_downrang_m,th_targ_az_deg,th_delaz_deg,"
-          "th_guid_total_range_m,th_guid_crossrange_m,th_guid_downrang_m,th_guid_targ_az_deg,"
-          "th_guid_delaz_deg,th_bnkcmd_deg,th_lat_guid_init_deg,th_lon_guid_init_deg,"
-          "th_drag_mps2,th_drag_ref_mps2,th_reversals,gt_mode,eta,gt_accel_cmd_mps2,"
-          "gt_thrust_cmd_n,gt_alt_loss_m,gt_time_to_go_s,gt_prop_pred_kg,gt_altitude_m,"
-          "gt_velr_mps,gt_mass_kg,gt_asmx1_mps2,gt_asmx2_mps2,gt_asmx3_mps2,"
-          "hp_ac_phase,hp_flag1,hp_iflag_rev,hp_ibnknum,hp_bnk_sum,hp_bnkcmd_deg,hp_cos_phi_cmd,hp_"
-          "bnk_rate_dps,hp_phi_no_wedge_deg,hp_drag_ref_n,hp_rdot_ref_mps,hp_wedge_deg,hp_cp1,hp_"
-          "cp2,hp_cp3,hp_aimin_deg,hp_aimax_deg,hp_rho_est_kgm3,hp_hs_est_m,hp_href_est_m,"
-
-          "pc_segment,pc_bnkcmd_deg,pc_alpha_cmd_deg,pc_alt_lan_m,pc_ca,pc_cn,pc_cl,pc_cd,pc_"
-          "drange_m,pc_crange_m,pc_trange_m,pc_razimuth_deg,pc_pred_miss_m,pc_pred_crange_m,pc_k_"
-          "rho,pc_k_ld,pc_iterations,pc_reversals,pc_engine_on,pc_throttle\n",
-          o->fsw);
+    fputs("time_s", o->fsw);
+    for (size_t i = 0u; i < EDL_N_TLM_COLUMNS; i++) {
+        fprintf(o->fsw, ",%s", EDL_TLM_COLUMNS[i].name);
+    }
+    fputc('\n', o->fsw);
     return 0;
 }
 
@@ -180,43 +171,25 @@ void run_output_trajectory(run_output_t *o, const traj_sample_t *row)
     fputc('\n', o->trajectory);
 }
 
+/* One column per telemetry value, as the descriptions list them (EDL_TLM_COLUMNS): integers
+ * with %u, the rest with %.10g, angles scaled to degrees where the column name says so. */
 void run_output_fsw(run_output_t *o, int64_t t_ns, const fsw_telemetry_t *t)
 {
-    fprintf(o->fsw, "%.10g,%u,%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%u,",
-            (double)t_ns * 1.0e-9, t->frame, t->phase, t->guidance_bank_cmd_rad * RAD_TO_DEG,
-            t->ctrl_bnkcmd_rad * RAD_TO_DEG, t->ctrl_bnkang_rad * RAD_TO_DEG,
-            t->ctrl_bnkdot_radps * RAD_TO_DEG, t->nav_altitude_m, t->nav_velocity_mps,
-            t->nav_sensed_accel_g, t->health);
-    fprintf(o->fsw,
-            "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-            "%.10g,%.10g,%u,",
-            t->th_total_range_m, t->th_crossrange_m, t->th_downrang_m,
-            t->th_targ_az_rad * RAD_TO_DEG, t->th_delaz_rad * RAD_TO_DEG, t->th_guid_total_range_m,
-            t->th_guid_crossrange_m, t->th_guid_downrang_m, t->th_guid_targ_az_rad * RAD_TO_DEG,
-            t->th_guid_delaz_rad * RAD_TO_DEG, t->th_bnkcmd_rad * RAD_TO_DEG,
-            t->th_lat_guid_init_rad * RAD_TO_DEG, t->th_lon_guid_init_rad * RAD_TO_DEG,
-            t->th_drag_mps2, t->th_drag_ref_mps2, t->th_reversals);
-    fprintf(o->fsw, "%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,",
-            t->gt_mode, t->eta, t->gt_accel_cmd_mps2, t->gt_thrust_cmd_n, t->gt_alt_loss_m,
-            t->gt_time_to_go_s, t->gt_prop_pred_kg, t->gt_altitude_m, t->gt_velr_mps, t->gt_mass_kg,
-            t->gt_asmx_mps2[0], t->gt_asmx_mps2[1], t->gt_asmx_mps2[2]);
-    fprintf(o->fsw,
-            "%u,%u,%u,%u,%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%."
-            "10g,%.10g,%.10g,%.10g,",
-            t->hp_ac_phase, t->hp_flag1, t->hp_iflag_rev, t->hp_ibnknum, t->hp_bnk_sum,
-            t->hp_bnkcmd_rad * RAD_TO_DEG, t->hp_cos_phi_cmd, t->hp_bnk_rate_radps * RAD_TO_DEG,
-            t->hp_phi_no_wedge_rad * RAD_TO_DEG, t->hp_drag_ref_n, t->hp_rdot_ref_mps,
-            t->hp_wedge_rad * RAD_TO_DEG, t->hp_cp1, t->hp_cp2, t->hp_cp3,
-            t->hp_aimin_rad * RAD_TO_DEG, t->hp_aimax_rad * RAD_TO_DEG, t->hp_rho_est_kgm3,
-            t->hp_hs_est_m, t->hp_href_est_m);
-    fprintf(o->fsw,
-            "%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%."
-            "10g,%.10g,%u,%u,%u,%.10g\n",
-            t->pc_segment, t->pc_bnkcmd_rad * RAD_TO_DEG, t->pc_alpha_cmd_rad * RAD_TO_DEG,
-            t->pc_alt_lan_m, t->pc_ca, t->pc_cn, t->pc_cl, t->pc_cd, t->pc_drange_m, t->pc_crange_m,
-            t->pc_trange_m, t->pc_razimuth_rad * RAD_TO_DEG, t->pc_pred_miss_m, t->pc_pred_crange_m,
-            t->pc_k_rho, t->pc_k_ld, t->pc_iterations, t->pc_reversals, t->pc_engine_on,
-            t->pc_throttle);
+    const uint8_t *base = (const uint8_t *)t;
+    fprintf(o->fsw, "%.10g", (double)t_ns * 1.0e-9);
+    for (size_t i = 0u; i < EDL_N_TLM_COLUMNS; i++) {
+        const edl_tlm_column_t *c = &EDL_TLM_COLUMNS[i];
+        if (c->type == EDL_T_U32) {
+            uint32_t u;
+            memcpy(&u, base + c->offset, sizeof u);
+            fprintf(o->fsw, ",%u", u);
+        } else {
+            double v;
+            memcpy(&v, base + c->offset, sizeof v);
+            fprintf(o->fsw, ",%.10g", c->scale != 1.0 ? v * c->scale : v);
+        }
+    }
+    fputc('\n', o->fsw);
 }
 
 static int close_one(FILE **f)

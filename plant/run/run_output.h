@@ -11,7 +11,7 @@
 #include <stdio.h>
 
 #include "dynamics.h"
-#include "fsw_types.h"
+#include "edl_msg.h"
 
 enum {
     TRAJ_TIME_S = 0,

@@ -39,6 +39,7 @@ int run_write_plant_timing(const char *out_dir, const rt_knobs_report_t *knobs,
 
 typedef struct {
     bus_t *bus;
+    fsw_app_t app;
     fsw_rt_options_t ro;
     fsw_app_result_t res;
     fsw_rt_t rt;
@@ -48,7 +49,7 @@ static void *fsw_thread(void *arg)
 {
     fsw_thread_t *t = arg;
     fsw_app_options_t opt = {0u, 30000000000LL, 10000000000LL};
-    fsw_app_run_realtime(t->bus, &opt, &t->ro, &t->res, &t->rt);
+    fsw_app_run_realtime(&t->app, t->bus, &opt, &t->ro, &t->res, &t->rt);
     return NULL;
 }
 

@@ -74,7 +74,9 @@ static void add_orbit(cJSON *root, const run_summary_t *s)
  * corrections to reach it. */
 static void add_aerocapture(cJSON *root, const run_summary_t *s)
 {
-    const scenario_hypas_t *h = &s->scenario->hypas;
+    const scenario_slot_t *g = &s->scenario->fsw.slot[EDL_SLOT_GUIDANCE];
+    double target_apo_m = g->key_si[HYPAS_F_TARGET_APO_RADIUS_M]; /* the altitude given */
+    double target_inc_rad = s->scenario->fsw.table.guidance.hypas.target_inc_rad;
     const double rad_to_deg = 180.0 / 3.14159265358979323846;
     cJSON *j = cJSON_AddObjectToObject(root, "aerocapture");
     const char *outcome = "in_atmosphere";
@@ -84,18 +86,17 @@ static void add_aerocapture(cJSON *root, const run_summary_t *s)
         outcome = "impact";
     }
     cJSON_AddStringToObject(j, "outcome", outcome);
-    cJSON_AddNumberToObject(j, "target_apoapsis_alt_m", h->target_apo_alt_m);
-    cJSON_AddNumberToObject(j, "target_periapsis_alt_m", h->target_peri_alt_m);
-    cJSON_AddNumberToObject(j, "target_inclination_deg", h->target_inc_rad * rad_to_deg);
+    cJSON_AddNumberToObject(j, "target_apoapsis_alt_m", target_apo_m);
+    cJSON_AddNumberToObject(j, "target_periapsis_alt_m", g->extra[HYPAS_X_TARGET_PERI_ALT_M]);
+    cJSON_AddNumberToObject(j, "target_inclination_deg", target_inc_rad * rad_to_deg);
     if (!s->have_correction) {
         return;
     }
     double apo = s->orbit.apoapsis_radius_m - s->orbit_ref_radius_m;
-    cJSON_AddNumberToObject(j, "apoapsis_error_m", apo - h->target_apo_alt_m);
-    cJSON_AddNumberToObject(j, "apoapsis_error_pct",
-                            100.0 * (apo - h->target_apo_alt_m) / h->target_apo_alt_m);
+    cJSON_AddNumberToObject(j, "apoapsis_error_m", apo - target_apo_m);
+    cJSON_AddNumberToObject(j, "apoapsis_error_pct", 100.0 * (apo - target_apo_m) / target_apo_m);
     cJSON_AddNumberToObject(j, "plane_error_deg",
-                            (s->orbit.inclination_rad - h->target_inc_rad) * rad_to_deg);
+                            (s->orbit.inclination_rad - target_inc_rad) * rad_to_deg);
     cJSON_AddNumberToObject(j, "dv_periapsis_raise_mps", s->correction.periapsis_raise_mps);
     cJSON_AddNumberToObject(j, "dv_apoapsis_correction_mps", s->correction.apoapsis_correction_mps);
     cJSON_AddNumberToObject(j, "dv_plane_change_mps", s->correction.plane_change_mps);
@@ -225,7 +226,8 @@ static void add_target(cJSON *root, const run_summary_t *s)
     const scenario_t *scn = s->scenario;
     const double deg = 3.14159265358979323846 / 180.0;
     geodetic_t start = {scn->initial.latitude_rad, scn->initial.longitude_rad, 0.0};
-    geodetic_t target = {scn->gnc.target_lat_rad, scn->gnc.target_lon_rad, 0.0};
+    const theoretical_config_t *th = &scn->fsw.table.guidance.theoretical;
+    geodetic_t target = {th->target_lat_rad, th->target_lon_rad, 0.0};
     geodetic_t end = {s->final.v[TRAJ_LATITUDE_DEG] * deg, s->final.v[TRAJ_LONGITUDE_DEG] * deg,
                       0.0};
     range_split_t r = range_split(&s->ellipsoid, &start, &target, &end);
@@ -268,10 +270,11 @@ static cJSON *build(const run_summary_t *s)
     }
     add_counters(root, s);
     add_gnc(root, s);
-    if (s->scenario->hypas.active) {
+    uint16_t guidance = s->scenario->fsw.table.module[EDL_SLOT_GUIDANCE];
+    if (guidance == EDL_MODULE_HYPAS) {
         add_aerocapture(root, s);
     }
-    if (s->have_final && s->scenario->fsw.guidance == SCN_GUIDANCE_THEORETICAL) {
+    if (s->have_final && guidance == EDL_MODULE_THEORETICAL) {
         add_target(root, s);
     }
     if (s->have_can) {

@@ -10,7 +10,7 @@
 #include <stdint.h>
 
 #include "bus.h"
-#include "fsw_types.h"
+#include "edl_msg.h"
 #include "geodesy.h"
 #include "lockstep.h"
 #include "orbit.h"

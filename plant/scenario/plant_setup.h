@@ -14,7 +14,7 @@
 #include "aero.h"
 #include "atmos.h"
 #include "dynamics.h"
-#include "fsw_config.h"
+#include "edl_blocks.h"
 #include "planet.h"
 #include "scenario.h"
 
@@ -27,13 +27,17 @@ typedef struct {
     aero_db_t aero_db; /* vehicle.aero is a database: the model aero points at */
     dyn_env_t env;
     dyn_state_t initial;
-    fsw_config_t fsw_config;
-    uint8_t fsw_table[FSW_CONFIG_IMAGE_MAX];
+    uint8_t fsw_table[FSW_TABLE_IMAGE_MAX]; /* the image of scenario.fsw.table */
     size_t fsw_table_len;
 } plant_setup_t;
 
 /* 0 ok; -1 with a message (bad input: the driver exits 2). */
 int plant_setup(plant_setup_t *ps, const scenario_t *scn, const char *data_dir, char *err,
                 size_t err_len);
+
+/* The FSW table of ps->scenario finished with the planet's values, checked as the FSW checks
+ * it (every error "file:line:col: key: message", one per line) and encoded into ps->fsw_table
+ * (scenario_table.c). 0, or -1 with the messages. */
+int scn_table_build(plant_setup_t *ps, char *err, size_t err_len);
 
 #endif

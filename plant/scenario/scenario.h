@@ -13,15 +13,15 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "scenario_gnc.h"
-#include "scenario_hypas.h"
-#include "scenario_npc.h"
 #include "aero_db.h"
 #include "aero_trim.h"
+#include "edl_blocks.h"
+#include "edl_host_desc.h"
 
-#define SCENARIO_NAME_MAX   64
-#define SCENARIO_PATH_MAX   512
-#define SCENARIO_EVENTS_MAX 16
+#define SCENARIO_NAME_MAX    64
+#define SCENARIO_PATH_MAX    512
+#define SCENARIO_EVENTS_MAX  16
+#define SCENARIO_KEYPATH_MAX 128
 
 typedef enum {
     SCN_GRAVITY_NONE = 0,
@@ -55,16 +55,6 @@ typedef enum {
 
 typedef enum { SCN_FRAME_INERTIAL = 0, SCN_FRAME_RELATIVE } scenario_frame_t;
 
-typedef enum {
-    SCN_GUIDANCE_NONE = 0,
-    SCN_GUIDANCE_CONSTANT_BANK,
-    SCN_GUIDANCE_THEORETICAL,
-    SCN_GUIDANCE_HYPAS,
-    SCN_GUIDANCE_NPC
-} scenario_guidance_t;
-
-typedef enum { SCN_CONTROLLER_PERFECT = 0, SCN_CONTROLLER_BANK_PC } scenario_controller_t;
-
 /* A recorded (non-stopping) event: the first time its trigger fires, the plant records
  * the time and state in summary.json events[]. Exactly one trigger is set (> 0 or true). */
 typedef enum {
@@ -82,6 +72,33 @@ typedef struct {
     double value;        /* SI, in the trigger's unit */
     double drop_mass_kg; /* drop_mass_kg: mass jettisoned when it fires (staging), 0 none */
 } scenario_event_t;
+
+/* propulsion: {engines, thrust_per_engine_n, isp_s, throttle_min, throttle_max, propellant_kg} */
+typedef struct {
+    bool given;
+    uint32_t engines;
+    double thrust_per_engine_n, isp_s, throttle_min, throttle_max, propellant_kg;
+} scenario_propulsion_t;
+
+/* Where a value was in the file: 1-based line and column; 0 when it was not given. */
+typedef struct {
+    unsigned long line, col;
+} scenario_loc_t;
+
+/* One FSW slot as the scenario fills it: the module selected (none: NULL) and, per field of
+ * its block and per host-only key, whether the key was given, where, and its value. */
+typedef struct {
+    const edl_module_info_t *module;
+    char path[SCENARIO_KEYPATH_MAX]; /* key path of the map holding its keys ("fsw.guidance.hypas")
+                                      */
+    scenario_loc_t at;               /* that map, or the slot's mode key */
+    bool given[EDL_BLOCK_FIELDS_MAX];
+    scenario_loc_t field_at[EDL_BLOCK_FIELDS_MAX];
+    double key_si[EDL_BLOCK_FIELDS_MAX]; /* the key's value in SI, before any offset_from */
+    double extra[EDL_BLOCK_EXTRAS_MAX];  /* host-only keys, SI */
+    bool extra_given[EDL_BLOCK_EXTRAS_MAX];
+    scenario_loc_t extra_at[EDL_BLOCK_EXTRAS_MAX];
+} scenario_slot_t;
 
 typedef struct {
     char name[SCENARIO_NAME_MAX]; /* scenario: */
@@ -133,11 +150,10 @@ typedef struct {
     struct {
         double frame_hz;         /* FSW base frame rate */
         int64_t frame_period_ns; /* derived: 1e9 / frame_hz, exact */
-        scenario_guidance_t guidance;
-        double bank_rad;  /* constant_bank: bank_deg */
-        double alpha_rad; /* constant_bank: alpha_deg (default 0) */
-        bool use_trim;    /* constant_bank: use_trim (fly the plant's trim alpha/beta) */
-        scenario_controller_t controller;
+        /* The FSW table: the core block (plant_setup fills the planet's fields) and the block of
+         * each slot's module, from its keys and defaults (scenario_fsw.c). */
+        fsw_table_t table;
+        scenario_slot_t slot[EDL_SLOT_COUNT];
     } fsw;
 
     struct {
@@ -165,13 +181,10 @@ typedef struct {
     size_t n_events;
     scenario_event_t events[SCENARIO_EVENTS_MAX]; /* events: list of {name:, <trigger>: value} */
 
-    scenario_gnc_t gnc; /* controller, theoretical/gravity-turn guidance, engines */
+    scenario_propulsion_t propulsion;
 
     char source_path[SCENARIO_PATH_MAX]; /* the file it was read from */
     uint32_t digest_crc32;               /* CRC-32 of the file's bytes (summary metadata) */
-
-    scenario_hypas_t hypas; /* fsw.guidance mode hypas and its target orbit */
-    scenario_npc_t npc;     /* fsw.guidance {mode: npc} (scenario_npc.c) */
 } scenario_t;
 
 /* The names the atmosphere keys accept, NULL-terminated: perturbation.mode in IATMFL3 order

@@ -159,51 +159,6 @@ static void load_initial(const scn_map_t *root, scenario_t *out)
     out->initial.azimuth_rad = azimuth_deg * SCN_DEG_TO_RAD;
 }
 
-static void load_guidance(const scn_map_t *fsw, scenario_t *out)
-{
-    static const char *const modes[] = {"none",  "constant_bank", "theoretical",
-                                        "hypas", "npc",           NULL};
-    static const char *const later[] = {"gravity_turn", NULL};
-    static const scn_range_t bank_deg = {-180.0, 180.0, false, false};
-    scn_map_t g;
-    int mode = 0;
-    if (scn_get_map(fsw, "guidance", true, SCN_GNC_GUIDANCE_KEYS, &g) != SCN_OK ||
-        scn_get_enum(&g, "mode", true, modes, later,
-                     "(available: none|constant_bank|theoretical|hypas|npc; gravity_turn is "
-                     "fsw.terminal_guidance)",
-                     &mode) != SCN_OK) {
-        return;
-    }
-    out->fsw.guidance = (scenario_guidance_t)mode;
-    if (mode == SCN_GUIDANCE_CONSTANT_BANK) {
-        double bank = 0.0, alpha = 0.0;
-        (void)scn_get_number(&g, "bank_deg", true, bank_deg, &bank);
-        (void)scn_get_number(&g, "alpha_deg", false, LATITUDE_DEG, &alpha);
-        out->fsw.bank_rad = bank * SCN_DEG_TO_RAD;
-        out->fsw.alpha_rad = alpha * SCN_DEG_TO_RAD;
-        (void)scn_get_bool(&g, "use_trim", false, &out->fsw.use_trim);
-    } else {
-        scn_only_with(&g, "use_trim", "mode: constant_bank");
-        scn_only_with(&g, "bank_deg", "mode: constant_bank");
-        scn_only_with(&g, "alpha_deg", "mode: constant_bank");
-    }
-    if (mode == SCN_GUIDANCE_THEORETICAL) {
-        scn_gnc_load_theoretical(&g, out);
-    } else {
-        scn_gnc_not_theoretical(&g);
-    }
-    if (mode == SCN_GUIDANCE_HYPAS) {
-        scn_hypas_load(&g, out);
-    } else {
-        scn_only_with(&g, "hypas", "mode: hypas");
-    }
-    if (mode == SCN_GUIDANCE_NPC) {
-        scn_npc_load(&g, out);
-    } else {
-        scn_only_with(&g, "npc", "mode: npc");
-    }
-}
-
 /* The FSW frame period must be a whole number of nanoseconds: the bus clock is integer ns. */
 static void load_fsw(const scn_map_t *root, scenario_t *out)
 {
@@ -224,9 +179,7 @@ static void load_fsw(const scn_map_t *root, scenario_t *out)
                       "1e9/%s = %.3f ns is not a whole number of nanoseconds", hz, period_ns);
         }
     }
-    load_guidance(&f, out);
-    scn_gnc_load_controller(&f, out);
-    scn_gnc_load_terminal(&f, out);
+    scn_fsw_load(&f, out);
 }
 
 /* The plant step is whole nanoseconds and a whole number of steps makes one FSW frame. */
@@ -405,9 +358,6 @@ static void set_defaults(scenario_t *out)
     out->gravity = SCN_GRAVITY_ZONAL;
     out->atmosphere.seed = 1;
     out->atmosphere.rpscale = 1.0;
-    out->fsw.controller = SCN_CONTROLLER_PERFECT;
-    out->gnc.max_accel_radps2 = 5.0 * SCN_DEG_TO_RAD; /* CTRL_MAXACCEL, CTRL_MAXRATE defaults */
-    out->gnc.max_rate_radps = 20.0 * SCN_DEG_TO_RAD;
     out->output.rate_hz = 10.0;
 }
 
@@ -430,8 +380,8 @@ static void load_root(scn_ctx_t *c, yaml_node_t *root_node, scenario_t *out)
     load_stop(&root, out);
     load_output(&root, out);
     load_events(&root, out);
-    scn_gnc_load_propulsion(&root, out);
-    scn_gnc_check(&root, out);
+    scn_load_propulsion(&root, out);
+    scn_fsw_finish(&root, out);
 }
 
 /* Reads the whole file into a NUL-terminated heap buffer; NULL (and a message) on failure. */

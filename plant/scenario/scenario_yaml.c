@@ -310,7 +310,7 @@ static bool in_range(scn_range_t r, double v)
     return lo_ok && hi_ok;
 }
 
-static void range_error(scn_ctx_t *c, const yaml_node_t *node, const char *path, scn_range_t r)
+void scn_range_error(scn_ctx_t *c, const yaml_node_t *node, const char *path, scn_range_t r)
 {
     char lo[32], hi[32];
     scn_fmt_number(lo, sizeof lo, r.lo);
@@ -338,7 +338,7 @@ scn_status_t scn_get_number(const scn_map_t *m, const char *key, bool required, 
         return SCN_BAD;
     }
     if (!in_range(r, v)) {
-        range_error(m->ctx, node, path, r);
+        scn_range_error(m->ctx, node, path, r);
         return SCN_BAD;
     }
     *out = v;

@@ -56,6 +56,8 @@ void scn_error_line(scn_ctx_t *c, unsigned long line, unsigned long col, const c
 void scn_error(scn_ctx_t *c, const yaml_node_t *node, const char *path, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 void scn_flush(scn_ctx_t *c, scenario_errors_t *errs);
+/* "must be in [lo, hi]" (or "must be >= lo" for an open top) at node. */
+void scn_range_error(scn_ctx_t *c, const yaml_node_t *node, const char *path, scn_range_t r);
 
 void scn_join(char *dst, size_t n, const char *parent, const char *key);
 const char *scn_shown(const char *path);
@@ -91,19 +93,16 @@ scn_status_t scn_get_file(const scn_map_t *m, const char *key, bool required,
 /* The atmosphere: mapping (scenario_atmos.c). */
 void scn_load_atmosphere(const scn_map_t *root, scenario_t *out);
 
-/* GN&C sections (scenario_gnc.c). */
-extern const char *const SCN_GNC_GUIDANCE_KEYS[];
-void scn_gnc_load_controller(const scn_map_t *fsw, scenario_t *out);
-void scn_gnc_load_theoretical(const scn_map_t *guidance, scenario_t *out);
-void scn_gnc_not_theoretical(const scn_map_t *guidance);
-void scn_gnc_load_terminal(const scn_map_t *fsw, scenario_t *out);
-void scn_gnc_load_propulsion(const scn_map_t *root, scenario_t *out);
-void scn_gnc_check(const scn_map_t *root, scenario_t *out);
+/* propulsion: (scenario_propulsion.c). */
+void scn_load_propulsion(const scn_map_t *root, scenario_t *out);
 
-/* fsw.guidance.hypas (scenario_hypas.c), when fsw.guidance.mode is hypas. */
-void scn_hypas_load(const scn_map_t *guidance, scenario_t *out);
+/* fsw.guidance, fsw.terminal_guidance, fsw.controller: each slot's mode and its module's keys,
+ * read from the module descriptions (scenario_fsw.c); scn_fsw_finish after every section, for
+ * what needs them all (defaults from the vehicle and propulsion, requirements, module hooks). */
+void scn_fsw_load(const scn_map_t *fsw, scenario_t *out);
+void scn_fsw_finish(const scn_map_t *root, scenario_t *out);
 
-/* fsw.guidance.npc (scenario_npc.c). */
-void scn_npc_load(const scn_map_t *guidance, scenario_t *out);
+/* The 1-based location of a node. */
+scenario_loc_t scn_loc(const yaml_node_t *node);
 
 #endif

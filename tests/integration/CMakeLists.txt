@@ -12,9 +12,6 @@ set_tests_properties(integration_cli_bad_input PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=40" TIMEOUT 600)
 set_tests_properties(integration_scenarios PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=41" TIMEOUT 600)
-# idl/edl.idl and the C message structs mirror each other field for field.
-add_test(NAME integration_idl_matches_c
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_idl.py ${CMAKE_SOURCE_DIR})
 if(EDL_WITH_DDS)
   # Two processes over DDS: start order, killed peers, SIGTERM, two runs on one domain
   # (domains 60-65).

@@ -149,7 +149,7 @@ int main(int argc, char **argv)
     static fsw_partition_t part;
     static rt_exec_t ex;
     static fsw_exec_io_t io;
-    if (run_load(o.scenario, &scn, &ps) != 0 || fsw_init(&part, &ps.fsw_config) != FSW_OK) {
+    if (run_load(o.scenario, &scn, &ps) != 0 || fsw_init(&part, &ps.scenario.fsw.table) != FSW_OK) {
         return 2;
     }
     rt_clock_t mono = rt_monotonic_clock();

@@ -121,21 +121,21 @@ gt_prediction_t gt_predict(double v0_mps, double psi0_rad, double vf_mps, double
     return integrated(v0_mps, psi0_rad, fmax(vf_mps, 1e-3), g_mps2, n0, n1_per_s);
 }
 
-int gravity_turn_init(gravity_turn_state_t *st, const fsw_config_t *cfg)
+int gravity_turn_init(gravity_turn_state_t *st, const gravity_turn_config_t *cfg, double g0_mps2)
 {
-    if (st == NULL || cfg == NULL || cfg->terminal_mode != (uint32_t)FSW_TERMINAL_GRAVITY_TURN ||
-        !(cfg->gt_g_mps2 > 0.0) || !(cfg->gt_max_thrust_n > 0.0) || !(cfg->gt_profile_c0 > 0.0)) {
+    if (st == NULL || cfg == NULL || !(g0_mps2 > 0.0) || !(cfg->g_mps2 > 0.0) ||
+        !(cfg->max_thrust_n > 0.0) || !(cfg->profile_c0 > 0.0)) {
         return -1;
     }
     memset(st, 0, sizeof *st);
     st->cfg = *cfg;
-    st->mode = (fsw_gt_mode_t)cfg->gt_mode;
+    st->g0_mps2 = g0_mps2;
+    st->mode = (fsw_gt_mode_t)cfg->mode;
     double scale =
-        cfg->gt_thrust_type == (uint32_t)FSW_GT_TYPE_THRUST_TO_MASS ? 1.0 / cfg->gt_g_mps2 : 1.0;
-    st->n0_nom = cfg->gt_profile_c0 * scale;
-    st->n1_nom = cfg->gt_thrust_profile == (uint32_t)FSW_GT_PROFILE_LINEAR
-                     ? cfg->gt_profile_c1 * scale
-                     : 0.0;
+        cfg->thrust_type == (uint32_t)FSW_GT_TYPE_THRUST_TO_MASS ? 1.0 / cfg->g_mps2 : 1.0;
+    st->n0_nom = cfg->profile_c0 * scale;
+    st->n1_nom =
+        cfg->thrust_profile == (uint32_t)FSW_GT_PROFILE_LINEAR ? cfg->profile_c1 * scale : 0.0;
     return 0;
 }
 
@@ -143,12 +143,11 @@ int gravity_turn_init(gravity_turn_state_t *st, const fsw_config_t *cfg)
 static double solve_scale(const gravity_turn_state_t *st, double v, double psi, double h_avail,
                           double s_lo, double s_hi)
 {
-    const fsw_config_t *c = &st->cfg;
+    const gravity_turn_config_t *c = &st->cfg;
     double n0 = st->n0_nom + st->n1_nom * st->t_burn_s;
     for (uint32_t i = 0u; i < GT_SCALE_ITERS; i++) {
         double s = 0.5 * (s_lo + s_hi);
-        gt_prediction_t p =
-            gt_predict(v, psi, c->gt_vtarg_mps, c->gt_g_mps2, s * n0, s * st->n1_nom);
+        gt_prediction_t p = gt_predict(v, psi, c->vtarg_mps, c->g_mps2, s * n0, s * st->n1_nom);
         if (!p.ok || p.alt_loss_m > h_avail) {
             s_lo = s; /* too little thrust: loses too much altitude */
         } else {
@@ -172,17 +171,17 @@ static void thrust_along_minus_v(const nav_state_t *nav, gravity_turn_output_t *
 static vec3_t hold_accel(const gravity_turn_state_t *st, const nav_state_t *nav)
 {
     vec3_t up = vec3_unit(nav->pos_pcpf_m);
-    vec3_t v_des = vec3_scale(up, -st->cfg.gt_vtarg_mps);
+    vec3_t v_des = vec3_scale(up, -st->cfg.vtarg_mps);
     vec3_t dv = vec3_sub(v_des, nav->vel_pcpf_mps);
-    return vec3_add(vec3_scale(up, st->cfg.gt_g_mps2), vec3_scale(dv, 1.0 / GT_HOLD_TAU_S));
+    return vec3_add(vec3_scale(up, st->cfg.g_mps2), vec3_scale(dv, 1.0 / GT_HOLD_TAU_S));
 }
 
 /* Thrust-to-weight ratio wanted in execute mode. */
 static double wanted_ratio(gravity_turn_state_t *st, const nav_state_t *nav, double psi,
                            double n_max)
 {
-    const fsw_config_t *c = &st->cfg;
-    double h_avail = nav->geodetic.alt_m - c->gt_htarg_m;
+    const gravity_turn_config_t *c = &st->cfg;
+    double h_avail = nav->geodetic.alt_m - c->htarg_m;
     double n_lo = 1.0 + 1e-9;
     double n_hi = fmax(n_max, n_lo * 2.0);
     double n0 = st->n0_nom + st->n1_nom * st->t_burn_s;
@@ -192,24 +191,24 @@ static double wanted_ratio(gravity_turn_state_t *st, const nav_state_t *nav, dou
 void gravity_turn_step(gravity_turn_state_t *st, const nav_state_t *nav, double dt_s,
                        gravity_turn_output_t *out)
 {
-    const fsw_config_t *c = &st->cfg;
+    const gravity_turn_config_t *c = &st->cfg;
     memset(out, 0, sizeof *out);
     double psi = 0.5 * PI + nav->fpa_rad;
-    double m = nav->mass_kg, g = c->gt_g_mps2;
-    bool armed = nav->velocity_mps < c->gt_arm_velocity_mps && nav->altitude_rate_mps < 0.0;
+    double m = nav->mass_kg, g = c->g_mps2;
+    bool armed = nav->velocity_mps < c->arm_velocity_mps && nav->altitude_rate_mps < 0.0;
     if (armed || st->mode != FSW_GT_PREDICT) { /* the predictor is not needed before arming */
-        gt_prediction_t nominal = gt_predict(nav->velocity_mps, psi, c->gt_vtarg_mps, g,
+        gt_prediction_t nominal = gt_predict(nav->velocity_mps, psi, c->vtarg_mps, g,
                                              st->n0_nom + st->n1_nom * st->t_burn_s, st->n1_nom);
         out->alt_loss_m = nominal.alt_loss_m;
         out->time_to_go_s = nominal.time_s;
-        out->prop_pred_kg = m * (1.0 - exp(-g * nominal.n_integral_s / (c->g0_mps2 * c->gt_isp_s)));
+        out->prop_pred_kg = m * (1.0 - exp(-g * nominal.n_integral_s / (st->g0_mps2 * c->isp_s)));
         if (st->mode == FSW_GT_PREDICT && nominal.ok &&
-            nominal.alt_loss_m >= nav->geodetic.alt_m - c->gt_htarg_m) {
+            nominal.alt_loss_m >= nav->geodetic.alt_m - c->htarg_m) {
             st->mode = FSW_GT_EXECUTE; /* ignition */
         }
     }
     if (st->mode == FSW_GT_EXECUTE &&
-        (nav->geodetic.alt_m <= c->gt_htarg_m || nav->velocity_mps <= c->gt_vtarg_mps)) {
+        (nav->geodetic.alt_m <= c->htarg_m || nav->velocity_mps <= c->vtarg_mps)) {
         st->mode = FSW_GT_HOLD;
     }
     out->mode = st->mode;
@@ -225,12 +224,12 @@ void gravity_turn_step(gravity_turn_state_t *st, const nav_state_t *nav, double 
         out->thrust_dir_pcpf[1] = d.y;
         out->thrust_dir_pcpf[2] = d.z;
     } else {
-        thrust = wanted_ratio(st, nav, psi, c->gt_max_thrust_n / (m * g)) * m * g;
+        thrust = wanted_ratio(st, nav, psi, c->max_thrust_n / (m * g)) * m * g;
         thrust_along_minus_v(nav, out);
     }
-    out->thrust_cmd_n = fmax(c->gt_min_thrust_n, fmin(c->gt_max_thrust_n, thrust));
+    out->thrust_cmd_n = fmax(c->min_thrust_n, fmin(c->max_thrust_n, thrust));
     out->accel_cmd_mps2 = out->thrust_cmd_n / m;
-    out->eta = out->thrust_cmd_n / c->gt_max_thrust_n;
+    out->eta = out->thrust_cmd_n / c->max_thrust_n;
     out->engine_on = true;
     st->t_burn_s += dt_s;
 }

@@ -25,8 +25,13 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "fsw_config.h"
+#include "edl_blocks.h"
 #include "nav.h"
+
+/* GT_MODE, GT_THRUST_PROFILE, GT_THRUST_TYPE (report Table 5.2.3.3). */
+typedef enum { FSW_GT_PREDICT = 0, FSW_GT_EXECUTE = 1, FSW_GT_HOLD = 2 } fsw_gt_mode_t;
+typedef enum { FSW_GT_PROFILE_CONSTANT = 0, FSW_GT_PROFILE_LINEAR = 1 } fsw_gt_profile_t;
+typedef enum { FSW_GT_TYPE_THRUST_TO_MASS = 0, FSW_GT_TYPE_THRUST_TO_WEIGHT = 1 } fsw_gt_type_t;
 
 #define GT_BISECT_ITERS  60u  /* bisections of u_f: 2^-60 of the bracket */
 #define GT_SCALE_ITERS   44u  /* bisections of the profile scale: 2^-44 (6e-14) of the bracket */
@@ -46,7 +51,8 @@ gt_prediction_t gt_predict(double v0_mps, double psi0_rad, double vf_mps, double
                            double n1_per_s);
 
 typedef struct {
-    fsw_config_t cfg;
+    gravity_turn_config_t cfg; /* its table block (GT_* inputs) */
+    double g0_mps2;            /* standard gravity of the propellant prediction (Isp) */
     fsw_gt_mode_t mode;
     double t_burn_s;       /* time since ignition */
     double n0_nom, n1_nom; /* nominal profile as thrust-to-weight in GT_G */
@@ -65,7 +71,7 @@ typedef struct {
 } gravity_turn_output_t;
 
 /* 0 ok; -1 on bad configuration. */
-int gravity_turn_init(gravity_turn_state_t *st, const fsw_config_t *cfg);
+int gravity_turn_init(gravity_turn_state_t *st, const gravity_turn_config_t *cfg, double g0_mps2);
 
 /* One guidance cycle of dt_s. In predict mode the predictor runs only once armed (below the
  * arm velocity, descending); GT_ALT_LOSS is 0 before. */

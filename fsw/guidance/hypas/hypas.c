@@ -16,25 +16,26 @@ static double clip(double x, double lo, double hi)
     return fmax(lo, fmin(hi, x));
 }
 
-int hypas_init(hypas_state_t *st, const fsw_config_t *cfg)
+int hypas_init(hypas_state_t *st, const hypas_config_t *cfg, double cycle_s)
 {
-    if (st == NULL || cfg == NULL || cfg->guidance_mode != (uint32_t)FSW_GUIDANCE_HYPAS) {
+    if (st == NULL || cfg == NULL || !(cycle_s > 0.0)) {
         return -1;
     }
     st->cfg = *cfg;
-    st->phase = cfg->hp_ac_phase;
-    st->bank_sign = cfg->hp_bnkdir < 0 ? -1.0 : 1.0;
-    st->iflag_rev = cfg->hp_iflag_rev;
+    st->cycle_s = cycle_s;
+    st->phase = cfg->ac_phase;
+    st->bank_sign = cfg->bnkdir < 0 ? -1.0 : 1.0;
+    st->iflag_rev = cfg->iflag_rev;
     st->ibnknum = 0u;
     st->bnk_sum = 0u;
     st->pulling_out = true;
-    st->bank_cmd_rad = st->bank_sign * cfg->hp_phi_no_wedge_rad;
+    st->bank_cmd_rad = st->bank_sign * cfg->phi_no_wedge_rad;
     st->density.rho_kgm3 = 0.0;
-    st->density.hs_m = cfg->hp_hsguid_m;
+    st->density.hs_m = cfg->hsguid_m;
     st->density.h_last_m = 0.0;
     st->density.rho_last_kgm3 = 0.0;
     st->density.valid = false;
-    hypas_profile_init(&st->profile, fmax(cfg->hp_hs_dh_min_m, cfg->hp_hsguid_m / 8.0));
+    hypas_profile_init(&st->profile, fmax(cfg->hs_dh_min_m, cfg->hsguid_m / 8.0));
     return 0;
 }
 
@@ -57,10 +58,10 @@ double hypas_exit_drag_time(double rdot_mps, double accel_mps2, double hs_m)
     return sqrt(HYPAS_PI * hs_m / (2.0 * a)) * erfcx;
 }
 
-double hypas_exit_rdot_ref(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
+double hypas_exit_rdot_ref(const hypas_config_t *cfg, double r_m, double v_mps, double rdot_mps,
                            double d_mps2, double hs_m, bool *feasible)
 {
-    double mu = cfg->hp_gm_m3s2, ra = cfg->hp_target_apo_radius_m;
+    double mu = cfg->gm_m3s2, ra = cfg->target_apo_radius_m;
     double accel = v_mps * v_mps / r_m - mu / (r_m * r_m);
     double loss = d_mps2 * hypas_exit_drag_time(rdot_mps, accel, hs_m) / fmax(v_mps, 1.0);
     double v = v_mps * exp(-fmin(loss, 50.0));
@@ -79,10 +80,10 @@ double hypas_exit_rdot_ref(const fsw_config_t *cfg, double r_m, double v_mps, do
     return v * sin(acos(cos_gamma));
 }
 
-void hypas_density_update(const fsw_config_t *cfg, hypas_density_t *est, double d_mps2,
+void hypas_density_update(const hypas_config_t *cfg, hypas_density_t *est, double d_mps2,
                           double v_rel_mps, double alt_m)
 {
-    double rho = 2.0 * cfg->hp_beta_kgm2 * d_mps2 / fmax(v_rel_mps * v_rel_mps, 1.0);
+    double rho = 2.0 * cfg->beta_kgm2 * d_mps2 / fmax(v_rel_mps * v_rel_mps, 1.0);
     if (!est->valid) {
         est->rho_kgm3 = rho;
         est->rho_last_kgm3 = rho;
@@ -90,13 +91,13 @@ void hypas_density_update(const fsw_config_t *cfg, hypas_density_t *est, double 
         est->valid = true;
         return;
     }
-    est->rho_kgm3 += cfg->hp_rho_gain * (rho - est->rho_kgm3);
+    est->rho_kgm3 += cfg->rho_gain * (rho - est->rho_kgm3);
     double dh = alt_m - est->h_last_m;
-    if (fabs(dh) >= cfg->hp_hs_dh_min_m && est->rho_kgm3 > 0.0 && est->rho_last_kgm3 > 0.0) {
+    if (fabs(dh) >= cfg->hs_dh_min_m && est->rho_kgm3 > 0.0 && est->rho_last_kgm3 > 0.0) {
         double ratio = log(est->rho_kgm3 / est->rho_last_kgm3);
         if (fabs(ratio) > 1e-9) {
             double hs = -dh / ratio;
-            if (hs >= 0.25 * cfg->hp_hsguid_m && hs <= 4.0 * cfg->hp_hsguid_m) {
+            if (hs >= 0.25 * cfg->hsguid_m && hs <= 4.0 * cfg->hsguid_m) {
                 est->hs_m = hs;
             }
         }
@@ -122,7 +123,7 @@ void hypas_lateral(hypas_state_t *st, double wedge_rad, double aimax_rad, double
     }
 }
 
-double hypas_exit_rdot_ref_climb(const fsw_config_t *cfg, double r_m, double v_mps, double d_mps2,
+double hypas_exit_rdot_ref_climb(const hypas_config_t *cfg, double r_m, double v_mps, double d_mps2,
                                  double hs_m, bool *feasible)
 {
     /* g(x) = f(x) - x with f(x) the reference for the loss of a climb at x: g(0) = f(0) >= 0 and
@@ -149,13 +150,13 @@ double hypas_exit_rdot_ref_climb(const fsw_config_t *cfg, double r_m, double v_m
     return ok ? x : 0.0;
 }
 
-bool hypas_capture_to_exit(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
+bool hypas_capture_to_exit(const hypas_config_t *cfg, double r_m, double v_mps, double rdot_mps,
                            double d_mps2, double hs_m, bool pulling_out)
 {
     bool level_exit_reaches = false;
     (void)hypas_exit_rdot_ref(cfg, r_m, v_mps, fmax(rdot_mps, 0.0), d_mps2, hs_m,
                               &level_exit_reaches);
-    bool hyperbolic = 0.5 * v_mps * v_mps >= cfg->hp_gm_m3s2 / r_m;
+    bool hyperbolic = 0.5 * v_mps * v_mps >= cfg->gm_m3s2 / r_m;
     return level_exit_reaches || (hyperbolic && rdot_mps > 0.0 && !pulling_out);
 }
 
@@ -173,20 +174,20 @@ double hypas_pullout_cos(double lift_drag, double g_eff_mps2, double rdot_mps, d
 /* Vertical channel: cos(bank) of the active phase; fills CP1..3 and the references. */
 static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypas_output_t *out)
 {
-    const fsw_config_t *c = &st->cfg;
+    const hypas_config_t *c = &st->cfg;
     double r = nav->radius_m, v = vec3_norm(nav->vel_pci_mps);
     double rdot = vec3_dot(nav->pos_pci_m, nav->vel_pci_mps) / r;
-    double g = c->hp_gm_m3s2 / (r * r);
-    double q = fmax(c->hp_beta_kgm2 * d, 1e-6); /* q = beta D */
-    double d_ref = fmax((g - v * v / r) / (c->hp_lift_drag * c->hp_cos_ref), 0.0);
+    double g = c->gm_m3s2 / (r * r);
+    double q = fmax(c->beta_kgm2 * d, 1e-6); /* q = beta D */
+    double d_ref = fmax((g - v * v / r) / (c->lift_drag * c->cos_ref), 0.0);
     /* the climb out sees the column the descent measured; the local estimate without one */
-    double hs_exit = hypas_profile_column_height(&st->profile, nav->geodetic.alt_m, c->hp_hsguid_m);
+    double hs_exit = hypas_profile_column_height(&st->profile, nav->geodetic.alt_m, c->hsguid_m);
     hs_exit = hs_exit > 0.0 ? hs_exit : st->density.hs_m;
     if (st->phase == (uint32_t)HYPAS_CAPTURE &&
         hypas_capture_to_exit(c, r, v, rdot, d, hs_exit, st->pulling_out)) {
         st->phase = (uint32_t)HYPAS_EXIT;
     }
-    out->cp1 = hypas_eq_glide_cos(c->hp_lift_drag, g, v, r, d);
+    out->cp1 = hypas_eq_glide_cos(c->lift_drag, g, v, r, d);
     out->drag_ref_n = d_ref * nav->mass_kg;
     if (st->phase == (uint32_t)HYPAS_CAPTURE) {
         out->rdot_ref_mps = 0.0;
@@ -196,22 +197,22 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
         if (st->pulling_out) { /* CP1 carries the whole pull-out bank */
             /* the layer below is not measured yet: half the a-priori scale height, half the
              * estimate from the layer above */
-            double hs_below = 0.5 * (c->hp_hsguid_m + st->density.hs_m);
-            out->cp1 = hypas_pullout_cos(c->hp_lift_drag, g - v * v / r, rdot, d, d_ref, hs_below);
+            double hs_below = 0.5 * (c->hsguid_m + st->density.hs_m);
+            out->cp1 = hypas_pullout_cos(c->lift_drag, g - v * v / r, rdot, d, d_ref, hs_below);
             out->cp2 = 0.0;
             out->cp3 = 0.0;
         } else {
-            out->cp2 = c->hp_gain_drag * (d - d_ref) / fmax(d, 1e-9);
-            out->cp3 = -c->hp_gain_hdot * rdot / q;
+            out->cp2 = c->gain_drag * (d - d_ref) / fmax(d, 1e-9);
+            out->cp3 = -c->gain_hdot * rdot / q;
         }
     } else { /* the exit reference (a bisection) only where it is flown */
         out->rdot_ref_mps = hypas_exit_rdot_ref_climb(c, r, v, d, hs_exit, NULL);
         out->cp2 = 0.0;
-        out->cp3 = -c->hp_gain_hdot_exit * (rdot - out->rdot_ref_mps) / q;
+        out->cp3 = -c->gain_hdot_exit * (rdot - out->rdot_ref_mps) / q;
     }
     if (st->density.valid && d_ref > 0.0) {
         double v_rel = fmax(nav->velocity_mps, 1.0);
-        double rho_ref = 2.0 * c->hp_beta_kgm2 * d_ref / (v_rel * v_rel);
+        double rho_ref = 2.0 * c->beta_kgm2 * d_ref / (v_rel * v_rel);
         out->href_est_m =
             nav->geodetic.alt_m + st->density.hs_m * log(st->density.rho_kgm3 / rho_ref);
     }
@@ -221,14 +222,13 @@ static double vertical(hypas_state_t *st, const nav_state_t *nav, double d, hypa
 /* Bank magnitude from the vertical channel's cos(bank) (not clipped). With HP_FLAG1 it is kept
  * within [bank_min, bank_max] for lateral authority, except when the vertical channel is
  * saturated (|cos| >= 1): then all the lift goes up or down, as the corridor's bounds fly. */
-static double limited_bank(const fsw_config_t *c, double cos_cmd, uint32_t *flag1)
+static double limited_bank(const hypas_config_t *c, double cos_cmd, uint32_t *flag1)
 {
     double bank = acos(clip(cos_cmd, -1.0, 1.0));
     bool saturated = fabs(cos_cmd) >= 1.0;
     *flag1 = 0u;
-    if (c->hp_flag1 != 0u && !saturated &&
-        (bank < c->hp_bank_min_rad || bank > c->hp_bank_max_rad)) {
-        bank = clip(bank, c->hp_bank_min_rad, c->hp_bank_max_rad);
+    if (c->flag1 != 0u && !saturated && (bank < c->bank_min_rad || bank > c->bank_max_rad)) {
+        bank = clip(bank, c->bank_min_rad, c->bank_max_rad);
         *flag1 = 1u;
     }
     return bank;
@@ -236,10 +236,10 @@ static double limited_bank(const fsw_config_t *c, double cos_cmd, uint32_t *flag
 
 void hypas_step(hypas_state_t *st, const nav_state_t *nav, hypas_output_t *out)
 {
-    const fsw_config_t *c = &st->cfg;
-    double cycle_s = (double)c->frame_period_ns * 1e-9 * (double)c->guidance_divisor;
-    double d = nav->sensed_accel_mps2 / sqrt(1.0 + c->hp_lift_drag * c->hp_lift_drag);
-    bool in_atmosphere = d >= c->hp_capture_decel_mps2;
+    const hypas_config_t *c = &st->cfg;
+    double cycle_s = st->cycle_s;
+    double d = nav->sensed_accel_mps2 / sqrt(1.0 + c->lift_drag * c->lift_drag);
+    bool in_atmosphere = d >= c->capture_decel_mps2;
     double prev = st->bank_cmd_rad;
     hypas_output_t o = {0};
     if (in_atmosphere) {
@@ -253,10 +253,10 @@ void hypas_step(hypas_state_t *st, const nav_state_t *nav, hypas_output_t *out)
     }
     vec3_t h = vec3_cross(nav->pos_pci_m, nav->vel_pci_mps);
     double inc = acos(clip(h.z / fmax(vec3_norm(h), 1e-9), -1.0, 1.0));
-    o.wedge_rad = inc - c->hp_target_inc_rad;
-    o.aimax_rad = fmax(c->hp_corridor_c0_rad + c->hp_corridor_c1_radpmps * nav->velocity_mps, 0.0);
+    o.wedge_rad = inc - c->target_inc_rad;
+    o.aimax_rad = fmax(c->corridor_c0_rad + c->corridor_c1_radpmps * nav->velocity_mps, 0.0);
     o.aimin_rad = -o.aimax_rad;
-    double mag = c->hp_phi_no_wedge_rad;
+    double mag = c->phi_no_wedge_rad;
     if (in_atmosphere && st->phase != (uint32_t)HYPAS_ENTRY) {
         mag = limited_bank(c, vertical(st, nav, d, &o), &o.flag1);
         hypas_lateral(st, o.wedge_rad, o.aimax_rad, nav->vel_pci_mps.z);

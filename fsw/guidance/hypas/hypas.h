@@ -65,7 +65,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "fsw_config.h"
+#include "edl_blocks.h"
 #include "hypas_profile.h"
 #include "nav.h"
 
@@ -80,9 +80,10 @@ typedef struct {
 } hypas_density_t;
 
 typedef struct {
-    fsw_config_t cfg;
-    uint32_t phase;   /* HP_AC_PHASE */
-    double bank_sign; /* +1 right, -1 left */
+    hypas_config_t cfg; /* its table block (HP_* inputs) */
+    double cycle_s;     /* guidance period (HP_BNK_RATE) */
+    uint32_t phase;     /* HP_AC_PHASE */
+    double bank_sign;   /* +1 right, -1 left */
     uint32_t iflag_rev;
     uint32_t ibnknum;
     uint32_t bnk_sum;
@@ -113,8 +114,8 @@ typedef struct {
     double href_est_m;       /* HP_HREF_EST */
 } hypas_output_t;
 
-/* 0 ok; -1 on bad configuration (not HYPAS mode). */
-int hypas_init(hypas_state_t *st, const fsw_config_t *cfg);
+/* 0 ok; -1 on bad arguments. cycle_s is the guidance period. */
+int hypas_init(hypas_state_t *st, const hypas_config_t *cfg, double cycle_s);
 
 /* Equilibrium-glide cos(bank) for drag acceleration d, gravity g, inertial speed v at
  * radius r (not clipped). */
@@ -130,14 +131,14 @@ double hypas_pullout_cos(double lift_drag, double g_eff_mps2, double rdot_mps, d
 /* Capture -> exit, see above: a level exit at the current radial rate (floored at 0) would
  * reach an apoapsis at or below the target, or the vehicle climbs (rdot > 0) after the pull-out
  * on a hyperbolic orbit. r, v inertial; d drag; hs the exit scale height. */
-bool hypas_capture_to_exit(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
+bool hypas_capture_to_exit(const hypas_config_t *cfg, double r_m, double v_mps, double rdot_mps,
                            double d_mps2, double hs_m, bool pulling_out);
 
 /* Exit-phase reference radial rate for target apoapsis radius ra at radius r, inertial speed v,
  * drag d, scale height hs and the current radial rate rdot (drag loss to the exit at that
  * rate, see above); 0 when even a level exit overshoots the
  * target. *feasible (may be NULL) tells whether 2a - r <= ra. */
-double hypas_exit_rdot_ref(const fsw_config_t *cfg, double r_m, double v_mps, double rdot_mps,
+double hypas_exit_rdot_ref(const hypas_config_t *cfg, double r_m, double v_mps, double rdot_mps,
                            double d_mps2, double hs_m, bool *feasible);
 
 /* The exit reference radial rate flown consistently: the rate x at which
@@ -145,7 +146,7 @@ double hypas_exit_rdot_ref(const fsw_config_t *cfg, double r_m, double v_mps, do
  * reference asks for rather than of the current rate (a fixed number of bisections, no
  * convergence test); 0 and *feasible false when even the loss of a level exit leaves too much
  * energy. */
-double hypas_exit_rdot_ref_climb(const fsw_config_t *cfg, double r_m, double v_mps, double d_mps2,
+double hypas_exit_rdot_ref_climb(const hypas_config_t *cfg, double r_m, double v_mps, double d_mps2,
                                  double hs_m, bool *feasible);
 
 /* Drag exposure time T (s) of the climb out of an exponential atmosphere of scale height hs
@@ -154,7 +155,7 @@ double hypas_exit_rdot_ref_climb(const fsw_config_t *cfg, double r_m, double v_m
 double hypas_exit_drag_time(double rdot_mps, double accel_mps2, double hs_m);
 
 /* One density / scale-height measurement (drag d, relative speed v, altitude h). */
-void hypas_density_update(const fsw_config_t *cfg, hypas_density_t *est, double d_mps2,
+void hypas_density_update(const hypas_config_t *cfg, hypas_density_t *est, double d_mps2,
                           double v_rel_mps, double alt_m);
 
 /* Lateral logic: reverses st->bank_sign when the wedge leaves [aimin, aimax] with the bank

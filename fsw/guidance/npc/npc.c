@@ -43,7 +43,7 @@ static double lerp_f(const float *y, uint32_t i, double w)
     return (double)y[i] + w * ((double)y[i + 1u] - (double)y[i]);
 }
 
-double npc_density(const fsw_npc_config_t *c, double alt_m)
+double npc_density(const npc_config_t *c, double alt_m)
 {
     double w;
     uint32_t i = table_bracket(c->atm_alt_m, c->n_atmos, alt_m, &w);
@@ -59,15 +59,14 @@ double npc_density(const fsw_npc_config_t *c, double alt_m)
     return exp(ln0 + (ln_rho - ln0) / (1.0 + NPC_DUST_K * c->dusttau));
 }
 
-double npc_sound_speed(const fsw_npc_config_t *c, double alt_m)
+double npc_sound_speed(const npc_config_t *c, double alt_m)
 {
     double w;
     uint32_t i = table_bracket(c->atm_alt_m, c->n_atmos, alt_m, &w);
     return lerp_f(c->atm_sound_mps, i, w);
 }
 
-void npc_aero(const fsw_npc_config_t *c, double mach, double *cl, double *cd, double *ca,
-              double *cn)
+void npc_aero(const npc_config_t *c, double mach, double *cl, double *cd, double *ca, double *cn)
 {
     double w;
     uint32_t i = table_bracket(c->mach, c->n_mach, mach, &w);
@@ -77,7 +76,7 @@ void npc_aero(const fsw_npc_config_t *c, double mach, double *cl, double *cd, do
     *cn = lerp_f(c->cnt, i, w);
 }
 
-double npc_gravity_r(const fsw_npc_config_t *c, double r_m, double lat_rad)
+double npc_gravity_r(const npc_config_t *c, double r_m, double lat_rad)
 {
     double s = sin(lat_rad);
     double s2 = s * s;
@@ -90,7 +89,7 @@ double npc_gravity_r(const fsw_npc_config_t *c, double r_m, double lat_rad)
     return c->gmu_m3s2 / (r_m * r_m) * (1.0 - series);
 }
 
-double npc_altitude(const fsw_npc_config_t *c, double r_m, double lat_rad)
+double npc_altitude(const npc_config_t *c, double r_m, double lat_rad)
 {
     double a = c->gre_m;
     double b = c->grp_m;
@@ -116,7 +115,7 @@ typedef struct {
 } npc_deriv_t;
 
 /* Planet-relative 3-DoF equations of motion (guidance notes §2), bank held. */
-static npc_deriv_t eom(const fsw_npc_config_t *c, const npc_traj_t *x, double bank, double k_rho,
+static npc_deriv_t eom(const npc_config_t *c, const npc_traj_t *x, double bank, double k_rho,
                        double k_ld)
 {
     double h = npc_altitude(c, x->r_m, x->lat_rad);
@@ -159,7 +158,7 @@ static npc_traj_t add_scaled(const npc_traj_t *x, const npc_deriv_t *d, double h
     return y;
 }
 
-static void rk4(const fsw_npc_config_t *c, npc_traj_t *x, double bank, double k_rho, double k_ld,
+static void rk4(const npc_config_t *c, npc_traj_t *x, double bank, double k_rho, double k_ld,
                 double h)
 {
     npc_deriv_t k1 = eom(c, x, bank, k_rho, k_ld);
@@ -177,13 +176,13 @@ static void rk4(const fsw_npc_config_t *c, npc_traj_t *x, double bank, double k_
 }
 
 /* Geodetic latitude of a surface point with the given geocentric latitude. */
-static double geodetic_from_geocentric(const fsw_npc_config_t *c, double lat_c)
+static double geodetic_from_geocentric(const npc_config_t *c, double lat_c)
 {
     double k = (c->gre_m * c->gre_m) / (c->grp_m * c->grp_m);
     return atan2(k * sin(lat_c), cos(lat_c));
 }
 
-static bool end_reached(const fsw_npc_config_t *c, const npc_traj_t *x)
+static bool end_reached(const npc_config_t *c, const npc_traj_t *x)
 {
     return npc_altitude(c, x->r_m, x->lat_rad) <= c->dalt_m || x->v_mps <= c->dveltd_mps ||
            x->v_mps <= 1.0;
@@ -191,7 +190,7 @@ static bool end_reached(const fsw_npc_config_t *c, const npc_traj_t *x)
 
 /* Moves x back along the last step, linearly, to the end condition it crossed (altitude
  * PC_DALT or speed PC_DVELTD), so the end point does not depend on the step phase. */
-static void interpolate_end(const fsw_npc_config_t *c, const npc_traj_t *prev, npc_traj_t *x)
+static void interpolate_end(const npc_config_t *c, const npc_traj_t *prev, npc_traj_t *x)
 {
     double h0 = npc_altitude(c, prev->r_m, prev->lat_rad);
     double h1 = npc_altitude(c, x->r_m, x->lat_rad);
@@ -213,7 +212,7 @@ static void interpolate_end(const fsw_npc_config_t *c, const npc_traj_t *prev, n
     *x = y;
 }
 
-double npc_energy(const fsw_npc_config_t *c, double r_m, double v_mps)
+double npc_energy(const npc_config_t *c, double r_m, double v_mps)
 {
     return 0.5 * v_mps * v_mps - c->gmu_m3s2 / r_m;
 }
@@ -236,7 +235,7 @@ static void hist_push(npc_prediction_t *o, uint32_t *stride, double e, double s)
 }
 
 /* Ground distance between two nearby predicted points (on the PC_GRE sphere). */
-static double ground_step_m(const fsw_npc_config_t *c, const npc_traj_t *a, const npc_traj_t *b)
+static double ground_step_m(const npc_config_t *c, const npc_traj_t *a, const npc_traj_t *b)
 {
     double dlat = b->lat_rad - a->lat_rad;
     double dlon = (b->lon_rad - a->lon_rad) * cos(0.5 * (a->lat_rad + b->lat_rad));
@@ -245,7 +244,7 @@ static double ground_step_m(const fsw_npc_config_t *c, const npc_traj_t *a, cons
 
 npc_prediction_t npc_predict(const npc_state_t *st, const npc_traj_t *x0, const npc_profile_t *p)
 {
-    const fsw_npc_config_t *c = &st->cfg;
+    const npc_config_t *c = &st->cfg;
     npc_prediction_t out = {0};
     npc_traj_t x = *x0;
     bank_controller_state_t bc = st->bc;
@@ -294,7 +293,7 @@ npc_prediction_t npc_predict(const npc_state_t *st, const npc_traj_t *x0, const 
 bool npc_estimate(npc_state_t *st, double alt_m, vec3_t vel_air_mps, vec3_t accel_mps2,
                   double mass_kg)
 {
-    const fsw_npc_config_t *c = &st->cfg;
+    const npc_config_t *c = &st->cfg;
     double v = vec3_norm(vel_air_mps);
     double a = vec3_norm(accel_mps2);
     if (a < c->est_accel_min_mps2 || v < 1.0 || !(mass_kg > 0.0)) {
@@ -349,7 +348,7 @@ bool npc_reversal_due(double xc_hold_m, double xc_flip_m, double range_to_go_m, 
            fabs(xc_flip_m) < fabs(xc_hold_m);
 }
 
-int npc_init(npc_state_t *st, const fsw_npc_config_t *cfg, double period_s)
+int npc_init(npc_state_t *st, const npc_config_t *cfg, double period_s)
 {
     if (st == NULL || cfg == NULL || !(period_s > 0.0)) {
         return -1;
@@ -388,7 +387,7 @@ int npc_init(npc_state_t *st, const fsw_npc_config_t *cfg, double period_s)
 static npc_prediction_t correct(npc_state_t *st, const npc_traj_t *x, npc_profile_t *p,
                                 bool solve_hi, uint32_t *evals)
 {
-    const fsw_npc_config_t *c = &st->cfg;
+    const npc_config_t *c = &st->cfg;
     double *u = solve_hi ? &p->bank_hi_rad : &p->bank_lo_rad;
     double x0 = *u;
     npc_prediction_t pr = npc_predict(st, x, p);
@@ -441,7 +440,7 @@ static void fill_ranges(const npc_state_t *st, const nav_state_t *nav, npc_outpu
 
 static void terminal(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
 {
-    const fsw_npc_config_t *c = &st->cfg;
+    const npc_config_t *c = &st->cfg;
     double delaz = angle_wrap_pi(nav->azimuth_rad - out->razimuth_rad);
     out->bank_cmd_rad = clampd(-c->azi_res_gain * delaz, -c->bank_max_rad, c->bank_max_rad);
     double auth = c->rng_res_m > 0.0 ? clampd(out->drange_m / c->rng_res_m, -1.0, 1.0) : 0.0;
@@ -453,7 +452,7 @@ static void terminal(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
 
 void npc_step(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
 {
-    const fsw_npc_config_t *c = &st->cfg;
+    const npc_config_t *c = &st->cfg;
     *out = (npc_output_t){0};
     st->time_s += st->period_s;
     if (!st->have_ref) {
@@ -541,7 +540,7 @@ static double hist_dist_at(const npc_state_t *st, double e)
 
 void npc_outer(const npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
 {
-    const fsw_npc_config_t *c = &st->cfg;
+    const npc_config_t *c = &st->cfg;
     out->outer_err_m = 0.0;
     out->outer_dcos = 0.0;
     if ((st->segment != 2u && st->segment != 3u) || !(c->outer_gain > 0.0) || st->n_hist < 2u ||

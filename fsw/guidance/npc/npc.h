@@ -3,7 +3,7 @@
  * Numerical predictor-corrector (NPC) entry guidance for precision landing (report §5.2.2,
  * Tables 5.2.2.1-5.2.2.3; after Powell, AIAA 98-4574). Reconstruction from the report text and
  * the guidance notes §2 (the POST2 source was not available). All models are FSW-side and come
- * from the FSW table (fsw_npc_config_t); nothing here calls the plant.
+ * from the FSW table (npc_config_t); nothing here calls the plant.
  *
  * Internal models:
  *  - planet: oblate spheroid (PC_GRE, PC_GRP) for the altitude h = r - r_s(geocentric lat),
@@ -54,11 +54,15 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "fsw_config.h"
+#include "edl_blocks.h"
 #include "bank_controller.h"
 #include "nav.h"
 
 #define NPC_DUST_K 0.02 /* scale-height inflation per unit dust optical depth */
+
+#define FSW_NPC_ITER_MAX  8u   /* corrector iterations per guidance call (loop bound) */
+#define FSW_NPC_STEPS_MAX 600u /* predictor RK4 steps per prediction (loop bound) */
+#define FSW_NPC_HIST_MAX  64u  /* predicted range-vs-energy samples kept for the outer loop */
 
 typedef struct {
     double r_m, lon_rad, lat_rad;     /* geocentric radius, longitude, geocentric latitude */
@@ -88,7 +92,7 @@ typedef struct {
 } npc_prediction_t;
 
 typedef struct {
-    fsw_npc_config_t cfg;
+    npc_config_t cfg;
     ellipsoid_t ell;
     uint32_t segment;    /* 1..4 */
     double bank_mag_rad; /* current solution */
@@ -135,15 +139,14 @@ typedef struct {
 } npc_output_t;
 
 /* 0 ok; -1 bad table or period. */
-int npc_init(npc_state_t *st, const fsw_npc_config_t *cfg, double period_s);
+int npc_init(npc_state_t *st, const npc_config_t *cfg, double period_s);
 
 /* Model queries (exposed for tests and for the estimators). */
-double npc_density(const fsw_npc_config_t *c, double alt_m);
-double npc_sound_speed(const fsw_npc_config_t *c, double alt_m);
-void npc_aero(const fsw_npc_config_t *c, double mach, double *cl, double *cd, double *ca,
-              double *cn);
-double npc_gravity_r(const fsw_npc_config_t *c, double r_m, double lat_rad);
-double npc_altitude(const fsw_npc_config_t *c, double r_m, double lat_rad);
+double npc_density(const npc_config_t *c, double alt_m);
+double npc_sound_speed(const npc_config_t *c, double alt_m);
+void npc_aero(const npc_config_t *c, double mach, double *cl, double *cd, double *ca, double *cn);
+double npc_gravity_r(const npc_config_t *c, double r_m, double lat_rad);
+double npc_altitude(const npc_config_t *c, double r_m, double lat_rad);
 
 /* State from navigation (geocentric spherical planet-relative). */
 npc_traj_t npc_traj_from_nav(const nav_state_t *nav);
@@ -180,7 +183,7 @@ bool npc_reversal_due(double xc_hold_m, double xc_flip_m, double range_to_go_m, 
 void npc_step(npc_state_t *st, const nav_state_t *nav, npc_output_t *out);
 
 /* Specific energy (J/kg) of the planet-relative state: V^2/2 - PC_GMU/r. */
-double npc_energy(const fsw_npc_config_t *c, double r_m, double v_mps);
+double npc_energy(const npc_config_t *c, double r_m, double v_mps);
 
 /* Outer loop, every FSW frame after npc_step (see above): sets out->bank_cmd_rad,
  * out->outer_err_m and out->outer_dcos from the stored history, in segments 2 and 3 only

@@ -23,8 +23,9 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "fsw_config.h"
-#include "fsw_types.h"
+#include "edl_blocks.h"
+#include "edl_msg.h"
+#include "geodesy.h"
 #include "nav.h"
 
 typedef struct {
@@ -36,13 +37,14 @@ typedef struct {
 } theoretical_range_t;
 
 typedef struct {
-    fsw_config_t cfg;   /* the table's TH_* fields and the ellipsoid */
-    double k_d;         /* K_D [1/(m/s^2)] */
-    double k_hdot;      /* K_hdot [1/(m/s)] */
-    double d_star_mps2; /* drag target D* */
-    double bank_sign;   /* +1 right, -1 left */
-    bool have_init;     /* guidance-initiation point recorded */
-    geodetic_t init;    /* TH_LAT_GUID_INIT, TH_LON_GUID_INIT */
+    theoretical_config_t cfg; /* its table block (TH_* inputs) */
+    ellipsoid_t ellipsoid;    /* the navigation ellipsoid the ranges are measured on */
+    double k_d;               /* K_D [1/(m/s^2)] */
+    double k_hdot;            /* K_hdot [1/(m/s)] */
+    double d_star_mps2;       /* drag target D* */
+    double bank_sign;         /* +1 right, -1 left */
+    bool have_init;           /* guidance-initiation point recorded */
+    geodetic_t init;          /* TH_LAT_GUID_INIT, TH_LON_GUID_INIT */
     uint32_t reversals;
 } theoretical_state_t;
 
@@ -55,8 +57,9 @@ typedef struct {
     uint32_t reversals;
 } theoretical_output_t;
 
-/* 0 ok; -1 on bad configuration (not theoretical mode, non-positive gains). */
-int theoretical_init(theoretical_state_t *st, const fsw_config_t *cfg);
+/* 0 ok; -1 on bad configuration (non-positive gains). */
+int theoretical_init(theoretical_state_t *st, const theoretical_config_t *cfg,
+                     const ellipsoid_t *ellipsoid);
 
 /* Range, crossrange, downrange, azimuth to target and delaz at the navigated state
  * (TH_* of motion.f); the track starts at the guidance-initiation point once recorded. */

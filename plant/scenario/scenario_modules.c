@@ -1,0 +1,125 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * Module-specific scenario rules (see scenario_modules.h), one pair of hooks per module that
+ * needs them:
+ *   gravity_turn  ignition_staging_bit -> staging_mask; profile_c1_per_s only with a linear
+ *                 thrust profile;
+ *   hypas         target.periapsis_alt_m defaults to the apoapsis altitude, never above it;
+ *   npc           rate_hz -> the core's guidance divisor (must divide fsw.frame_hz), cl and cd
+ *                 go together, est_accel_min_g in PC_GGO, one engine segment from gtvac_n;
+ *                 at set-up the zonal terms and the aero and atmosphere tables
+ *                 (scenario_npc_tables.c).
+ */
+#include "scenario_modules.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "gravity_turn.h"
+
+void scn_npc_tables(plant_setup_t *ps, const scenario_slot_t *ss, npc_config_t *n);
+
+typedef struct {
+    uint16_t id;
+    void (*load)(const scn_map_t *section, scenario_t *out, scenario_slot_t *ss);
+    int (*setup)(plant_setup_t *ps, scenario_slot_t *ss, char *err, size_t err_len);
+} module_hooks_t;
+
+static void error_at(const scn_map_t *m, scenario_loc_t at, const char *key, const char *msg)
+{
+    char path[SCN_KEYPATH_MAX];
+    scn_join(path, sizeof path, m->path, key);
+    scn_error_line(m->ctx, at.line, at.col, path, "%s", msg);
+}
+
+static void gravity_turn_load(const scn_map_t *section, scenario_t *out, scenario_slot_t *ss)
+{
+    gravity_turn_config_t *c = &out->fsw.table.terminal.gravity_turn;
+    if (ss->extra_given[GRAVITY_TURN_X_IGNITION_STAGING_BIT]) {
+        c->staging_mask = 1u << (unsigned)ss->extra[GRAVITY_TURN_X_IGNITION_STAGING_BIT];
+    }
+    if (c->thrust_profile != (uint32_t)FSW_GT_PROFILE_LINEAR) {
+        scn_only_with(section, "profile_c1_per_s", "thrust_profile: linear");
+    }
+}
+
+static void hypas_load(const scn_map_t *section, scenario_t *out, scenario_slot_t *ss)
+{
+    (void)out;
+    double apo = ss->key_si[HYPAS_F_TARGET_APO_RADIUS_M]; /* the altitude as given */
+    double *peri = &ss->extra[HYPAS_X_TARGET_PERI_ALT_M];
+    if (!ss->extra_given[HYPAS_X_TARGET_PERI_ALT_M]) {
+        *peri = apo;
+    } else if (*peri > apo) {
+        error_at(section, ss->extra_at[HYPAS_X_TARGET_PERI_ALT_M], "target.periapsis_alt_m",
+                 "above the apoapsis altitude");
+    }
+}
+
+static void npc_load(const scn_map_t *section, scenario_t *out, scenario_slot_t *ss)
+{
+    npc_config_t *n = &out->fsw.table.guidance.npc;
+    double div = out->fsw.frame_hz / ss->extra[NPC_X_RATE_HZ];
+    uint32_t divisor = (uint32_t)llround(div);
+    if (out->fsw.frame_hz > 0.0 && (fabs(div - round(div)) > 1e-9 || divisor < 1u)) {
+        error_at(section, ss->extra_at[NPC_X_RATE_HZ], "rate_hz", "must divide fsw.frame_hz");
+        divisor = 1u;
+    }
+    out->fsw.table.core.guidance_divisor = divisor;
+    if (ss->extra_given[NPC_X_CL] != ss->extra_given[NPC_X_CD]) {
+        int k = ss->extra_given[NPC_X_CL] ? NPC_X_CL : NPC_X_CD;
+        scenario_loc_t at = ss->extra_at[k];
+        scn_error_line(section->ctx, at.line, at.col, section->path,
+                       "cl and cd go together (a constant FSW aero table)");
+    }
+    n->est_accel_min_mps2 = ss->extra[NPC_X_EST_ACCEL_MIN_G] * n->ggo_mps2;
+    n->n_eng = ss->extra_given[NPC_X_GTVAC_N] ? 1u : 0u;
+    n->gtvac_n[0] = (float)ss->extra[NPC_X_GTVAC_N];
+    n->gispv_s[0] = (float)ss->extra[NPC_X_GISPV_S];
+    n->gaexit_m2[0] = (float)ss->extra[NPC_X_GAEXIT_M2];
+}
+
+static int npc_setup(plant_setup_t *ps, scenario_slot_t *ss, char *err, size_t err_len)
+{
+    (void)err;
+    (void)err_len;
+    scn_npc_tables(ps, ss, &ps->scenario.fsw.table.guidance.npc);
+    return 0;
+}
+
+static const module_hooks_t HOOKS[] = {
+    {EDL_MODULE_GRAVITY_TURN, gravity_turn_load, NULL},
+    {EDL_MODULE_HYPAS, hypas_load, NULL},
+    {EDL_MODULE_NPC, npc_load, npc_setup},
+};
+
+static const module_hooks_t *hooks_of(uint16_t id)
+{
+    for (size_t i = 0u; i < sizeof HOOKS / sizeof HOOKS[0]; i++) {
+        if (HOOKS[i].id == id) {
+            return &HOOKS[i];
+        }
+    }
+    return NULL;
+}
+
+void scn_modules_load(const scn_map_t *section, scenario_t *out, edl_slot_t slot)
+{
+    scenario_slot_t *ss = &out->fsw.slot[slot];
+    const module_hooks_t *h = ss->module != NULL ? hooks_of(ss->module->id) : NULL;
+    if (h != NULL && h->load != NULL) {
+        h->load(section, out, ss);
+    }
+}
+
+int scn_modules_setup(plant_setup_t *ps, char *err, size_t err_len)
+{
+    for (uint32_t slot = 0u; slot < EDL_SLOT_COUNT; slot++) {
+        scenario_slot_t *ss = &ps->scenario.fsw.slot[slot];
+        const module_hooks_t *h = ss->module != NULL ? hooks_of(ss->module->id) : NULL;
+        if (h != NULL && h->setup != NULL && h->setup(ps, ss, err, err_len) != 0) {
+            return -1;
+        }
+    }
+    return 0;
+}
