@@ -34,6 +34,8 @@ typedef struct {
     int16_t ge_field;    /* the value must be >= this field of the block (-1: none) */
     int16_t le_field;    /* the value must be <= this field of the block (-1: none) */
     double lo, hi;       /* allowed range, SI (every element of an array) */
+    int16_t enum_lo;     /* enumerations: the value v is allowed if bit (v - enum_lo) of */
+    uint32_t enum_mask;  /* enum_mask is set (0: not an enumeration) */
 } edl_field_t;
 
 /* The slots of the partition: one module each at most (docs/design.md §5). */

@@ -53,6 +53,7 @@ typedef struct {
     uint8_t flags;      /* extras: EDL_F_* */
     const char *report; /* the report's mnemonic, "" if none */
     const char *doc;
+    const char *check; /* what the module's config_check asks of the field, "" if nothing */
 } edl_key_t;
 
 typedef struct {

@@ -80,7 +80,12 @@ static int in_range(double v, const edl_field_t *f)
 {
     int lo_ok = (f->flags & EDL_F_LO_OPEN) != 0u ? v > f->lo : v >= f->lo;
     int hi_ok = (f->flags & EDL_F_HI_OPEN) != 0u ? v < f->hi : v <= f->hi;
-    return isfinite(v) && lo_ok && hi_ok;
+    if (!(isfinite(v) && lo_ok && hi_ok)) {
+        return 0;
+    }
+    double bit = v - (double)f->enum_lo; /* in [0, 31] once within the range */
+    return f->enum_mask == 0u || (bit == floor(bit) && bit >= 0.0 && bit < 32.0 &&
+                                  (f->enum_mask & (1u << (uint32_t)bit)) != 0u);
 }
 
 int fsw_field_valid(const edl_block_t *b, const void *config, uint16_t k)
@@ -281,6 +286,7 @@ static fsw_table_status_t get_block(byte_reader_t *r, fsw_table_t *t, uint32_t i
     return r->overflow != 0 ? fsw_table_status(FSW_TABLE_E_SIZE) : fsw_block_validate(b, config);
 }
 
+/* Magic, format version and length; the block count is read for after the CRC. */
 static fsw_table_status_t check_header(byte_reader_t *r, size_t len, uint32_t *blocks)
 {
     if (byte_get_u32(r) != FSW_TABLE_MAGIC) {
@@ -297,8 +303,7 @@ static fsw_table_status_t check_header(byte_reader_t *r, size_t len, uint32_t *b
         return fsw_table_status(FSW_TABLE_E_SIZE);
     }
     *blocks = byte_get_u32(r);
-    return fsw_table_status(*blocks >= 1u && *blocks <= FSW_TABLE_BLOCKS_MAX ? FSW_TABLE_OK
-                                                                             : FSW_TABLE_E_LAYOUT);
+    return fsw_table_status(FSW_TABLE_OK);
 }
 
 fsw_table_status_t fsw_table_decode(const uint8_t *image, size_t len, fsw_table_t *t)
@@ -314,6 +319,9 @@ fsw_table_status_t fsw_table_decode(const uint8_t *image, size_t len, fsw_table_
     if (s.code == FSW_TABLE_OK &&
         crc32_compute(image, len - FSW_TABLE_CRC_BYTES) != fsw_table_image_crc(image, len)) {
         s = fsw_table_status(FSW_TABLE_E_CRC);
+    }
+    if (s.code == FSW_TABLE_OK && (blocks < 1u || blocks > FSW_TABLE_BLOCKS_MAX)) {
+        s = fsw_table_status(FSW_TABLE_E_LAYOUT);
     }
     for (uint32_t i = 0u; s.code == FSW_TABLE_OK && i < blocks; i++) {
         s = get_block(&r, t, i);

@@ -135,6 +135,7 @@ class Field:
         self.is_bool = bool(d.get("bool", False))
         self.report = d.get("report", "")
         self.doc = d.get("doc", "")
+        self.check = d.get("check", "")  # what the module's own check asks of it, in words
         self.count_field_name = d.get("count")
         self.ge_name, self.le_name = d.get("ge"), d.get("le")
         self.open = d.get("open", "")
@@ -562,6 +563,20 @@ def flags_of(f):
             "both": "EDL_F_LO_OPEN | EDL_F_HI_OPEN"}[f.open]
 
 
+def enum_mask(f):
+    """(lowest value, bit mask of the allowed values) of an enumerated or boolean field."""
+    values = f.values if f.enum is not None else ([0, 1] if f.is_bool else None)
+    if values is None:
+        return 0, 0
+    lo = min(values)
+    if max(values) - lo > 31:
+        fail(f.where, "enumeration values must lie within 32 consecutive integers")
+    mask = 0
+    for v in values:
+        mask |= 1 << (v - lo)
+    return lo, mask
+
+
 def gen_table_desc_c(core, mods):
     o = [header_comment("fsw/core/core.toml and the module descriptions",
                         "Descriptors of the FSW table blocks for the table codec (embedded-safe)."),
@@ -571,9 +586,10 @@ def gen_table_desc_c(core, mods):
             continue
         o.append(f"static const edl_field_t {m.upper}_FIELDS[{m.upper}_F_COUNT] = {{")
         for f in m.fields:
+            lo, mask = enum_mask(f)
             o.append(f"    {{offsetof({m.config_type}, {f.name}), {TYPES[f.base][3]}, {flags_of(f)}, "
                      f"{f.count}u, {f.count_field}, {f.ge_field}, {f.le_field}, {c_double(f.lo)}, "
-                     f"{c_double(f.hi)}}},")
+                     f"{c_double(f.hi)}, {lo}, 0x{mask:08X}u}},")
         o.append("};\n")
     o.append("const edl_block_t EDL_BLOCKS[] = {")
     for m in [core] + mods:
@@ -600,7 +616,8 @@ def key_entry(m, f, extra):
     key = c_str(f.key) if f.key else "NULL"
     return (f"    {{{c_str(f.name)}, {key}, {c_str(f.unit)}, {c_double(f.scale)}, {f.key_kind}, "
             f"{f.default_kind}, {c_double(f.default_si)}, {ref}, {off}, {enum_names}, {enum_values}, "
-            f"{c_double(f.lo)}, {c_double(f.hi)}, {flags_of(f)}, {c_str(f.report)}, {c_str(f.doc)}}},")
+            f"{c_double(f.lo)}, {c_double(f.hi)}, {flags_of(f)}, {c_str(f.report)}, {c_str(f.doc)}, "
+            f"{c_str(f.check)}}},")
 
 
 def gen_host_ids_h(mods):

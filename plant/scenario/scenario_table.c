@@ -190,7 +190,8 @@ static int check_table(const plant_setup_t *ps, messages_t *m)
         if (mod != NULL && mod->id == s.block_id && s.field >= 0) {
             char at[SCENARIO_PATH_MAX + SCENARIO_KEYPATH_MAX + 64];
             where(ps, slot, (uint16_t)s.field, at, sizeof at);
-            say(m, "%s: refused by the %s check (%s)\n", at, mod->title, mod->keys[s.field].doc);
+            const edl_key_t *k = &mod->keys[s.field];
+            say(m, "%s: %s\n", at, k->check[0] ? k->check : "refused by the module's own check");
             s = fsw_table_status(FSW_TABLE_OK);
         }
     }

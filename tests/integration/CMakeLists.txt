@@ -23,7 +23,9 @@ if(EDL_WITH_DDS)
     ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
 endif()
 add_test(NAME integration_fsw_symbols
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_fsw_symbols.sh $<TARGET_FILE:edl_fsw> $<TARGET_FILE:edl_fswlib>)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_fsw_symbols.sh $<TARGET_FILE:edl_fsw>
+    $<TARGET_FILE:edl_fswlib> $<TARGET_FILE:edl_idl_core> $<TARGET_FILE:edl_rt_core>
+    $<TARGET_FILE:edl_bus_core>)
 add_test(NAME integration_atmos_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_atmos_cli.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

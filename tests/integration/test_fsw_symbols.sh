@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Embedded discipline of the FSW partition (DESIGN §5), checked on the built code rather than
-# by reading it: the partition libraries (edl_fsw, edl_fswlib; not fsw/app) may import only
-# libm functions and memcpy/memset/memcmp (plus the sanitizer runtime in sanitizer builds).
+# Embedded discipline of the FSW partition (docs/design.md §5), checked on the built code rather
+# than by reading it: what an FSW target links (the partition edl_fsw, edl_fswlib, the table codec
+# edl_idl_core, the portable executive edl_rt_core and the FSW side of the lockstep protocol
+# edl_bus_core; not fsw/app) may import only libm functions and memcpy/memset/memcmp (plus the
+# sanitizer runtime in sanitizer builds).
 # Any malloc, stdio, POSIX or OS symbol fails the test.
 # usage: test_fsw_symbols.sh LIB.a [LIB.a ...]
 set -u

@@ -26,7 +26,7 @@
 #include "bus.h"
 #include "crc32.h"
 #include "fsw_app.h"
-#include "fsw_config.h"
+#include "edl_table.h"
 #include "lockstep.h"
 
 #define DOMAIN    117u
@@ -84,8 +84,8 @@ static void fsw_join(fsw_proc_t *f)
 
 static size_t good_table(uint8_t *image, size_t cap)
 {
-    fsw_config_t cfg = edl_test_constant_bank_table(PERIOD_NS, TLM_DIV, BANK_RAD, ALPHA_RAD);
-    size_t len = fsw_config_encode(&cfg, image, cap);
+    fsw_table_t cfg = edl_test_constant_bank_table(PERIOD_NS, TLM_DIV, BANK_RAD, ALPHA_RAD);
+    size_t len = fsw_table_encode(&cfg, image, cap);
     assert_true(len > 0u);
     return len;
 }
@@ -192,7 +192,7 @@ static void test_lockstep_over_dds(void **state)
     lockstep_plant_t lp;
     lockstep_timing_t t = timing();
     lockstep_plant_init(&lp, plant, 0xD05u, &t);
-    uint8_t table[FSW_CONFIG_IMAGE_MAX];
+    uint8_t table[FSW_TABLE_IMAGE_MAX];
     size_t len = good_table(table, sizeof table);
     assert_int_equal(lockstep_plant_start(&lp, table, len), LOCKSTEP_OK);
     uint32_t tlm_frames = 0u;
@@ -233,7 +233,7 @@ static void test_foreign_and_stale_samples_ignored(void **state)
     lockstep_plant_t lp;
     lockstep_timing_t t = timing();
     lockstep_plant_init(&lp, plant, run, &t);
-    uint8_t table[FSW_CONFIG_IMAGE_MAX];
+    uint8_t table[FSW_TABLE_IMAGE_MAX];
     size_t len = good_table(table, sizeof table);
     assert_int_equal(lockstep_plant_start(&lp, table, len), LOCKSTEP_OK);
     fsw_commands_t cmd;
@@ -287,7 +287,7 @@ static void check_table_rejected(bool truncate)
     bus_t *plant = open_end(BUS_ROLE_PLANT);
     bus_msg_t hello = raw_hello(plant, run, BUS_PROTOCOL_VERSION);
     assert_int_equal(hello.body.hello.protocol_version, BUS_PROTOCOL_VERSION);
-    uint8_t table[FSW_CONFIG_IMAGE_MAX];
+    uint8_t table[FSW_TABLE_IMAGE_MAX];
     size_t len = good_table(table, sizeof table);
     uint32_t crc = crc32_compute(table, len);
     size_t sent_len = len;
@@ -297,7 +297,7 @@ static void check_table_rejected(bool truncate)
         table[17] ^= 0x04u;
     }
     bus_table_ack_t ack = raw_table(plant, run, table, sent_len, crc);
-    assert_int_not_equal(ack.status, FSW_CONFIG_OK);
+    assert_int_not_equal(ack.status, FSW_TABLE_OK);
     assert_int_not_equal(ack.table_crc, crc);
     assert_int_equal(ack.table_crc, crc32_compute(table, sent_len));
 
@@ -340,7 +340,9 @@ static void test_plant_of_other_version_refused(void **state)
     fsw_join(&f);
     bus_close(plant);
     assert_int_equal(f.res.exit_code, 1);
-    assert_non_null(strstr(f.res.message, "protocol version 2"));
+    char want[48];
+    snprintf(want, sizeof want, "protocol version %u", BUS_PROTOCOL_VERSION + 1u);
+    assert_non_null(strstr(f.res.message, want));
     assert_non_null(strstr(f.res.message, "refusing to run"));
 }
 
@@ -372,7 +374,7 @@ static void test_fsw_of_other_version_refused(void **state)
     lockstep_plant_t lp;
     lockstep_timing_t t = timing();
     lockstep_plant_init(&lp, plant, 0x0DDu, &t);
-    uint8_t table[FSW_CONFIG_IMAGE_MAX];
+    uint8_t table[FSW_TABLE_IMAGE_MAX];
     size_t len = good_table(table, sizeof table);
     assert_int_equal(lockstep_plant_start(&lp, table, len), LOCKSTEP_E_REJECTED);
     assert_non_null(strstr(lp.error, "dds"));
@@ -394,16 +396,19 @@ static void test_table_of_other_version_refused(void **state)
     lockstep_plant_t lp;
     lockstep_timing_t t = timing();
     lockstep_plant_init(&lp, plant, 0x7AB1Eu, &t);
-    uint8_t table[FSW_CONFIG_IMAGE_MAX];
+    uint8_t table[FSW_TABLE_IMAGE_MAX];
     size_t len = good_table(table, sizeof table);
-    table[4] = (uint8_t)(FSW_CONFIG_VERSION + 1u); /* version field, little-endian */
+    table[4] = (uint8_t)(FSW_TABLE_FORMAT_VERSION + 1u); /* format version, little-endian */
     uint32_t crc = crc32_compute(table, len - 4u);
     for (int i = 0; i < 4; i++) {
         table[len - 4u + (size_t)i] = (uint8_t)(crc >> (8 * i));
     }
     assert_int_equal(lockstep_plant_start(&lp, table, len), LOCKSTEP_E_REJECTED);
     assert_non_null(strstr(lp.error, "rejected its table"));
-    assert_non_null(strstr(lp.error, "version"));
+    char want[80];
+    snprintf(want, sizeof want, "table format version %u, this FSW knows version %u",
+             FSW_TABLE_FORMAT_VERSION + 1u, FSW_TABLE_FORMAT_VERSION);
+    assert_non_null(strstr(lp.error, want));
     assert_int_equal(lockstep_plant_stop(&lp, BUS_STOP_FAILED), LOCKSTEP_OK);
     fsw_join(&f);
     bus_close(plant);

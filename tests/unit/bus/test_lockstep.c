@@ -25,7 +25,8 @@
 
 #include "bus.h"
 #include "fsw_app.h"
-#include "fsw_config.h"
+#include "crc32.h"
+#include "edl_table.h"
 #include "lockstep.h"
 
 #define PERIOD_NS            100000000LL /* 10 Hz base frame */
@@ -36,7 +37,7 @@
 #define REPLY_NS             20000000LL /* 20 ms per attempt */
 #define MAX_RESENDS          2u
 #define FRAMES               20u
-#define IMAGE_BYTES_EXPECTED 1372u /* the FSW table image (tests/unit/fsw/test_fsw_config.c) */
+#define IMAGE_BYTES_EXPECTED 104u /* the constant-bank table (tests/unit/fsw/test_fsw_table.c) */
 
 typedef struct {
     bus_t *plant_end;
@@ -44,9 +45,9 @@ typedef struct {
     fsw_app_t app;
     fsw_app_result_t result;
     lockstep_plant_t lp;
-    uint8_t table[FSW_CONFIG_IMAGE_MAX];
+    uint8_t table[FSW_TABLE_IMAGE_MAX];
     size_t table_len;
-    fsw_config_t cfg;
+    fsw_table_t cfg;
     uint32_t drop_answers; /* the pump discards this many rounds of FSW answers */
 } rig_t;
 
@@ -57,7 +58,7 @@ static int64_t now_ns(void)
     return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
 }
 
-static fsw_config_t table_config(void)
+static fsw_table_t table_config(void)
 {
     return edl_test_constant_bank_table(PERIOD_NS, TLM_DIV, BANK_RAD, ALPHA_RAD);
 }
@@ -97,7 +98,7 @@ static int rig_setup(void **state)
     }
     *state = r;
     r->cfg = table_config();
-    r->table_len = fsw_config_encode(&r->cfg, r->table, sizeof r->table);
+    r->table_len = fsw_table_encode(&r->cfg, r->table, sizeof r->table);
     fsw_app_init(&r->app, r->fsw_end, 0u, &r->result);
     lockstep_timing_t timing = {REPLY_NS, MAX_RESENDS, 200000000LL};
     lockstep_plant_init(&r->lp, r->plant_end, RUN_ID, &timing);
@@ -180,12 +181,12 @@ static void test_handshake_and_frames(void **state)
 {
     rig_t *r = *state;
     start_ok(r);
-    assert_true(r->app.configured);
-    assert_int_equal(r->app.run_id, RUN_ID);
-    /* The partition holds the table as sent: re-encoded, it is the same image byte for byte
+    assert_true(r->app.core.configured);
+    assert_int_equal(r->app.core.run_id, RUN_ID);
+    /* The FSW holds the table as sent: re-encoded, it is the same image byte for byte
      * (compared as images because the struct has padding). */
-    uint8_t again[FSW_CONFIG_IMAGE_MAX];
-    assert_int_equal(fsw_config_encode(&r->app.partition.cfg, again, sizeof again), r->table_len);
+    uint8_t again[FSW_TABLE_IMAGE_MAX];
+    assert_int_equal(fsw_table_encode(&r->app.table, again, sizeof again), r->table_len);
     assert_memory_equal(again, r->table, r->table_len);
     for (uint32_t k = 0u; k < FRAMES; k++) {
         frame_ok(r, k);
@@ -197,7 +198,7 @@ static void test_handshake_and_frames(void **state)
     /* Hello + TableAck + one Commands per frame + FswTelemetry on frames 0, 4, ..., 16: the
      * plant received exactly these, so no answer was duplicated or discarded on the way. */
     assert_int_equal(bus_stats(r->plant_end).received, 2u + FRAMES + FRAMES / TLM_DIV);
-    /* One Hello + 29 48-byte segments of the table + one Sensors per frame. */
+    /* One Hello + 3 48-byte segments of the table + one Sensors per frame. */
     assert_int_equal(r->table_len, IMAGE_BYTES_EXPECTED);
     assert_int_equal(bus_stats(r->plant_end).sent,
                      1u + (IMAGE_BYTES_EXPECTED + 47u) / 48u + FRAMES);
@@ -256,7 +257,7 @@ static void test_resent_sensors_answered_from_cache(void **state)
     assert_int_equal(r->result.resent_commands, 1u);
     assert_int_equal(r->result.frames, TLM_DIV + 1u);
     assert_int_equal(r->app.partition.frame, TLM_DIV + 1u);
-    assert_int_equal(r->app.next_seq, TLM_DIV + 1u);
+    assert_int_equal(r->app.core.next_seq, TLM_DIV + 1u);
     frame_ok(r, TLM_DIV + 1u); /* and the run goes on in step */
     assert_int_equal(r->app.partition.frame, TLM_DIV + 2u);
     assert_int_equal(r->result.resent_commands, 1u);
@@ -270,9 +271,9 @@ static void test_corrupted_table_rejected(void **state)
     assert_int_equal(st, LOCKSTEP_E_REJECTED);
     assert_non_null(strstr(r->lp.error, "CRC"));
     char status[32];
-    snprintf(status, sizeof status, "status %u", (unsigned)FSW_CONFIG_E_CRC);
+    snprintf(status, sizeof status, "status %u", (unsigned)FSW_TABLE_E_CRC);
     assert_non_null(strstr(r->lp.error, status)); /* rejected for the CRC, not another check */
-    assert_false(r->app.configured);
+    assert_false(r->app.core.configured);
     /* An unconfigured FSW does not answer frames: the plant gets a timeout, not commands. */
     fsw_commands_t cmd;
     fsw_telemetry_t tlm;
@@ -369,6 +370,67 @@ static void test_fsw_sees_closed_plant(void **state)
     assert_non_null(strstr(r->result.message, "inproc"));
 }
 
+/* A table whose constant-bank block has a version this FSW does not know, well sealed: the
+ * FSW refuses it and the plant's message names the block and both versions. */
+static void test_block_version_named(void **state)
+{
+    rig_t *r = *state;
+    size_t at = 16u + 56u + 2u; /* the constant-bank block's version field */
+    r->table[at] = (uint8_t)(CONSTANT_BANK_BLOCK_VERSION + 1u);
+    uint32_t crc = crc32_compute(r->table, r->table_len - 4u);
+    for (int i = 0; i < 4; i++) {
+        r->table[r->table_len - 4u + (size_t)i] = (uint8_t)(crc >> (8 * i));
+    }
+    assert_int_equal(lockstep_plant_start(&r->lp, r->table, r->table_len), LOCKSTEP_E_REJECTED);
+    char want[96];
+    snprintf(want, sizeof want, "block constant_bank (id %u) version %u, this FSW knows version %u",
+             EDL_MODULE_CONSTANT_BANK, CONSTANT_BANK_BLOCK_VERSION + 1u,
+             CONSTANT_BANK_BLOCK_VERSION);
+    if (strstr(r->lp.error, want) == NULL) {
+        fail_msg("%s", r->lp.error);
+    }
+    assert_false(r->app.core.configured);
+}
+
+/* Segments that cannot belong to the table they announce (an index past its segment count, a
+ * count or length that disagree with its size) are counted and dropped; they can neither
+ * complete a table nor keep a real one from completing. */
+static void test_bad_segments_dropped(void **state)
+{
+    rig_t *r = *state;
+    bus_msg_t m;
+    memset(&m, 0, sizeof m);
+    m.type = BUS_MSG_TABLE_LOAD;
+    m.header.run_id = RUN_ID;
+    bus_table_load_t *tl = &m.body.table_load;
+    tl->table_len = (uint32_t)r->table_len;
+    tl->table_crc = crc32_compute(r->table, r->table_len);
+    tl->segment_count = 3u;
+    tl->segment_index = 5u; /* beyond the 3 segments of a 104-byte table */
+    tl->segment_len = 48u;
+    /* adopt the run first: the FSW ignores everything until a plant says Hello */
+    bus_msg_t hello;
+    memset(&hello, 0, sizeof hello);
+    hello.type = BUS_MSG_HELLO;
+    hello.header.run_id = RUN_ID;
+    hello.body.hello.role = BUS_ROLE_PLANT;
+    hello.body.hello.protocol_version = BUS_PROTOCOL_VERSION;
+    assert_int_equal(bus_send(r->plant_end, &hello), BUS_OK);
+    assert_int_equal(bus_send(r->plant_end, &m), BUS_OK);
+    tl->segment_index = 1u;
+    tl->segment_count = 4u; /* a count that does not match 104 bytes */
+    assert_int_equal(bus_send(r->plant_end, &m), BUS_OK);
+    tl->segment_count = 3u;
+    tl->segment_len = 40u; /* a middle segment is full */
+    assert_int_equal(bus_send(r->plant_end, &m), BUS_OK);
+    fsw_pump(r);
+    assert_int_equal(r->result.counters.unexpected, 3u);
+    while (bus_recv(r->plant_end, &m, 0) == BUS_OK) { /* the FSW's Hello */
+    }
+    start_ok(r); /* the real table still completes */
+    frame_ok(r, 0u);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -383,6 +445,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_closed_fsw_is_a_bus_error, rig_setup, rig_teardown),
         cmocka_unit_test_setup_teardown(test_stop_ends_fsw_cleanly, rig_setup, rig_teardown),
         cmocka_unit_test_setup_teardown(test_fsw_sees_closed_plant, rig_setup, rig_teardown),
+        cmocka_unit_test_setup_teardown(test_block_version_named, rig_setup, rig_teardown),
+        cmocka_unit_test_setup_teardown(test_bad_segments_dropped, rig_setup, rig_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -27,25 +27,35 @@ static inline void edl_test_load_planet(const char *name, planet_t *p)
 #endif
 
 #ifdef EDL_TEST_WITH_FSW_CONFIG
-#include "fsw_config.h"
+#include "edl_blocks.h"
 
-static inline fsw_config_t edl_test_constant_bank_table(int64_t period_ns, uint32_t tlm_divisor,
-                                                        double bank_rad, double alpha_rad)
+/* Core block of the Mars ellipsoid with the given frame, telemetry divisor and guidance every
+ * frame. */
+static inline fsw_core_config_t edl_test_core(int64_t period_ns, uint32_t tlm_divisor)
 {
-    fsw_config_t c;
+    fsw_core_config_t c;
     memset(&c, 0, sizeof c);
     c.frame_period_ns = period_ns;
     c.telemetry_divisor = tlm_divisor;
-    c.guidance_mode = (uint32_t)FSW_GUIDANCE_CONSTANT_BANK;
     c.guidance_divisor = 1u;
-    c.bank_cmd_rad = bank_rad;
-    c.alpha_cmd_rad = alpha_rad;
-    c.controller_mode = (uint32_t)FSW_CONTROLLER_PERFECT;
     c.eq_radius_m = 3396190.0;
     c.polar_radius_m = 3376200.0;
     c.omega_radps = 7.088218e-5;
     c.g0_mps2 = 9.80665;
     return c;
+}
+
+/* A table flying constant bank and alpha with the perfect controller. */
+static inline fsw_table_t edl_test_constant_bank_table(int64_t period_ns, uint32_t tlm_divisor,
+                                                       double bank_rad, double alpha_rad)
+{
+    fsw_table_t t;
+    memset(&t, 0, sizeof t);
+    t.core = edl_test_core(period_ns, tlm_divisor);
+    t.module[EDL_SLOT_GUIDANCE] = EDL_MODULE_CONSTANT_BANK;
+    t.guidance.constant_bank.bank_rad = bank_rad;
+    t.guidance.constant_bank.alpha_rad = alpha_rad;
+    return t;
 }
 #endif
 

@@ -32,7 +32,7 @@
 
 static const ellipsoid_t MARS = {3396190.0, 3376200.0};
 
-static fsw_config_t table(void)
+static fsw_table_t table(void)
 {
     return edl_test_constant_bank_table(PERIOD_NS, TLM_DIV, BANK_RAD, ALPHA_RAD);
 }
@@ -66,7 +66,7 @@ static fsw_sensors_t sample_at(double lat_rad, double lon_rad, double alt_m)
 
 static void init_ok(fsw_partition_t *p)
 {
-    fsw_config_t c = table();
+    fsw_table_t c = table();
     assert_int_equal(fsw_init(p, &c), FSW_OK);
 }
 
@@ -87,8 +87,8 @@ static void test_step_before_init(void **state)
     bool due = false;
     assert_int_equal(fsw_step(&p, &s, &cmd, &tlm, &due), FSW_E_NOT_READY);
     /* A rejected table leaves the partition unconfigured as well. */
-    fsw_config_t bad = table();
-    bad.frame_period_ns = 0;
+    fsw_table_t bad = table();
+    bad.core.frame_period_ns = 0;
     assert_int_equal(fsw_init(&p, &bad), FSW_E_CONFIG);
     assert_int_equal(fsw_step(&p, &s, &cmd, &tlm, &due), FSW_E_NOT_READY);
     init_ok(&p);
@@ -228,6 +228,17 @@ static void test_nan_first_frame_reports_fault(void **state)
     assert_true(isfinite(cmd.bank_rad) && isfinite(cmd.bank_rate_radps));
 }
 
+static bank_controller_config_t perfect_config(double frame_s)
+{
+    bank_controller_config_t c;
+    memset(&c, 0, sizeof c);
+    c.mode = FSW_CONTROLLER_PERFECT;
+    c.frame_s = frame_s;
+    c.dt_s = frame_s;
+    c.substeps = 1u;
+    return c;
+}
+
 /* Perfect controller: bank follows the command, rate = wrap(cmd_k - cmd_{k-1}) / dt. The
  * differences carry ~1e-15 rad of rounding (fmod is exact), ~1e-14 rad/s after / 0.1 s, so
  * 1e-9 rad/s is loose; an unwrapped -340 deg step would be off by 62.8 rad/s. */
@@ -236,8 +247,7 @@ static void test_perfect_controller_wraps(void **state)
     (void)state;
     const double dt_s = 0.1;
     bank_controller_state_t bc;
-    fsw_config_t t = table();
-    bank_controller_config_t cc = bank_controller_config(&t);
+    bank_controller_config_t cc = perfect_config(dt_s);
     assert_int_equal(bank_controller_init(&bc, &cc), 0);
     bank_controller_step(&bc, 170.0 * DEG2RAD);
     assert_true(bc.bank_rate_radps == 0.0); /* no previous frame: no rate */
@@ -256,7 +266,7 @@ static void test_perfect_controller_wraps(void **state)
     assert_true(bc.bank_rate_radps == 0.0);
     cc.frame_s = 0.0;
     assert_int_equal(bank_controller_init(&bc, &cc), -1);
-    cc = bank_controller_config(&t);
+    cc = perfect_config(dt_s);
     cc.mode = (fsw_controller_mode_t)7;
     assert_int_equal(bank_controller_init(&bc, &cc), -1);
 }

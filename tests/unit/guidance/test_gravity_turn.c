@@ -124,22 +124,22 @@ static void test_linear_profile_vertical(void **state)
     assert_true(fabs(p.distance_m) < 1e-9);
 }
 
-static fsw_config_t gt_table(uint32_t mode, double vtarg)
+#define G0 9.80665 /* standard gravity of Isp (CGPM 1901) */
+
+static gravity_turn_config_t gt_table(uint32_t mode, double vtarg)
 {
-    fsw_config_t c;
+    gravity_turn_config_t c;
     memset(&c, 0, sizeof c);
-    c.terminal_mode = (uint32_t)FSW_TERMINAL_GRAVITY_TURN;
-    c.gt_mode = mode;
-    c.gt_g_mps2 = G_MARS;
-    c.gt_htarg_m = 20.0;
-    c.gt_vtarg_mps = vtarg;
-    c.gt_isp_s = 360.0;
-    c.gt_min_thrust_n = 0.0;
-    c.gt_max_thrust_n = 3.0e6;
-    c.gt_profile_c0 = 3.0; /* T/W */
-    c.gt_thrust_type = (uint32_t)FSW_GT_TYPE_THRUST_TO_WEIGHT;
-    c.gt_arm_velocity_mps = 1000.0;
-    c.g0_mps2 = 9.80665;
+    c.mode = mode;
+    c.g_mps2 = G_MARS;
+    c.htarg_m = 20.0;
+    c.vtarg_mps = vtarg;
+    c.isp_s = 360.0;
+    c.min_thrust_n = 0.0;
+    c.max_thrust_n = 3.0e6;
+    c.profile_c0 = 3.0; /* T/W */
+    c.thrust_type = (uint32_t)FSW_GT_TYPE_THRUST_TO_WEIGHT;
+    c.arm_velocity_mps = 1000.0;
     return c;
 }
 
@@ -161,27 +161,27 @@ static nav_state_t flat_nav(double v, double psi, double h, double m)
 static void test_execute_matches_quadratic(void **state)
 {
     (void)state;
-    fsw_config_t c = gt_table(FSW_GT_EXECUTE, 0.0);
+    gravity_turn_config_t c = gt_table(FSW_GT_EXECUTE, 0.0);
     gravity_turn_state_t st;
-    assert_int_equal(gravity_turn_init(&st, &c), 0);
+    assert_int_equal(gravity_turn_init(&st, &c, G0), 0);
     const double v = 400.0, psi = 0.8, h = 2520.0, m = 50000.0, g = G_MARS;
     gravity_turn_output_t out;
     nav_state_t nav = flat_nav(v, psi, h, m);
     gravity_turn_step(&st, &nav, 0.1, &out);
-    double hh = h - c.gt_htarg_m;
+    double hh = h - c.htarg_m;
     double qa = 8 * g * hh, qb = -4 * v * v * cos(psi),
            qc = -(8 * g * hh + v * v * (3 + cos(2 * psi)));
     double n = (-qb + sqrt(qb * qb - 4 * qa * qc)) / (2 * qa);
     assert_true(out.engine_on && out.mode == FSW_GT_EXECUTE);
     print_message("  n %.12f, quadratic root %.12f\n", out.thrust_cmd_n / (m * g), n);
     assert_true(fabs(out.thrust_cmd_n / (m * g) - n) < 1e-9 * n);
-    assert_true(fabs(out.eta - n * m * g / c.gt_max_thrust_n) < 1e-12);
+    assert_true(fabs(out.eta - n * m * g / c.max_thrust_n) < 1e-12);
     /* GT_THRUST_TYPE thrust-to-mass: the profile value 3 g [m/s^2] is the same nominal
      * profile as thrust-to-weight 3, so the nominal prediction is identical. */
     gravity_turn_output_t tw = out;
-    c.gt_thrust_type = (uint32_t)FSW_GT_TYPE_THRUST_TO_MASS;
-    c.gt_profile_c0 = 3.0 * G_MARS;
-    assert_int_equal(gravity_turn_init(&st, &c), 0);
+    c.thrust_type = (uint32_t)FSW_GT_TYPE_THRUST_TO_MASS;
+    c.profile_c0 = 3.0 * G_MARS;
+    assert_int_equal(gravity_turn_init(&st, &c, G0), 0);
     gravity_turn_step(&st, &nav, 0.1, &out);
     assert_true(fabs(out.alt_loss_m - tw.alt_loss_m) < 1e-9 * tw.alt_loss_m);
 }
@@ -193,9 +193,9 @@ static void test_execute_matches_quadratic(void **state)
 static void test_closed_loop_flat(void **state)
 {
     (void)state;
-    fsw_config_t c = gt_table(FSW_GT_PREDICT, 2.5);
+    gravity_turn_config_t c = gt_table(FSW_GT_PREDICT, 2.5);
     gravity_turn_state_t st;
-    assert_int_equal(gravity_turn_init(&st, &c), 0);
+    assert_int_equal(gravity_turn_init(&st, &c, G0), 0);
     double v = 480.0, psi = 70.0 * PI / 180.0, h = 12000.0, m = 50000.0, g = G_MARS, dt = 0.1;
     double eta_max = 0.0, ignition_h = 0.0;
     gravity_turn_output_t out = {0};
@@ -218,7 +218,7 @@ static void test_closed_loop_flat(void **state)
             h -= v * cos(psi) * hs;
             v += dv * hs;
             psi += dpsi * hs;
-            m -= a_t * m / (c.g0_mps2 * c.gt_isp_s) * hs;
+            m -= a_t * m / (G0 * c.isp_s) * hs;
             a_t = out.engine_on ? out.thrust_cmd_n / m : 0.0;
         }
     }

@@ -25,31 +25,26 @@
 #define GM_TITAN 8.978e12 /* m^3/s^2 */
 #define R_TITAN  2575000.0
 
-static fsw_config_t hp_table(void)
+static hypas_config_t hp_table(void)
 {
-    fsw_config_t c;
+    hypas_config_t c;
     memset(&c, 0, sizeof c);
-    c.frame_period_ns = 100000000;
-    c.guidance_divisor = 1u;
-    c.guidance_mode = (uint32_t)FSW_GUIDANCE_HYPAS;
-    c.eq_radius_m = R_TITAN;
-    c.polar_radius_m = R_TITAN;
-    c.hp_bnkdir = 1;
-    c.hp_hsguid_m = 40000.0;
-    c.hp_lift_drag = 0.25;
-    c.hp_beta_kgm2 = 90.0;
-    c.hp_gm_m3s2 = GM_TITAN;
-    c.hp_target_apo_radius_m = R_TITAN + 1.7e6;
-    c.hp_capture_decel_mps2 = 0.05;
-    c.hp_cos_ref = -0.75;
-    c.hp_gain_drag = 3.0;
-    c.hp_gain_hdot = 30.0;
-    c.hp_gain_hdot_exit = 30.0;
-    c.hp_rho_gain = 1.0;
-    c.hp_hs_dh_min_m = 1000.0;
-    c.hp_bank_max_rad = PI;
-    c.hp_corridor_c0_rad = 0.5 * D2R;
-    c.hp_corridor_c1_radpmps = 0.3 * D2R / 1000.0;
+    c.bnkdir = 1;
+    c.hsguid_m = 40000.0;
+    c.lift_drag = 0.25;
+    c.beta_kgm2 = 90.0;
+    c.gm_m3s2 = GM_TITAN;
+    c.target_apo_radius_m = R_TITAN + 1.7e6;
+    c.capture_decel_mps2 = 0.05;
+    c.cos_ref = -0.75;
+    c.gain_drag = 3.0;
+    c.gain_hdot = 30.0;
+    c.gain_hdot_exit = 30.0;
+    c.rho_gain = 1.0;
+    c.hs_dh_min_m = 1000.0;
+    c.bank_max_rad = PI;
+    c.corridor_c0_rad = 0.5 * D2R;
+    c.corridor_c1_radpmps = 0.3 * D2R / 1000.0;
     return c;
 }
 
@@ -92,7 +87,7 @@ static void test_orbit_elements_vs_kepler(void **state)
 static void test_exit_rdot_ref_hits_target(void **state)
 {
     (void)state;
-    fsw_config_t c = hp_table();
+    hypas_config_t c = hp_table();
     double r = R_TITAN + 400e3, v = 1700.0;
     bool feasible = false;
     double rdot = hypas_exit_rdot_ref(&c, r, v, 0.0, 0.0, 40000.0, &feasible);
@@ -102,8 +97,8 @@ static void test_exit_rdot_ref_hits_target(void **state)
     orbit_elements_t o;
     assert_int_equal(orbit_from_state(GM_TITAN, rv, vv, &o), 0);
     print_message("  rdot_ref %.3f m/s -> apoapsis %.3f m (target %.3f m)\n", rdot,
-                  o.apoapsis_radius_m, c.hp_target_apo_radius_m);
-    assert_true(fabs(o.apoapsis_radius_m - c.hp_target_apo_radius_m) < 1e-6 * r);
+                  o.apoapsis_radius_m, c.target_apo_radius_m);
+    assert_true(fabs(o.apoapsis_radius_m - c.target_apo_radius_m) < 1e-6 * r);
     /* Too energetic for the target even when level: infeasible, reference 0 */
     rdot = hypas_exit_rdot_ref(&c, r, 2300.0, 0.0, 0.0, 40000.0, &feasible);
     assert_false(feasible);
@@ -152,7 +147,7 @@ static void test_pullout_bank_stops_at_reference_drag(void **state)
 static void test_exit_rdot_ref_climb_fixed_point(void **state)
 {
     (void)state;
-    fsw_config_t c = hp_table();
+    hypas_config_t c = hp_table();
     double r = R_TITAN + 250e3, v = 1900.0, d = 0.3, hs = 40000.0;
     bool feasible = false, ok = false;
     double x = hypas_exit_rdot_ref_climb(&c, r, v, d, hs, &feasible);
@@ -196,15 +191,15 @@ static void test_exit_drag_time(void **state)
 static void test_density_estimator(void **state)
 {
     (void)state;
-    fsw_config_t c = hp_table();
+    hypas_config_t c = hp_table();
     hypas_density_t est = {0};
-    est.hs_m = c.hp_hsguid_m;
+    est.hs_m = c.hsguid_m;
     const double rho0 = 5.0, hs = 47000.0, v = 6000.0;
     double rho = 0.0;
     for (int i = 0; i <= 60; i++) {
         double h = 500e3 - 100.0 * i;
         rho = rho0 * exp(-h / hs);
-        double d = 0.5 * rho * v * v / c.hp_beta_kgm2; /* drag acceleration */
+        double d = 0.5 * rho * v * v / c.beta_kgm2; /* drag acceleration */
         hypas_density_update(&c, &est, d, v, h);
     }
     print_message("  rho %.6e (%.6e), H %.3f m (%.1f)\n", est.rho_kgm3, rho, est.hs_m, hs);
@@ -218,9 +213,9 @@ static void test_density_estimator(void **state)
 static void test_reversal_at_corridor_edge(void **state)
 {
     (void)state;
-    fsw_config_t c = hp_table();
+    hypas_config_t c = hp_table();
     hypas_state_t st;
-    assert_int_equal(hypas_init(&st, &c), 0);
+    assert_int_equal(hypas_init(&st, &c, 0.1), 0);
     double aimax = 0.5 * D2R, vz = 1000.0; /* right bank with v_z > 0 lowers i */
     st.bank_sign = -1.0;                   /* left: raises i */
     hypas_lateral(&st, aimax - 1e-9, aimax, vz);
@@ -247,7 +242,7 @@ static void test_reversal_at_corridor_edge(void **state)
 static void test_capture_to_exit(void **state)
 {
     (void)state;
-    fsw_config_t c = hp_table();
+    hypas_config_t c = hp_table();
     double r = R_TITAN + 3.0e5, d = 0.06, hs = 40000.0;
     assert_true(hypas_capture_to_exit(&c, r, 3000.0, 10.0, d, hs, false));
     assert_false(hypas_capture_to_exit(&c, r, 3000.0, 10.0, d, hs, true));

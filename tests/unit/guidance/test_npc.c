@@ -20,6 +20,7 @@
 
 #include "dyn_test_util.h"
 #include "initial_state.h"
+#include "fsw_partition.h"
 #include "npc.h"
 
 #define RHO0   0.0158  /* Mars-like surface density, kg/m^3 */
@@ -30,10 +31,12 @@
 #define MASS   3300.0
 #define DALT_M 15000.0
 
+#define ATMOS_ROWS (sizeof((npc_config_t *)0)->atm_alt_m / sizeof(float))
+
 /* Table whose models equal the plant set up in plant_env(). */
-static fsw_npc_config_t sphere_table(const planet_t *p)
+static npc_config_t sphere_table(const planet_t *p)
 {
-    fsw_npc_config_t c = {0};
+    npc_config_t c = {0};
     c.gre_m = p->eq_radius_m;
     c.grp_m = p->eq_radius_m;
     c.gmu_m3s2 = p->gm_m3s2;
@@ -60,8 +63,8 @@ static fsw_npc_config_t sphere_table(const planet_t *p)
         c.cdt[i] = (float)CD;
         c.clt[i] = (float)CL;
     }
-    c.n_atmos = FSW_NPC_ATMOS_MAX;
-    for (uint32_t i = 0u; i < FSW_NPC_ATMOS_MAX; i++) {
+    c.n_atmos = ATMOS_ROWS;
+    for (uint32_t i = 0u; i < ATMOS_ROWS; i++) {
         double h = 10000.0 * (double)i;
         c.atm_alt_m[i] = (float)h;
         c.atm_ln_rho[i] = (float)(log(RHO0) - h / H_M);
@@ -133,7 +136,7 @@ static void test_predictor_reproduces_plant(void **state)
     (void)state;
     planet_t p;
     sphere_planet(&p);
-    fsw_npc_config_t cfg = sphere_table(&p);
+    npc_config_t cfg = sphere_table(&p);
     npc_state_t st;
     assert_int_equal(npc_init(&st, &cfg, 1.0), 0);
     const double banks[] = {0.0, 60.0 * DYN_TEST_DEG2RAD, -120.0 * DYN_TEST_DEG2RAD};
@@ -160,7 +163,7 @@ static void test_predictor_two_body_invariants(void **state)
     (void)state;
     planet_t p;
     sphere_planet(&p);
-    fsw_npc_config_t cfg = sphere_table(&p);
+    npc_config_t cfg = sphere_table(&p);
     for (uint32_t i = 0u; i < cfg.n_atmos; i++) {
         cfg.atm_ln_rho[i] = -75.0f;
     }
@@ -183,7 +186,7 @@ static void test_predictor_two_body_invariants(void **state)
 static void test_gravity_j2(void **state)
 {
     (void)state;
-    fsw_npc_config_t c = {0};
+    npc_config_t c = {0};
     c.gre_m = 3396190.0;
     c.gmu_m3s2 = 4.282837e13;
     c.gj2 = 1.96e-3;
@@ -231,7 +234,7 @@ static void test_estimators_recover_scale(void **state)
     (void)state;
     planet_t p;
     sphere_planet(&p);
-    fsw_npc_config_t cfg = sphere_table(&p);
+    npc_config_t cfg = sphere_table(&p);
     cfg.est_gain = 0.2;
     cfg.est_accel_min_mps2 = 0.1;
     npc_state_t st;
@@ -302,7 +305,7 @@ static double clampd_test(double v, double lo, double hi)
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
-static nav_state_t equator_nav(const fsw_npc_config_t *c, double lon_rad, double alt_m, double v,
+static nav_state_t equator_nav(const npc_config_t *c, double lon_rad, double alt_m, double v,
                                double accel_mps2)
 {
     nav_config_t nc = {{c->gre_m, c->grp_m}, 9.80665};
@@ -329,7 +332,7 @@ static void test_segments(void **state)
     (void)state;
     planet_t p;
     sphere_planet(&p);
-    fsw_npc_config_t c = sphere_table(&p);
+    npc_config_t c = sphere_table(&p);
     c.seg3_velocity_mps = 2000.0;
     c.bank_min_rad = 15.0 * DYN_TEST_DEG2RAD;
     c.bank_max_rad = 165.0 * DYN_TEST_DEG2RAD;
@@ -386,32 +389,39 @@ static void test_table_round_trip(void **state)
     (void)state;
     planet_t p;
     sphere_planet(&p);
-    fsw_config_t c = edl_test_constant_bank_table(20000000, 5u, 0.0, 0.0);
-    c.guidance_mode = (uint32_t)FSW_GUIDANCE_NPC;
-    c.npc = sphere_table(&p);
-    c.npc.gj2 = 1.96e-3;
-    c.npc.dusttau = 0.3;
-    c.npc.n_eng = 1u;
-    c.npc.gtvac_n[0] = 2.0e6f;
-    c.npc.gispv_s[0] = 360.0f;
-    c.npc.bnkmode_pc = -2;
-    assert_int_equal(fsw_config_validate(&c), FSW_CONFIG_OK);
-    uint8_t image[FSW_CONFIG_IMAGE_MAX];
-    size_t len = fsw_config_encode(&c, image, sizeof image);
-    assert_true(len > 0u && len <= FSW_CONFIG_IMAGE_MAX);
-    fsw_config_t d;
-    assert_int_equal(fsw_config_decode(image, len, &d), FSW_CONFIG_OK);
-    assert_memory_equal(&c.npc.gre_m, &d.npc.gre_m, sizeof(double));
-    assert_true(d.npc.gj2 == c.npc.gj2 && d.npc.dusttau == c.npc.dusttau);
-    assert_memory_equal(c.npc.atm_ln_rho, d.npc.atm_ln_rho, sizeof c.npc.atm_ln_rho);
-    assert_memory_equal(c.npc.cdt, d.npc.cdt, sizeof c.npc.cdt);
-    assert_true(d.npc.bnkmode_pc == -2 && d.npc.n_eng == 1u && d.npc.gtvac_n[0] == 2.0e6f);
-    c.npc.bank_min_rad = 2.0;
-    c.npc.bank_max_rad = 1.0;
-    assert_int_equal(fsw_config_validate(&c), FSW_CONFIG_E_RANGE);
-    c = d;
-    c.npc.atm_alt_m[3] = c.npc.atm_alt_m[2]; /* altitude axis not increasing */
-    assert_int_equal(fsw_config_validate(&c), FSW_CONFIG_E_RANGE);
+    fsw_table_t t = edl_test_constant_bank_table(20000000, 5u, 0.0, 0.0);
+    t.module[EDL_SLOT_GUIDANCE] = EDL_MODULE_NPC;
+    npc_config_t *c = &t.guidance.npc;
+    *c = sphere_table(&p);
+    c->gj2 = 1.96e-3;
+    c->dusttau = 0.3;
+    c->n_eng = 1u;
+    c->gtvac_n[0] = 2.0e6f;
+    c->gispv_s[0] = 360.0f;
+    c->bnkmode_pc = -2;
+    assert_int_equal(fsw_table_check(&t).code, FSW_TABLE_OK);
+    uint8_t image[FSW_TABLE_IMAGE_MAX];
+    size_t len = fsw_table_encode(&t, image, sizeof image);
+    assert_true(len > 0u && len <= FSW_TABLE_IMAGE_MAX);
+    fsw_table_t d;
+    assert_int_equal(fsw_table_decode(image, len, &d).code, FSW_TABLE_OK);
+    const npc_config_t *e = &d.guidance.npc;
+    assert_int_equal(d.module[EDL_SLOT_GUIDANCE], EDL_MODULE_NPC);
+    assert_memory_equal(&c->gre_m, &e->gre_m, sizeof(double));
+    assert_true(e->gj2 == c->gj2 && e->dusttau == c->dusttau);
+    assert_memory_equal(c->atm_ln_rho, e->atm_ln_rho, sizeof c->atm_ln_rho);
+    assert_memory_equal(c->cdt, e->cdt, sizeof c->cdt);
+    assert_true(e->bnkmode_pc == -2 && e->n_eng == 1u && e->gtvac_n[0] == 2.0e6f);
+    c->bank_min_rad = 2.0;
+    c->bank_max_rad = 1.0;
+    fsw_table_status_t s = fsw_table_check(&t);
+    assert_int_equal(s.code, FSW_TABLE_E_RANGE);
+    assert_int_equal(s.block_id, EDL_MODULE_NPC);
+    t = d;
+    c->atm_alt_m[3] = c->atm_alt_m[2]; /* altitude axis not increasing: the module's check */
+    s = fsw_table_check(&t);
+    assert_int_equal(s.code, FSW_TABLE_E_CHECK);
+    assert_int_equal(s.field, NPC_F_ATM_ALT_M);
 }
 
 /* Outer loop (npc_outer) on a synthetic history: the vehicle 1 km short of the predicted range
@@ -424,7 +434,7 @@ static void test_outer_loop(void **state)
     (void)state;
     planet_t p;
     sphere_planet(&p);
-    fsw_npc_config_t c = sphere_table(&p);
+    npc_config_t c = sphere_table(&p);
     c.target_lon_rad = 0.1;
     c.bank_min_rad = 15.0 * DYN_TEST_DEG2RAD;
     c.bank_max_rad = 165.0 * DYN_TEST_DEG2RAD;

@@ -22,23 +22,22 @@
 #define GM_MARS 4.282837e13 /* m^3/s^2 */
 #define R_MARS  3396190.0
 
-static fsw_config_t th_table(double omega, double zeta, double h_m, double target_mps2, double ld)
+static const ellipsoid_t MARS_SPHERE = {R_MARS, R_MARS};
+
+static theoretical_config_t th_table(double omega, double zeta, double h_m, double target_mps2,
+                                     double ld)
 {
-    fsw_config_t c;
+    theoretical_config_t c;
     memset(&c, 0, sizeof c);
-    c.frame_period_ns = 100000000;
-    c.guidance_mode = (uint32_t)FSW_GUIDANCE_THEORETICAL;
-    c.eq_radius_m = R_MARS;
-    c.polar_radius_m = R_MARS;
-    c.th_decel_target_mps2 = target_mps2;
-    c.th_omega_n_radps = omega;
-    c.th_zeta = zeta;
-    c.th_scale_height_m = h_m;
-    c.th_lift_drag = ld;
-    c.th_target_lon_rad = 10.0 * D2R;
-    c.th_delaz_deadband_rad = PI;
-    c.th_bnkdir = 1;
-    c.th_gm_m3s2 = GM_MARS;
+    c.decel_target_mps2 = target_mps2;
+    c.omega_n_radps = omega;
+    c.zeta = zeta;
+    c.scale_height_m = h_m;
+    c.lift_drag = ld;
+    c.target_lon_rad = 10.0 * D2R;
+    c.delaz_deadband_rad = PI;
+    c.bnkdir = 1;
+    c.gm_m3s2 = GM_MARS;
     return c;
 }
 
@@ -49,9 +48,9 @@ static fsw_config_t th_table(double omega, double zeta, double h_m, double targe
 static void test_gains_match_apollo(void **state)
 {
     (void)state;
-    fsw_config_t c = th_table(0.036, 0.9, 10000.0, 19.6, 1e-2);
+    theoretical_config_t c = th_table(0.036, 0.9, 10000.0, 19.6, 1e-2);
     theoretical_state_t st;
-    assert_int_equal(theoretical_init(&st, &c), 0);
+    assert_int_equal(theoretical_init(&st, &c, &MARS_SPHERE), 0);
     double c16 = 0.01 / 0.3048, c17 = 0.001 / 0.3048; /* per m/s^2, per m/s */
     print_message("  K_D %.5f (C16 %.5f), K_hdot %.6f (C17 %.6f)\n", st.k_d, c16, st.k_hdot, c17);
     assert_true(fabs(st.k_d / c16 - 1.0) < 0.03);
@@ -84,9 +83,9 @@ static nav_state_t planar_nav(const planar_t *s, double accel)
 static double closed_loop(double w, double zeta, double offset, double *e_hist, int n)
 {
     const double beta = 400.0, ld = 0.5, rho0 = 0.02, hs = 9000.0, target = 15.0;
-    fsw_config_t c = th_table(w, zeta, hs, target, ld);
+    theoretical_config_t c = th_table(w, zeta, hs, target, ld);
     theoretical_state_t st;
-    assert_int_equal(theoretical_init(&st, &c), 0);
+    assert_int_equal(theoretical_init(&st, &c, &MARS_SPHERE), 0);
     bank_controller_config_t cc = {FSW_CONTROLLER_PSEUDO, 0.1, 0.02, 5u, 5.0 * D2R, 20.0 * D2R,
                                    FSW_CTRL_OS_NORMAL,    0};
     bank_controller_state_t ctrl;
@@ -163,14 +162,14 @@ static void test_closed_loop_damping(void **state)
 static void test_lateral_and_heading_alignment(void **state)
 {
     (void)state;
-    fsw_config_t c = th_table(0.05, 0.7, 10000.0, 19.6, 0.5);
-    c.th_guid_pick_bnkdir = 1u;
-    c.th_bnkdir = -1;
-    c.th_bank_gain_ha = 1.5;
-    c.th_bank_limit_ha_rad = 12.0 * D2R;
-    c.th_bank_init_rad = 60.0 * D2R;
+    theoretical_config_t c = th_table(0.05, 0.7, 10000.0, 19.6, 0.5);
+    c.guid_pick_bnkdir = 1u;
+    c.bnkdir = -1;
+    c.bank_gain_ha = 1.5;
+    c.bank_limit_ha_rad = 12.0 * D2R;
+    c.bank_init_rad = 60.0 * D2R;
     theoretical_state_t st;
-    assert_int_equal(theoretical_init(&st, &c), 0);
+    assert_int_equal(theoretical_init(&st, &c, &MARS_SPHERE), 0);
     planar_t p = {30000.0, 2000.0, -0.05};
     nav_state_t nav = planar_nav(&p, 10.0);
     nav.azimuth_rad = 80.0 * D2R;
@@ -182,14 +181,14 @@ static void test_lateral_and_heading_alignment(void **state)
     assert_true(fabs(out.bank_cmd_rad - 12.0 * D2R) < 1e-15); /* 15 deg limited to 12 */
     theoretical_step(&st, &nav, FSW_PHASE_POWERED_DESCENT, &out);
     assert_true(fabs(out.bank_cmd_rad - 12.0 * D2R) < 1e-15); /* no azimuth lock */
-    st.cfg.th_lock_azim_pd = 1u;
+    st.cfg.lock_azim_pd = 1u;
     theoretical_step(&st, &nav, FSW_PHASE_POWERED_DESCENT, &out);
     assert_true(out.bank_cmd_rad == 0.0);
     double range = out.guid.total_range_m;
-    st.cfg.th_crrng_offset_m = 50000.0;
+    st.cfg.crrng_offset_m = 50000.0;
     theoretical_range_t r = theoretical_range(&st, &nav);
     assert_true(fabs(r.targ_az_rad - (PI / 2 + atan2(50000.0, range))) < 1e-9);
-    st.cfg.th_set_delaz_past_targ = 1u;
+    st.cfg.set_delaz_past_targ = 1u;
     nav.geodetic.lon_rad = 11.0 * D2R; /* past the target at 10 deg */
     assert_true(theoretical_range(&st, &nav).delaz_rad == 0.0);
 }

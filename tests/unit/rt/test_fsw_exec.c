@@ -21,16 +21,16 @@
 
 #define FRAMES 100u
 
-static fsw_config_t table(void)
+static fsw_table_t table(void)
 {
-    fsw_config_t c = edl_test_constant_bank_table(20000000, 5u, 1.0, 0.1);
-    c.guidance_divisor = 3u;
-    c.controller_mode = (uint32_t)FSW_CONTROLLER_PSEUDO;
-    c.ctrl_dt_ns = 10000000;
-    c.ctrl_maxaccel_radps2 = 0.1;
-    c.ctrl_maxrate_radps = 0.3;
-    c.ctrl_idir = 1;
-    return c;
+    fsw_table_t t = edl_test_constant_bank_table(20000000, 5u, 1.0, 0.1);
+    t.core.guidance_divisor = 3u;
+    t.module[EDL_SLOT_CONTROL] = EDL_MODULE_BANK_PC;
+    t.control.bank_pc.dt_ns = 10000000;
+    t.control.bank_pc.maxaccel_radps2 = 0.1;
+    t.control.bank_pc.maxrate_radps = 0.3;
+    t.control.bank_pc.idir = 1;
+    return t;
 }
 
 static fsw_sensors_t sensors(uint32_t frame)
@@ -55,7 +55,7 @@ static fsw_sensors_t sensors(uint32_t frame)
 static void test_executive_equals_fsw_step(void **state)
 {
     (void)state;
-    fsw_config_t c = table();
+    fsw_table_t c = table();
     static fsw_partition_t ref, part;
     assert_int_equal(fsw_init(&ref, &c), FSW_OK);
     assert_int_equal(fsw_init(&part, &c), FSW_OK);
@@ -73,7 +73,7 @@ static void test_executive_equals_fsw_step(void **state)
         bool due = false;
         assert_int_equal(fsw_step(&ref, &s, &cmd, &tlm, &due), FSW_OK);
         io.sensors = s;
-        rt_sim_clock_set_frame(&sim, f, c.frame_period_ns);
+        rt_sim_clock_set_frame(&sim, f, c.core.frame_period_ns);
         rt_exec_run_frame(&ex, f);
         assert_memory_equal(&io.commands, &cmd, sizeof cmd);
         assert_int_equal(io.telemetry_due, due);

@@ -136,10 +136,10 @@ static void test_good_full_flight(void **state)
     assert_rad(s->initial.azimuth_rad, PI / 2.0);
     assert_true(s->fsw.frame_hz == 50.0);
     assert_int_equal(s->fsw.frame_period_ns, 20000000); /* 1e9 / 50 */
-    assert_int_equal(s->fsw.guidance, SCN_GUIDANCE_CONSTANT_BANK);
-    assert_rad(s->fsw.bank_rad, PI / 6.0);
-    assert_rad(s->fsw.alpha_rad, -PI / 12.0);
-    assert_int_equal(s->fsw.controller, SCN_CONTROLLER_PERFECT);
+    assert_int_equal(s->fsw.table.module[EDL_SLOT_GUIDANCE], EDL_MODULE_CONSTANT_BANK);
+    assert_rad(s->fsw.table.guidance.constant_bank.bank_rad, PI / 6.0);
+    assert_rad(s->fsw.table.guidance.constant_bank.alpha_rad, -PI / 12.0);
+    assert_int_equal(s->fsw.table.module[EDL_SLOT_CONTROL], 0u); /* the perfect controller */
     assert_int_equal(s->plant.dt_ns, 4000000); /* 0.004 s; 5 steps per 20 ms frame */
     assert_true(s->stop.has_altitude && s->stop.altitude_m == 0.0);
     assert_true(s->stop.has_time && s->stop.time_s == 3000.0);
@@ -175,9 +175,9 @@ static void test_good_minimal_defaults(void **state)
     assert_int_equal(s->initial.frame, SCN_FRAME_INERTIAL);
     assert_rad(s->initial.latitude_rad, 28.5 * PI / 180.0);
     assert_rad(s->initial.longitude_rad, -80.6 * PI / 180.0);
-    assert_int_equal(s->fsw.frame_period_ns, 25000000); /* 1e9 / 40 */
-    assert_int_equal(s->fsw.guidance, SCN_GUIDANCE_NONE);
-    assert_int_equal(s->fsw.controller, SCN_CONTROLLER_PERFECT);
+    assert_int_equal(s->fsw.frame_period_ns, 25000000);           /* 1e9 / 40 */
+    assert_int_equal(s->fsw.table.module[EDL_SLOT_GUIDANCE], 0u); /* none */
+    assert_int_equal(s->fsw.table.module[EDL_SLOT_CONTROL], 0u);  /* perfect */
     assert_int_equal(s->plant.dt_ns, 5000000);
     assert_true(s->stop.has_time && s->stop.time_s == 1000.0);
     assert_false(s->stop.has_altitude || s->stop.has_mach_below || s->stop.has_velocity_below ||

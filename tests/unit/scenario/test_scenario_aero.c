@@ -55,7 +55,7 @@ static void test_all_keys(void **state)
                 fabs(t->alpha_upper_rad - 70 * DEG) < 1e-15);
     assert_true(fabs(t->beta_lower_rad + 5 * DEG) < 1e-15 &&
                 fabs(t->beta_upper_rad - 5 * DEG) < 1e-15);
-    assert_true(s.fsw.use_trim);
+    assert_int_equal(s.fsw.table.guidance.constant_bank.use_trim, 1u);
 }
 
 static void test_bad_values(void **state)

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Unit tests of the GN&C scenario keys (tools/scenario/scenario_gnc.c): the shipped
+ * Unit tests of the GN&C scenario keys (the module.toml of theoretical, gravity_turn and bank_pc,
+ * read by plant/scenario/scenario_fsw.c): the shipped
  * entry-to-touchdown scenario loads with the right SI values (degrees -> radians, g -> m/s^2
  * with g = 9.80665, CTRL_DT in integer ns, direction/overshoot codes of report Table
  * 5.4.1.1), defaults (CTRL_MAXACCEL 5 deg/s^2, CTRL_MAXRATE 20 deg/s, L/D from cl/cd), and
@@ -20,6 +21,7 @@
 
 #include <cmocka.h>
 
+#include "plant_setup.h"
 #include "scenario.h"
 
 #define PI  3.14159265358979323846
@@ -37,21 +39,26 @@ static void test_shipped_scenario_values(void **state)
         print_error("%s", errs.text);
     }
     assert_int_equal(rc, 0);
-    const scenario_gnc_t *g = &scn.gnc;
-    assert_int_equal(scn.fsw.guidance, SCN_GUIDANCE_THEORETICAL);
-    assert_int_equal(scn.fsw.controller, SCN_CONTROLLER_BANK_PC);
-    assert_true(g->pseudo && g->dt_ns == 10000000 && g->idir == 0 && g->osmode == 0u);
-    assert_true(fabs(g->max_accel_radps2 - 5.0 * D2R) < 1e-15);
-    assert_true(fabs(g->decel_target_mps2 - 2.0 * 9.80665) < 1e-12);
-    assert_true(fabs(g->capture_decel_mps2 - 9.80665) < 1e-12);
-    assert_true(fabs(g->bank_init_rad - 70.0 * D2R) < 1e-15);
-    assert_true(fabs(g->target_lon_rad - 22.4 * D2R) < 1e-15);
-    assert_true(fabs(g->lift_drag - 0.43 / 0.80) < 1e-15); /* from vehicle cl/cd */
-    assert_true(g->guid_pick_bnkdir && g->lock_azim_pd && !g->ha_init);
-    assert_true(g->gravity_turn && g->gt_mode == 0u && g->gt_type == 1u && g->gt_profile == 0u);
-    assert_true(g->gt_htarg_m == 20.0 && g->gt_vtarg_mps == 2.5 && g->gt_c0 == 7.0);
-    assert_int_equal(g->ignition_staging_mask, 1u);
-    assert_true(g->has_propulsion && g->engines == 8u && g->thrust_per_engine_n == 250000.0);
+    const fsw_table_t *t = &scn.fsw.table;
+    const theoretical_config_t *th = &t->guidance.theoretical;
+    const bank_pc_config_t *pc = &t->control.bank_pc;
+    const gravity_turn_config_t *gt = &t->terminal.gravity_turn;
+    assert_int_equal(t->module[EDL_SLOT_GUIDANCE], EDL_MODULE_THEORETICAL);
+    assert_int_equal(t->module[EDL_SLOT_CONTROL], EDL_MODULE_BANK_PC);
+    assert_true(pc->dt_ns == 10000000 && pc->idir == 0 && pc->osmode == 0);
+    assert_true(fabs(pc->maxaccel_radps2 - 5.0 * D2R) < 1e-15);
+    assert_true(fabs(th->decel_target_mps2 - 2.0 * 9.80665) < 1e-12);
+    assert_true(fabs(th->capture_decel_mps2 - 9.80665) < 1e-12);
+    assert_true(fabs(th->bank_init_rad - 70.0 * D2R) < 1e-15);
+    assert_true(fabs(th->target_lon_rad - 22.4 * D2R) < 1e-15);
+    assert_true(fabs(th->lift_drag - 0.43 / 0.80) < 1e-15); /* from vehicle cl/cd */
+    assert_true(th->guid_pick_bnkdir && th->lock_azim_pd && !th->ha_init);
+    assert_int_equal(t->module[EDL_SLOT_TERMINAL], EDL_MODULE_GRAVITY_TURN);
+    assert_true(gt->mode == 0u && gt->thrust_type == 1u && gt->thrust_profile == 0u);
+    assert_true(gt->htarg_m == 20.0 && gt->vtarg_mps == 2.5 && gt->profile_c0 == 7.0);
+    assert_int_equal(gt->staging_mask, 1u);
+    assert_true(scn.propulsion.given && scn.propulsion.engines == 8u &&
+                scn.propulsion.thrust_per_engine_n == 250000.0);
     assert_int_equal(scn.events[0].trigger, SCN_TRIGGER_FSW_REQUEST);
     assert_true(scn.events[0].value == 0.0 && scn.events[0].drop_mass_kg == 8000.0);
 }
@@ -86,6 +93,22 @@ static const char *load_text(const char *extra)
     return first;
 }
 
+/* Loads MINIMAL + extra and sets it up against the shipped data; the first error line of the
+ * set-up (or "" when it passes). */
+static const char *setup_text(const char *extra)
+{
+    static plant_setup_t ps;
+    static char first[512];
+    assert_string_equal(load_text(extra), "");
+    char err[1024];
+    if (plant_setup(&ps, &scn, EDL_SOURCE_DIR "/data", err, sizeof err) == 0) {
+        return "";
+    }
+    const char *colon = strchr(err, ':');
+    snprintf(first, sizeof first, "%.*s", (int)strcspn(colon + 1, "\n"), colon + 1);
+    return first;
+}
+
 static void test_defaults(void **state)
 {
     (void)state;
@@ -93,16 +116,19 @@ static void test_defaults(void **state)
                                   "scale_height_m: 9000, target: {latitude_deg: 1, "
                                   "longitude_deg: 2}}, controller: {mode: bank_pc}}\n"),
                         "");
-    assert_true(fabs(scn.gnc.max_rate_radps - 20.0 * D2R) < 1e-15);
-    assert_true(scn.gnc.dt_ns == 20000000); /* CTRL_DT defaults to the frame */
-    assert_true(fabs(scn.gnc.lift_drag - 0.2) < 1e-15);
-    assert_true(fabs(scn.gnc.omega_n_radps - 0.036) < 1e-15 && scn.gnc.zeta == 0.9);
-    assert_true(scn.gnc.bnkdir == 1 && scn.gnc.idir == 0);
+    const bank_pc_config_t *pc = &scn.fsw.table.control.bank_pc;
+    const theoretical_config_t *th = &scn.fsw.table.guidance.theoretical;
+    assert_true(fabs(pc->maxrate_radps - 20.0 * D2R) < 1e-15);
+    assert_true(pc->dt_ns == 20000000); /* CTRL_DT defaults to the frame */
+    assert_true(fabs(th->lift_drag - 0.2) < 1e-15);
+    assert_true(fabs(th->omega_n_radps - 0.036) < 1e-15 && th->zeta == 0.9);
+    assert_true(th->bnkdir == 1 && pc->idir == 0);
     /* overshoot: perfect is CTRL_OSMODE -1, the perfect controller */
     assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: none}, controller: "
                                   "{mode: bank_pc, overshoot: perfect, direction: under}}\n"),
                         "");
-    assert_int_equal(scn.fsw.controller, SCN_CONTROLLER_PERFECT);
+    assert_int_equal(scn.fsw.table.control.bank_pc.osmode, -1);
+    assert_int_equal(scn.fsw.table.control.bank_pc.idir, -2);
 }
 
 static void test_errors(void **state)
@@ -111,10 +137,23 @@ static void test_errors(void **state)
     assert_string_equal(
         load_text("fsw: {frame_hz: 50, guidance: {mode: none, scale_height_m: 9000}}\n"),
         "10:44: fsw.guidance.scale_height_m: only valid with mode: theoretical");
-    assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: none}, controller: "
-                                  "{mode: bank_pc, dt_s: 0.003}}\n"),
+    /* a rule of the module's own check: found at set-up, reported at the key */
+    assert_string_equal(setup_text("fsw: {frame_hz: 50, guidance: {mode: none}, controller: "
+                                   "{mode: bank_pc, dt_s: 0.003}}\n"),
                         "10:79: fsw.controller.dt_s: CTRL_DT must be whole nanoseconds and divide "
                         "the FSW frame");
+    assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: none}, controller: "
+                                  "{mode: bank_pc, dt_s: 1.5e-9}}\n"),
+                        "10:79: fsw.controller.dt_s: 1.5e-9 s is not a whole number of "
+                        "nanoseconds");
+    /* one range for the loader and the FSW: GT_VTARG above the FSW's 10 km/s at its key */
+    assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: theoretical, "
+                                  "scale_height_m: 9000, target: {latitude_deg: 1, "
+                                  "longitude_deg: 2}}, terminal_guidance: {mode: gravity_turn, "
+                                  "htarg_m: 20, vtarg_mps: 1e9, profile_c0: 3}}\n"
+                                  "propulsion: {engines: 2, thrust_per_engine_n: 1000, isp_s: 300, "
+                                  "propellant_kg: 10}\n"),
+                        "10:183: fsw.terminal_guidance.vtarg_mps: must be in [0, 10000]");
     assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: theoretical, "
                                   "scale_height_m: 9000, target: {latitude_deg: 1, "
                                   "longitude_deg: 2}}, terminal_guidance: {mode: gravity_turn, "

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Unit tests of the NPC scenario keys (tools/scenario/scenario_npc.c): the shipped MSL-like
+ * Unit tests of the NPC scenario keys (fsw/guidance/npc/module.toml, read by
+ * plant/scenario/scenario_fsw.c and scenario_modules.c): the shipped MSL-like
  * scenario loads with the right SI values and report codes (BNKMODE_PC, PSEUDO_CTRL_PC), the
  * defaults (1.25 g, 2000 m/s, bank limits 15-165 deg, 1 Hz), and broken variants give their
  * exact first message (file:line:column: key: message).
@@ -34,24 +35,25 @@ static void test_shipped_scenario_values(void **state)
         print_error("%s", errs.text);
     }
     assert_int_equal(rc, 0);
-    const scenario_npc_t *n = &scn.npc;
-    assert_int_equal(scn.fsw.guidance, SCN_GUIDANCE_NPC);
-    assert_true(fabs(n->num[SCN_NPC_TARGET_LAT] - (-4.55 * D2R)) < 1e-15);
-    assert_true(fabs(n->num[SCN_NPC_TARGET_LON] - 137.43 * D2R) < 1e-15);
-    assert_true(n->num[SCN_NPC_DALT] == 12000.0 && n->num[SCN_NPC_ENG_START] == 0.0);
-    assert_true(fabs(n->num[SCN_NPC_BANK_NOM] - 60.0 * D2R) < 1e-15);
-    assert_true(fabs(n->num[SCN_NPC_MAXACCEL_PC] - 5.0 * D2R) < 1e-15);
+    const npc_config_t *n = &scn.fsw.table.guidance.npc;
+    const scenario_slot_t *g = &scn.fsw.slot[EDL_SLOT_GUIDANCE];
+    assert_int_equal(scn.fsw.table.module[EDL_SLOT_GUIDANCE], EDL_MODULE_NPC);
+    assert_true(fabs(n->target_lat_rad - (-4.55 * D2R)) < 1e-15);
+    assert_true(fabs(n->target_lon_rad - 137.43 * D2R) < 1e-15);
+    assert_true(n->dalt_m == 12000.0 && n->eng_start_m == 0.0);
+    assert_true(fabs(n->bank_nominal_rad - 60.0 * D2R) < 1e-15);
+    assert_true(fabs(n->maxaccel_pc_radps2 - 5.0 * D2R) < 1e-15);
     assert_int_equal(n->pseudo_ctrl_pc, 0); /* normal */
     assert_int_equal(n->bnkmode_pc, 0);     /* shortest */
     assert_int_equal(n->iter_max, 4u);
-    assert_int_equal(n->guidance_divisor, 50u); /* 1 Hz of a 50 Hz frame */
+    assert_int_equal(scn.fsw.table.core.guidance_divisor, 50u); /* 1 Hz of a 50 Hz frame */
     /* defaults */
-    assert_true(n->num[SCN_NPC_SEG1_ACCEL] == 1.25 && n->num[SCN_NPC_SEG3_VEL] == 2000.0);
-    assert_true(fabs(n->num[SCN_NPC_BANK_MIN] - 15.0 * D2R) < 1e-15);
-    assert_true(fabs(n->num[SCN_NPC_BANK_MAX] - 165.0 * D2R) < 1e-15);
-    assert_true(fabs(n->num[SCN_NPC_EST_ACCEL_MIN] - 0.05 * 9.80665) < 1e-12);
-    assert_false(n->given[SCN_NPC_GRE] || n->given[SCN_NPC_MASS] || n->given[SCN_NPC_CL]);
-    assert_int_equal(n->bank_sign, 1);
+    assert_true(n->seg1_accel_g == 1.25 && n->seg3_velocity_mps == 2000.0);
+    assert_true(fabs(n->bank_min_rad - 15.0 * D2R) < 1e-15);
+    assert_true(fabs(n->bank_max_rad - 165.0 * D2R) < 1e-15);
+    assert_true(fabs(n->est_accel_min_mps2 - 0.05 * 9.80665) < 1e-12);
+    assert_false(g->given[NPC_F_GRE_M] || g->given[NPC_F_MASS_KG] || g->extra_given[NPC_X_CL]);
+    assert_int_equal(n->bank_sign_init, 1);
 }
 
 static const char *const MINIMAL =
@@ -93,10 +95,12 @@ static void test_keys_and_errors(void **state)
                                   ", cl: 0.3, cd: 1.5, dusttau: 0.5, bnkmode_pc: over, "
                                   "pseudo_ctrl_pc: perfect, bank_sign: left, rate_hz: 2}}}\n"),
                         "");
-    assert_true(scn.npc.given[SCN_NPC_CL] && scn.npc.num[SCN_NPC_CD] == 1.5);
-    assert_true(scn.npc.num[SCN_NPC_DUSTTAU] == 0.5);
-    assert_true(scn.npc.bnkmode_pc == 2 && scn.npc.pseudo_ctrl_pc == -1 && scn.npc.bank_sign == -1);
-    assert_int_equal(scn.npc.guidance_divisor, 25u);
+    const scenario_slot_t *g = &scn.fsw.slot[EDL_SLOT_GUIDANCE];
+    const npc_config_t *n = &scn.fsw.table.guidance.npc;
+    assert_true(g->extra_given[NPC_X_CL] && g->extra[NPC_X_CD] == 1.5);
+    assert_true(n->dusttau == 0.5);
+    assert_true(n->bnkmode_pc == 2 && n->pseudo_ctrl_pc == -1 && n->bank_sign_init == -1);
+    assert_int_equal(scn.fsw.table.core.guidance_divisor, 25u);
     assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: npc, npc: "
                                   "{target_lat_deg: 1, target_lon_deg: 2, eng_start_m: 0}}}\n"),
                         "10:48: fsw.guidance.npc.dalt_m: missing required key");
@@ -108,7 +112,7 @@ static void test_keys_and_errors(void **state)
         "10:121: fsw.guidance.npc: cl and cd go together (a constant FSW aero table)");
     assert_string_equal(
         load_text("fsw: {frame_hz: 50, guidance: {mode: npc, npc: {" NPC_OK ", iter_max: 9}}}\n"),
-        "10:127: fsw.guidance.npc.iter_max: must be 1..8 (the FSW loop bound)");
+        "10:127: fsw.guidance.npc.iter_max: must be in [1, 8]");
     assert_string_equal(load_text("fsw: {frame_hz: 50, guidance: {mode: none, npc: {}}}\n"),
                         "10:44: fsw.guidance.npc: only valid with mode: npc");
 }
