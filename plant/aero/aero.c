@@ -20,7 +20,7 @@ void aero_init_constant(aero_model_t *m, aero_kind_t kind, double c1, double c2)
     m->c2 = c2;
 }
 
-void aero_init_database(aero_model_t *m, aero_db_t *db)
+void aero_init_database(aero_model_t *m, const aero_db_t *db)
 {
     memset(m, 0, sizeof *m);
     m->kind = AERO_DATABASE;
@@ -161,7 +161,8 @@ static void wind_axes(double alpha_rad, aero_coeffs_t *out)
     out->cl = out->cn * c - out->ca * s;
 }
 
-void aero_eval(aero_model_t *m, const aero_query_t *q, aero_coeffs_t *out)
+void aero_eval(const aero_model_t *m, const aero_query_t *q, aero_envelope_t *count,
+               aero_coeffs_t *out)
 {
     double a = q->alpha_rad;
     out->cy = 0.0;
@@ -181,7 +182,9 @@ void aero_eval(aero_model_t *m, const aero_query_t *q, aero_coeffs_t *out)
         int clipped = 0;
         size_t i = bracket(m->mach, m->n_mach, q->mach, &wi, &clipped);
         size_t j = bracket(m->alpha_rad, m->n_alpha, a, &wj, &clipped);
-        m->envelope_violations += clipped != 0 ? 1u : 0u;
+        if (count != NULL) {
+            count->table_clipped += clipped != 0 ? 1u : 0u;
+        }
         out->ca = bilinear(m->ca, i, wi, m->n_mach, j, wj, m->n_alpha);
         out->cn = bilinear(m->cn, i, wi, m->n_mach, j, wj, m->n_alpha);
         out->cy = bilinear(m->cy, i, wi, m->n_mach, j, wj, m->n_alpha);
@@ -195,7 +198,7 @@ void aero_eval(aero_model_t *m, const aero_query_t *q, aero_coeffs_t *out)
                               aero_db_knudsen(&m->db->cfg, q->density_kgm3),
                               q->dynamic_pressure_pa};
         aero_db_result_t r;
-        aero_db_eval(m->db, &dq, &r);
+        aero_db_eval(m->db, &dq, count != NULL ? &count->db : NULL, &r);
         out->ca = r.dis.ca;
         out->cn = r.dis.cn;
         out->cy = r.dis.cy;
@@ -205,7 +208,7 @@ void aero_eval(aero_model_t *m, const aero_query_t *q, aero_coeffs_t *out)
     wind_axes(a, out);
 }
 
-uint64_t aero_envelope_total(const aero_model_t *m)
+uint64_t aero_envelope_total(const aero_envelope_t *count)
 {
-    return m->envelope_violations + (m->kind == AERO_DATABASE ? aero_db_envelope_total(m->db) : 0u);
+    return count->table_clipped + aero_db_envelope_total(&count->db);
 }

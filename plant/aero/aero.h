@@ -5,9 +5,10 @@
  * turn into wind-axis ones by the usual rotation through alpha:
  *   C_D = C_A cos a + C_N sin a,  C_L = C_N cos a - C_A sin a.
  * Queries outside a table are clipped to its edge and counted (the envelope monitor the
- * report says the originals lack, DESIGN §6). A table may carry C_Y as a fifth column (the
- * report's NPC(8)=1 input tables). AERO_DATABASE evaluates one of the report's five vehicle
- * databases (aero_db.h) and flies its dispersed coefficients at the cg.
+ * report says the originals lack, DESIGN §6) in the caller's aero_envelope_t: a loaded model
+ * is read-only, so runs in several threads can share it, each with its own counts. A table may
+ * carry C_Y as a fifth column (the report's NPC(8)=1 input tables). AERO_DATABASE evaluates one of
+ * the report's five vehicle databases (aero_db.h) and flies its dispersed coefficients at the cg.
  */
 #ifndef EDL_AERO_H
 #define EDL_AERO_H
@@ -31,9 +32,14 @@ typedef struct {
     double ca[AERO_TABLE_MACH_MAX][AERO_TABLE_ALPHA_MAX];
     double cn[AERO_TABLE_MACH_MAX][AERO_TABLE_ALPHA_MAX];
     double cy[AERO_TABLE_MACH_MAX][AERO_TABLE_ALPHA_MAX]; /* 0 when the file has 4 columns */
-    uint64_t envelope_violations; /* table queries outside its Mach or alpha range */
-    aero_db_t *db;                /* AERO_DATABASE: the vehicle database (not owned) */
+    const aero_db_t *db; /* AERO_DATABASE: the vehicle database (not owned) */
 } aero_model_t;
+
+/* Envelope counts of one run. */
+typedef struct {
+    uint64_t table_clipped; /* AERO_TABLE: queries outside its Mach or alpha range */
+    aero_db_envelope_t db;  /* AERO_DATABASE: queries outside its envelope, per variable */
+} aero_envelope_t;
 
 typedef struct {
     double ca, cn, cy; /* body axes */
@@ -52,16 +58,19 @@ typedef struct {
 void aero_init_constant(aero_model_t *m, aero_kind_t kind, double c1, double c2);
 
 /* Points m at a loaded database (kind AERO_DATABASE). */
-void aero_init_database(aero_model_t *m, aero_db_t *db);
+void aero_init_database(aero_model_t *m, const aero_db_t *db);
 
 /* Reads a table file: '#' comment lines, then rows "mach alpha_deg ca cn [cy]" forming a full
  * grid (Mach ascending; within each Mach the same ascending alpha list). 0 ok; -1 with
  * "path:line: message" in err. */
 int aero_load_table(aero_model_t *m, const char *path, char *err, size_t err_len);
 
-void aero_eval(aero_model_t *m, const aero_query_t *q, aero_coeffs_t *out);
+/* Coefficients at q; envelope violations are added to *count (NULL: not counted, e.g. the
+ * samples taken at set-up). */
+void aero_eval(const aero_model_t *m, const aero_query_t *q, aero_envelope_t *count,
+               aero_coeffs_t *out);
 
 /* Envelope violations of any kind (table clipping or database envelope counts). */
-uint64_t aero_envelope_total(const aero_model_t *m);
+uint64_t aero_envelope_total(const aero_envelope_t *count);
 
 #endif

@@ -428,7 +428,8 @@ static unsigned qbar_outside(double q_pa)
     return (q_pa < 1e-2 || q_pa > 7.5e4) ? 1u << AERO_ENV_DYNAMIC_PRESSURE : 0u;
 }
 
-unsigned aero_db_check_envelope(aero_db_t *db, const aero_db_query_t *q)
+unsigned aero_db_check_envelope(const aero_db_t *db, const aero_db_query_t *q,
+                                aero_db_envelope_t *count)
 {
     double m = q->mach;
     double at = (q->beta_rad == 0.0 ? fabs(q->alpha_rad)
@@ -471,17 +472,19 @@ unsigned aero_db_check_envelope(aero_db_t *db, const aero_db_query_t *q)
     }
     bad |= (m < m_min || m > m_max) ? 1u << AERO_ENV_MACH : 0u;
     bad |= at > a_max ? 1u << AERO_ENV_ALPHA : 0u;
-    for (int v = 0; v < AERO_ENV_COUNT; v++) {
-        db->envelope[v] += (bad >> v) & 1u;
+    if (count != NULL) {
+        for (int v = 0; v < AERO_ENV_COUNT; v++) {
+            count->n[v] += (bad >> v) & 1u;
+        }
     }
     return bad;
 }
 
-uint64_t aero_db_envelope_total(const aero_db_t *db)
+uint64_t aero_db_envelope_total(const aero_db_envelope_t *count)
 {
     uint64_t n = 0u;
     for (int v = 0; v < AERO_ENV_COUNT; v++) {
-        n += db->envelope[v];
+        n += count->n[v];
     }
     return n;
 }
@@ -637,8 +640,9 @@ void aero_db_eval_pure(const aero_db_t *db, const aero_db_query_t *q, aero_db_re
     out->alpha_total_rad = at;
 }
 
-void aero_db_eval(aero_db_t *db, const aero_db_query_t *q, aero_db_result_t *out)
+void aero_db_eval(const aero_db_t *db, const aero_db_query_t *q, aero_db_envelope_t *count,
+                  aero_db_result_t *out)
 {
-    (void)aero_db_check_envelope(db, q);
+    (void)aero_db_check_envelope(db, q, count);
     aero_db_eval_pure(db, q, out);
 }

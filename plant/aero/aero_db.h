@@ -117,13 +117,18 @@ typedef struct {
     aero_disp_t disp;
 } aero_db_config_t;
 
+/* A loaded database: read-only once loaded, so runs in several threads can share one. */
 typedef struct {
     aero_db_id_t id;
     size_t n_grids;
     aero_grid_t grid[AERO_DB_GRIDS];
     aero_db_config_t cfg;
-    uint64_t envelope[AERO_ENV_COUNT]; /* queries outside the populated range, per variable */
 } aero_db_t;
+
+/* Envelope counts of one run: queries outside the populated range, per variable. */
+typedef struct {
+    uint64_t n[AERO_ENV_COUNT];
+} aero_db_envelope_t;
 
 typedef struct {
     double mach;
@@ -163,17 +168,20 @@ int aero_db_load_file(aero_db_t *db, aero_db_id_t id, const char *path, char *er
 
 double aero_db_knudsen(const aero_db_config_t *cfg, double density_kgm3);
 
-/* Evaluates the model without touching the envelope counters (trim searches use this). */
+/* Evaluates the model without counting envelope violations (trim searches use this). */
 void aero_db_eval_pure(const aero_db_t *db, const aero_db_query_t *q, aero_db_result_t *out);
-/* Counts the query's envelope violations; returns a bit mask of the variables outside. */
-unsigned aero_db_check_envelope(aero_db_t *db, const aero_db_query_t *q);
+/* A bit mask of the variables outside the envelope at q, also added to *count unless count is
+ * NULL. */
+unsigned aero_db_check_envelope(const aero_db_t *db, const aero_db_query_t *q,
+                                aero_db_envelope_t *count);
 /* aero_db_check_envelope() then aero_db_eval_pure(). */
-void aero_db_eval(aero_db_t *db, const aero_db_query_t *q, aero_db_result_t *out);
+void aero_db_eval(const aero_db_t *db, const aero_db_query_t *q, aero_db_envelope_t *count,
+                  aero_db_result_t *out);
 
 /* The §5.1.6 regime weights: fraction of UNC1 (free molecular), and within the continuum the
  * fraction of UNC2 (hypersonic), for static (dynamic = false) or dynamic derivatives. */
 void aero_disp_weights(double knudsen, double mach, bool dynamic, double *w_fm, double *w_hyp);
 
-uint64_t aero_db_envelope_total(const aero_db_t *db);
+uint64_t aero_db_envelope_total(const aero_db_envelope_t *count);
 
 #endif

@@ -30,8 +30,8 @@ static vec3_t lift_direction(vec3_t r, vec3_t v_rel_unit, double bank_rad)
 
 /* Aerodynamic acceleration (air-relative velocity); with `full` also the derived outputs
  * (g-load, heat rate). */
-static void aerodynamics(const dyn_env_t *env, const dyn_state_t *s, const dyn_controls_t *u,
-                         dyn_aux_t *aux, bool full)
+static void aerodynamics(const dyn_env_t *env, aero_envelope_t *envelope, const dyn_state_t *s,
+                         const dyn_controls_t *u, dyn_aux_t *aux, bool full)
 {
     double v_air = aux->airspeed_mps;
     const atmos_point_t *a = &aux->atmos;
@@ -43,7 +43,7 @@ static void aerodynamics(const dyn_env_t *env, const dyn_state_t *s, const dyn_c
     } else {
         aero_query_t q = {aux->mach,   v_air,           u->alpha_rad,
                           u->beta_rad, a->density_kgm3, aux->dynamic_pressure_pa};
-        aero_eval(env->aero, &q, &aux->coeffs);
+        aero_eval(env->aero, &q, envelope, &aux->coeffs);
         vec3_t v_unit = vec3_unit(aux->v_air_pci_mps);
         double qs_over_m = aux->dynamic_pressure_pa * env->ref_area_m2 / s->mass_kg;
         vec3_t drag = vec3_scale(v_unit, -qs_over_m * aux->coeffs.cd);
@@ -93,8 +93,9 @@ static void propulsion(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
 
 /* Derivatives at (t, s). The intermediate RK4 stages need only the forces (full = false);
  * flight angles, g-load and heat rate are derived for the states that are reported. */
-static int evaluate(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
-                    const dyn_controls_t *u, dyn_deriv_t *d, dyn_aux_t *aux, bool full)
+static int evaluate(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns,
+                    const dyn_state_t *s, const dyn_controls_t *u, dyn_deriv_t *d, dyn_aux_t *aux,
+                    bool full)
 {
     if (!isfinite(s->r_m.x + s->r_m.y + s->r_m.z + s->v_mps.x + s->v_mps.y + s->v_mps.z)) {
         return -1;
@@ -104,8 +105,8 @@ static int evaluate(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
     if (geodesy_from_pcpf(&env->ellipsoid, aux->r_pcpf_m, &aux->geodetic) != 0) {
         return -1;
     }
-    atmos_eval_perturbed(env->atmos, env->atmos_pert, aux->geodetic.alt_m, aux->geodetic.lat_rad,
-                         aux->geodetic.lon_rad, &aux->atmos);
+    atmos_eval_perturbed(env->atmos, run != NULL ? run->atmos_pert : NULL, aux->geodetic.alt_m,
+                         aux->geodetic.lat_rad, aux->geodetic.lon_rad, &aux->atmos);
     aux->v_rel_pci_mps = frames_relative_velocity(s->r_m, s->v_mps, env->omega_radps);
     if (full) {
         aux->relative = frames_flight_angles(s->r_m, aux->v_rel_pci_mps);
@@ -121,7 +122,7 @@ static int evaluate(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
                                                   aux->atmos.wind_north_mps, rot_rad));
         aux->airspeed_mps = vec3_norm(aux->v_air_pci_mps);
     }
-    aerodynamics(env, s, u, aux, full);
+    aerodynamics(env, run != NULL ? run->envelope : NULL, s, u, aux, full);
     propulsion(env, t_ns, s, u, d, aux);
     if (full) {
         aux->sensed_accel_g = vec3_norm(aux->sensed_accel_mps2) / DYN_G0_MPS2;
@@ -132,10 +133,10 @@ static int evaluate(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
     return 0;
 }
 
-int dyn_eval(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s, const dyn_controls_t *u,
-             dyn_deriv_t *d, dyn_aux_t *aux)
+int dyn_eval(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns, const dyn_state_t *s,
+             const dyn_controls_t *u, dyn_deriv_t *d, dyn_aux_t *aux)
 {
-    return evaluate(env, t_ns, s, u, d, aux, true);
+    return evaluate(env, run, t_ns, s, u, d, aux, true);
 }
 
 static dyn_state_t advance(const dyn_state_t *s, const dyn_deriv_t *d, double h_s)
@@ -146,26 +147,26 @@ static dyn_state_t advance(const dyn_state_t *s, const dyn_deriv_t *d, double h_
     return out;
 }
 
-int dyn_rk4_step(const dyn_env_t *env, int64_t t_ns, int64_t dt_ns, const dyn_controls_t *u,
-                 dyn_state_t *s, dyn_aux_t *aux_start)
+int dyn_rk4_step(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns, int64_t dt_ns,
+                 const dyn_controls_t *u, dyn_state_t *s, dyn_aux_t *aux_start)
 {
     double h = (double)dt_ns * 1.0e-9;
     int64_t t_mid = t_ns + dt_ns / 2; /* odd dt_ns: the rotation angle is off by omega * 0.5 ns */
     dyn_deriv_t k1, k2, k3, k4;
     dyn_aux_t scratch;
-    if (evaluate(env, t_ns, s, u, &k1, aux_start, true) != 0) {
+    if (evaluate(env, run, t_ns, s, u, &k1, aux_start, true) != 0) {
         return -1;
     }
     dyn_state_t s2 = advance(s, &k1, 0.5 * h);
-    if (evaluate(env, t_mid, &s2, u, &k2, &scratch, false) != 0) {
+    if (evaluate(env, run, t_mid, &s2, u, &k2, &scratch, false) != 0) {
         return -1;
     }
     dyn_state_t s3 = advance(s, &k2, 0.5 * h);
-    if (evaluate(env, t_mid, &s3, u, &k3, &scratch, false) != 0) {
+    if (evaluate(env, run, t_mid, &s3, u, &k3, &scratch, false) != 0) {
         return -1;
     }
     dyn_state_t s4 = advance(s, &k3, h);
-    if (evaluate(env, t_ns + dt_ns, &s4, u, &k4, &scratch, false) != 0) {
+    if (evaluate(env, run, t_ns + dt_ns, &s4, u, &k4, &scratch, false) != 0) {
         return -1;
     }
     dyn_deriv_t sum = {

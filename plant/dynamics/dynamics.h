@@ -7,6 +7,8 @@
  * aerodynamics use the air-relative v_air = v - w x r - wind. Lift is rotated
  * about v_air by the bank angle (positive bank: lift to the right of the velocity).
  * Integration: classical fixed-step RK4 with an integer-nanosecond step (DESIGN §2).
+ * The environment (dyn_env_t) is read-only and may be shared by runs in several threads; what
+ * a run changes as it flies is its own (dyn_run_state_t).
  */
 #ifndef EDL_DYNAMICS_H
 #define EDL_DYNAMICS_H
@@ -43,12 +45,18 @@ typedef struct {
     double omega_radps; /* planet rotation rate used by the plant (0 when off) */
     ellipsoid_t ellipsoid;
     const atmos_model_t *atmos;
-    const atmos_pert_t *atmos_pert; /* perturbation state, advanced by the run loop; NULL = none */
-    aero_model_t *aero;             /* mutable: counts envelope violations */
+    const aero_model_t *aero;
     double ref_area_m2;
     double nose_radius_m;
     dyn_engines_t engines;
 } dyn_env_t;
+
+/* One run's state as the dynamics see it (NULL where a function takes it: the unperturbed
+ * atmosphere of the mode, no envelope counts). */
+typedef struct {
+    const atmos_pert_t *atmos_pert; /* perturbation state, advanced by the run loop; NULL = none */
+    aero_envelope_t *envelope;      /* the run's aerodynamic envelope counts; NULL = not counted */
+} dyn_run_state_t;
 
 typedef struct {
     double bank_rad; /* held over the frame (zero-order hold of Commands) */
@@ -87,13 +95,13 @@ typedef struct {
 
 /* Derivatives and derived quantities at (t, s). Returns 0, or -1 when the state cannot be
  * evaluated (geodesy did not converge, non-finite values). */
-int dyn_eval(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s, const dyn_controls_t *u,
-             dyn_deriv_t *d, dyn_aux_t *aux);
+int dyn_eval(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns, const dyn_state_t *s,
+             const dyn_controls_t *u, dyn_deriv_t *d, dyn_aux_t *aux);
 
 /* Advances s by dt_ns with RK4; *aux_start receives the derived quantities at the start
  * state (the first RK4 stage), so callers get them without an extra evaluation. */
-int dyn_rk4_step(const dyn_env_t *env, int64_t t_ns, int64_t dt_ns, const dyn_controls_t *u,
-                 dyn_state_t *s, dyn_aux_t *aux_start);
+int dyn_rk4_step(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns, int64_t dt_ns,
+                 const dyn_controls_t *u, dyn_state_t *s, dyn_aux_t *aux_start);
 
 /* Thrust the engines give for these controls (0 when off or without engines). */
 double dyn_thrust_n(const dyn_engines_t *e, const dyn_controls_t *u);

@@ -17,7 +17,7 @@ static void fsw_pump(void *ctx)
     }
 }
 
-int inproc_run(plant_setup_t *ps, plant_run_options_t *opt, plant_result_t *res,
+int inproc_run(const plant_setup_t *ps, plant_run_options_t *opt, plant_result_t *res,
                fsw_app_result_t *fsw_res)
 {
     static fsw_side_t fsw; /* one run at a time per process */

@@ -11,7 +11,7 @@
 #include "plant_run.h"
 
 /* 0 when the bus could be opened (results in res / fsw_res), -1 otherwise. */
-int inproc_run(plant_setup_t *ps, plant_run_options_t *opt, plant_result_t *res,
+int inproc_run(const plant_setup_t *ps, plant_run_options_t *opt, plant_result_t *res,
                fsw_app_result_t *fsw_res);
 
 #endif

@@ -4,7 +4,8 @@
  * at t_k, Commands(k) back, held over [t_k, t_k+1) while RK4 takes frame/dt steps. Stop
  * conditions and events are checked on every plant step; outputs are written at the output
  * rate and once more at the stop. A failure (FSW silent, bad state) ends the run with what
- * was computed so far on disk and the reason in summary.json.
+ * was computed so far on disk and the reason in summary.json. Each run has its own context
+ * (run_t): the set-up it flies is only read, so runs in several threads can share one.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -12,6 +13,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -21,12 +23,16 @@
 #include "run_output.h"
 #include "run_summary.h"
 
+/* The run context: everything a run changes as it flies. */
 typedef struct {
-    plant_setup_t *ps;
+    const plant_setup_t *ps;
     const plant_run_options_t *opt;
     run_output_t out;
     run_summary_t summary;
     lockstep_plant_t lockstep;
+    atmos_pert_t atmos_pert;  /* the correlated perturbations along this run's path */
+    aero_envelope_t envelope; /* this run's aerodynamic envelope counts */
+    dyn_run_state_t dyn;      /* the two above, as the dynamics see them */
     dyn_state_t state;
     dyn_controls_t controls;
     int64_t t_ns;
@@ -41,7 +47,7 @@ typedef struct {
     uint32_t staging_request;            /* latest Commands.staging_request */
     double pending_drop_kg;              /* mass of staging events fired in this step */
     bool envelope_fired[AERO_ENV_COUNT]; /* database envelope: first occurrence recorded */
-    bool have_trim;                      /* trim_alpha/beta hold a solution */
+    bool have_trim; /* the trim solver's memory: trim_alpha/beta hold the last solution */
     double trim_alpha_rad, trim_beta_rad;
 } run_t;
 
@@ -160,7 +166,7 @@ static void check_envelope(run_t *r, const traj_sample_t *at)
         return;
     }
     for (int v = 0; v < AERO_ENV_COUNT; v++) {
-        if (!r->envelope_fired[v] && r->ps->aero_db.envelope[v] > 0u) {
+        if (!r->envelope_fired[v] && r->envelope.db.n[v] > 0u) {
             char name[SCENARIO_NAME_MAX];
             snprintf(name, sizeof name, "aero_envelope_%s", aero_env_var_name((aero_env_var_t)v));
             r->envelope_fired[v] = true;
@@ -268,12 +274,12 @@ static int integrate_frame(run_t *r, uint32_t frame)
     for (int64_t i = 0; i < steps; i++) {
         dyn_state_t before = r->state;
         dyn_aux_t aux;
-        if (dyn_rk4_step(&r->ps->env, r->t_ns, dt, &r->controls, &r->state, &aux) != 0) {
+        if (dyn_rk4_step(&r->ps->env, &r->dyn, r->t_ns, dt, &r->controls, &r->state, &aux) != 0) {
             fail(r, "bad_state", "the vehicle state became non-finite or left the geodesy domain");
             return -1;
         }
         /* The perturbation follows the path: it moves once per step, to the step's start. */
-        atmos_pert_step(&r->ps->atmos_pert, &r->ps->atmos, aux.geodetic.alt_m, aux.geodetic.lat_rad,
+        atmos_pert_step(&r->atmos_pert, &r->ps->atmos, aux.geodetic.alt_m, aux.geodetic.lat_rad,
                         aux.geodetic.lon_rad, (double)dt * 1e-9);
         dyn_state_t after = r->state;
         r->state = before;
@@ -343,7 +349,7 @@ static int exchange(run_t *r, uint32_t frame)
 {
     dyn_deriv_t d;
     dyn_aux_t aux;
-    if (dyn_eval(&r->ps->env, r->t_ns, &r->state, &r->controls, &d, &aux) != 0) {
+    if (dyn_eval(&r->ps->env, &r->dyn, r->t_ns, &r->state, &r->controls, &d, &aux) != 0) {
         fail(r, "bad_state", "the vehicle state became non-finite or left the geodesy domain");
         return -1;
     }
@@ -422,9 +428,9 @@ static void finish_summary(run_t *r)
                             s->orbit_ref_radius_m + h->target_peri_alt_m,
                             s->orbit.inclination_rad - h->target_inc_rad, &s->correction) == 0;
     s->ellipsoid = ps->env.ellipsoid;
-    s->envelope_violations = aero_envelope_total(&ps->aero);
+    s->envelope_violations = aero_envelope_total(&r->envelope);
     s->have_aero_envelope = ps->aero.kind == AERO_DATABASE;
-    memcpy(s->aero_envelope, ps->aero_db.envelope, sizeof s->aero_envelope);
+    memcpy(s->aero_envelope, r->envelope.db.n, sizeof s->aero_envelope);
     s->counters = r->lockstep.counters;
     s->have_can = bus_can_get_stats(r->lockstep.bus, &s->can) == BUS_OK;
     s->wall_time_s = wall_now_s() - r->wall_start_s;
@@ -449,39 +455,53 @@ static void report(const run_t *r, plant_result_t *res)
     res->propellant_used_kg = s->propellant_used_kg;
 }
 
-void plant_run(plant_setup_t *ps, bus_t *bus, const plant_run_options_t *opt, plant_result_t *res)
+/* A run that could not start: nothing flown, nothing written. */
+static void refuse(plant_result_t *res, const char *reason, const char *message)
 {
-    static run_t r; /* about 20 KB of summary samples: kept off the stack */
-    memset(&r, 0, sizeof r);
+    res->exit_code = 1;
+    snprintf(res->stop_reason, sizeof res->stop_reason, "%s", reason);
+    snprintf(res->message, sizeof res->message, "%s", message);
+}
+
+void plant_run(const plant_setup_t *ps, bus_t *bus, const plant_run_options_t *opt,
+               plant_result_t *res)
+{
     memset(res, 0, sizeof *res);
-    r.ps = ps;
-    r.opt = opt;
-    r.state = ps->initial;
-    atmos_pert_init(&ps->atmos_pert, ps->scenario.atmosphere.seed); /* same seed, same air */
-    r.wall_start_s = wall_now_s();
-    r.summary.scenario = &ps->scenario;
-    r.summary.transport = opt->transport_name;
-    r.summary.run_id = opt->run_id;
-    timing_hist_reset(&r.frame_round_trip);
-    r.summary.frame_round_trip = &r.frame_round_trip;
-    lockstep_plant_init(&r.lockstep, bus, opt->run_id, &opt->timing);
-    char err[320];
-    const aero_db_t *db = ps->aero.kind == AERO_DATABASE ? &ps->aero_db : NULL;
-    if (run_output_open(&r.out, opt->out_dir, err, sizeof err) != 0 ||
-        run_aero_output_open(&r.out, db, err, sizeof err) != 0) {
-        (void)run_output_close(&r.out);
-        res->exit_code = 1;
-        snprintf(res->stop_reason, sizeof res->stop_reason, "output_error");
-        snprintf(res->message, sizeof res->message, "%s", err);
+    run_t *r = calloc(1u, sizeof *r); /* about 20 KB of summary samples: kept off the stack */
+    if (r == NULL) {
+        refuse(res, "out_of_memory", "no memory for the run context");
         return;
     }
-    fly(&r);
-    finish_summary(&r);
-    if (run_output_close(&r.out) != 0) {
-        fail(&r, "output_error", "writing trajectory.csv, fsw.csv or aero.csv failed");
+    r->ps = ps;
+    r->opt = opt;
+    r->state = ps->initial;
+    atmos_pert_init(&r->atmos_pert, ps->scenario.atmosphere.seed); /* same seed, same air */
+    r->dyn.atmos_pert = &r->atmos_pert;
+    r->dyn.envelope = &r->envelope;
+    r->wall_start_s = wall_now_s();
+    r->summary.scenario = &ps->scenario;
+    r->summary.transport = opt->transport_name;
+    r->summary.run_id = opt->run_id;
+    timing_hist_reset(&r->frame_round_trip);
+    r->summary.frame_round_trip = &r->frame_round_trip;
+    lockstep_plant_init(&r->lockstep, bus, opt->run_id, &opt->timing);
+    char err[320];
+    const aero_db_t *db = ps->aero.kind == AERO_DATABASE ? &ps->aero_db : NULL;
+    if (run_output_open(&r->out, opt->out_dir, err, sizeof err) != 0 ||
+        run_aero_output_open(&r->out, db, err, sizeof err) != 0) {
+        (void)run_output_close(&r->out);
+        refuse(res, "output_error", err);
+        free(r);
+        return;
     }
-    if (run_summary_write(opt->out_dir, &r.summary, err, sizeof err) != 0) {
-        fail(&r, "output_error", err);
+    fly(r);
+    finish_summary(r);
+    if (run_output_close(&r->out) != 0) {
+        fail(r, "output_error", "writing trajectory.csv, fsw.csv or aero.csv failed");
     }
-    report(&r, res);
+    if (run_summary_write(opt->out_dir, &r->summary, err, sizeof err) != 0) {
+        fail(r, "output_error", err);
+    }
+    report(r, res);
+    free(r);
 }

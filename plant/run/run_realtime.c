@@ -52,7 +52,7 @@ static void *fsw_thread(void *arg)
     return NULL;
 }
 
-int inproc_run_realtime(plant_setup_t *ps, plant_run_options_t *opt, const cli_rt_t *rt,
+int inproc_run_realtime(const plant_setup_t *ps, plant_run_options_t *opt, const cli_rt_t *rt,
                         plant_result_t *res, fsw_app_result_t *fsw_res)
 {
     static fsw_thread_t fsw;

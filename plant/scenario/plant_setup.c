@@ -257,7 +257,6 @@ int plant_setup(plant_setup_t *ps, const scenario_t *scn, const char *data_dir, 
     e->omega_radps = scn->rotation ? ps->planet.omega_radps : 0.0;
     e->ellipsoid = planet_ellipsoid(&ps->planet);
     e->atmos = &ps->atmos;
-    e->atmos_pert = &ps->atmos_pert;
     e->aero = &ps->aero;
     e->ref_area_m2 = scn->vehicle.ref_area_m2;
     e->nose_radius_m = scn->vehicle.nose_radius_m;

@@ -3,7 +3,8 @@
  * Plant set-up: turns a validated scenario into the plant's models (planet, gravity,
  * atmosphere, aerodynamics, initial state) and the FSW configuration table image (DESIGN §5:
  * the table is built on the host). Every check that can fail on bad input happens here, before
- * anything is written, so bad input leaves no output behind.
+ * anything is written, so bad input leaves no output behind. A set-up is read-only once built:
+ * runs in several threads may fly one set-up at once, each with its own state (plant_run.c).
  */
 #ifndef EDL_PLANT_SETUP_H
 #define EDL_PLANT_SETUP_H
@@ -22,7 +23,6 @@ typedef struct {
     scenario_t scenario;
     planet_t planet;
     atmos_model_t atmos;
-    atmos_pert_t atmos_pert; /* restarted from the seed by every plant_run */
     aero_model_t aero;
     aero_db_t aero_db; /* vehicle.aero is a database: the model aero points at */
     dyn_env_t env;

@@ -81,12 +81,13 @@ int main(int argc, char **argv)
                                   uniform(&seed, 10.0, 5e4)};
         }
         double sink = 0.0;
+        aero_envelope_t count = {0u, {{0u}}}; /* counted as in a run */
         for (int r = 0; r < runs; r++) {
             double t0 = now_s();
             for (int k = 0; k < REPEAT; k++) {
                 for (int i = 0; i < QUERIES; i++) {
                     aero_coeffs_t c;
-                    aero_eval(&model, &q[i], &c);
+                    aero_eval(&model, &q[i], &count, &c);
                     sink += c.cd;
                 }
             }

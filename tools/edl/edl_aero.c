@@ -198,7 +198,7 @@ int edl_aero_main(int argc, char **argv, const char *data_dir)
         trim_text = text;
     }
     aero_db_result_t r;
-    unsigned outside = aero_db_check_envelope(&db, &q);
+    unsigned outside = aero_db_check_envelope(&db, &q, NULL);
     aero_db_eval_pure(&db, &q, &r);
     double ca = r.dis.ca, cn = r.dis.cn, al = q.alpha_rad;
     double cd = ca * cos(al) + cn * sin(al), cl = cn * cos(al) - ca * sin(al);

@@ -22,10 +22,11 @@
 
 static aero_model_t model;
 
-static void eval(aero_model_t *m, double mach, double alpha_rad, aero_coeffs_t *c)
+static void eval(const aero_model_t *m, aero_envelope_t *count, double mach, double alpha_rad,
+                 aero_coeffs_t *c)
 {
     aero_query_t q = {mach, 0.0, alpha_rad, 0.0, 0.0, 0.0};
-    aero_eval(m, &q, c);
+    aero_eval(m, &q, count, c);
 }
 
 static void test_constant_rotation(void **state)
@@ -33,16 +34,16 @@ static void test_constant_rotation(void **state)
     (void)state;
     aero_coeffs_t c;
     aero_init_constant(&model, AERO_CONSTANT_CDCL, 1.5, 0.4);
-    eval(&model, 10.0, 20.0 * DEG, &c);
+    eval(&model, NULL, 10.0, 20.0 * DEG, &c);
     assert_true(fabs(c.cd - 1.5) < EXACT && fabs(c.cl - 0.4) < EXACT);
     assert_true(fabs(c.ca - (1.5 * cos(20 * DEG) - 0.4 * sin(20 * DEG))) < EXACT);
     assert_true(fabs(c.cn - (0.4 * cos(20 * DEG) + 1.5 * sin(20 * DEG))) < EXACT);
     aero_init_constant(&model, AERO_CONSTANT_CACN, c.ca, c.cn);
     aero_coeffs_t back;
-    eval(&model, 10.0, 20.0 * DEG, &back);
+    eval(&model, NULL, 10.0, 20.0 * DEG, &back);
     assert_true(fabs(back.cd - 1.5) < EXACT && fabs(back.cl - 0.4) < EXACT);
     /* A pure axial force at alpha 90 deg is all lift, pointing down: C_L = -C_A. */
-    eval(&model, 10.0, 90.0 * DEG, &back);
+    eval(&model, NULL, 10.0, 90.0 * DEG, &back);
     assert_true(fabs(back.cl - (-c.ca)) < EXACT);
 }
 
@@ -53,7 +54,7 @@ static void test_table_side_force(void **state)
     char err[256] = "";
     assert_int_equal(aero_load_table(&model, FIXTURES "grid_cy.txt", err, sizeof err), 0);
     aero_coeffs_t c;
-    eval(&model, 3.0, 5.0 * DEG, &c);
+    eval(&model, NULL, 3.0, 5.0 * DEG, &c);
     assert_true(fabs(c.ca - 1.3) < EXACT && fabs(c.cn - 0.1) < EXACT && fabs(c.cy + 0.05) < EXACT);
 }
 
@@ -64,17 +65,18 @@ static void test_table_interpolation(void **state)
     assert_int_equal(aero_load_table(&model, FIXTURES "grid.txt", err, sizeof err), 0);
     assert_int_equal(model.n_mach, 3);
     assert_int_equal(model.n_alpha, 2);
+    aero_envelope_t count = {0u, {{0u}}};
     const double mach[] = {2.0, 3.0, 5.5, 8.0};
     const double alpha_deg[] = {0.0, 2.5, 10.0};
     for (size_t i = 0; i < 4; i++) {
         for (size_t j = 0; j < 3; j++) {
             aero_coeffs_t c;
-            eval(&model, mach[i], alpha_deg[j] * DEG, &c);
+            eval(&model, &count, mach[i], alpha_deg[j] * DEG, &c);
             assert_true(fabs(c.ca - (1.0 + 0.1 * mach[i] + 0.01 * alpha_deg[j])) < EXACT);
             assert_true(fabs(c.cn - 0.02 * alpha_deg[j]) < EXACT);
         }
     }
-    assert_int_equal(model.envelope_violations, 0);
+    assert_int_equal(count.table_clipped, 0);
 }
 
 static void test_table_clips_and_counts(void **state)
@@ -82,12 +84,16 @@ static void test_table_clips_and_counts(void **state)
     (void)state;
     char err[256] = "";
     assert_int_equal(aero_load_table(&model, FIXTURES "grid.txt", err, sizeof err), 0);
+    aero_envelope_t count = {0u, {{0u}}};
     aero_coeffs_t c;
-    eval(&model, 20.0, 5.0 * DEG, &c); /* Mach above the table: the Mach 8 row */
+    eval(&model, &count, 20.0, 5.0 * DEG, &c); /* Mach above the table: the Mach 8 row */
     assert_true(fabs(c.ca - (1.8 + 0.05)) < EXACT);
-    eval(&model, 1.0, -5.0 * DEG, &c); /* both below: the corner (Mach 2, alpha 0) */
+    eval(&model, &count, 1.0, -5.0 * DEG, &c); /* both below: the corner (Mach 2, alpha 0) */
     assert_true(fabs(c.ca - 1.2) < EXACT && fabs(c.cn) < EXACT);
-    assert_int_equal(model.envelope_violations, 2);
+    assert_int_equal(count.table_clipped, 2);
+    assert_int_equal(aero_envelope_total(&count), 2);
+    eval(&model, NULL, 20.0, 5.0 * DEG, &c); /* not counted */
+    assert_int_equal(count.table_clipped, 2);
 }
 
 static void expect_error(const char *file, const char *message)

@@ -374,24 +374,25 @@ static void test_ellipsled_clipping(void **state)
     in.dynamic_pressure_pa = 0.75e5;
     out.dynamic_pressure_pa = 2e5;
     aero_db_result_t a, b;
-    aero_db_eval(&db, &in, &a);
-    assert_int_equal(aero_db_envelope_total(&db), 0);
-    aero_db_eval(&db, &out, &b);
+    aero_db_envelope_t count = {{0u}};
+    aero_db_eval(&db, &in, &count, &a);
+    assert_int_equal(aero_db_envelope_total(&count), 0);
+    aero_db_eval(&db, &out, &count, &b);
     assert_true(a.nom.ca == b.nom.ca && a.nom.cn == b.nom.cn && a.nom.cm == b.nom.cm);
-    assert_int_equal(db.envelope[AERO_ENV_MACH], 1);
-    assert_int_equal(db.envelope[AERO_ENV_ALPHA], 1);
-    assert_int_equal(db.envelope[AERO_ENV_DYNAMIC_PRESSURE], 1);
-    assert_int_equal(db.envelope[AERO_ENV_DEFLECTION], 0);
+    assert_int_equal(count.n[AERO_ENV_MACH], 1);
+    assert_int_equal(count.n[AERO_ENV_ALPHA], 1);
+    assert_int_equal(count.n[AERO_ENV_DYNAMIC_PRESSURE], 1);
+    assert_int_equal(count.n[AERO_ENV_DEFLECTION], 0);
     aero_db_query_t low = query(1.0, -5.0), edge = query(1.3, 0.0);
     low.dynamic_pressure_pa = edge.dynamic_pressure_pa = 1e-3; /* 1e-8 bar */
-    aero_db_eval(&db, &low, &a);
-    aero_db_eval(&db, &edge, &b);
+    aero_db_eval(&db, &low, &count, &a);
+    aero_db_eval(&db, &edge, &count, &b);
     assert_true(a.nom.ca == b.nom.ca);
-    assert_int_equal(db.envelope[AERO_ENV_MACH], 2);
-    assert_int_equal(db.envelope[AERO_ENV_ALPHA], 2);
-    assert_int_equal(db.envelope[AERO_ENV_DYNAMIC_PRESSURE], 3);
+    assert_int_equal(count.n[AERO_ENV_MACH], 2);
+    assert_int_equal(count.n[AERO_ENV_ALPHA], 2);
+    assert_int_equal(count.n[AERO_ENV_DYNAMIC_PRESSURE], 3);
     db.cfg.body_flap_deg = 60.0;
-    assert_true(aero_db_check_envelope(&db, &in) == (1u << AERO_ENV_DEFLECTION));
+    assert_true(aero_db_check_envelope(&db, &in, NULL) == (1u << AERO_ENV_DEFLECTION));
 }
 
 static void test_envelope_rules(void **state)
@@ -400,21 +401,22 @@ static void test_envelope_rules(void **state)
     load_default(AERO_DB_MER);
     aero_db_query_t q = query(20.0, 18.0);
     q.velocity_mps = 6000.0;
-    assert_true(aero_db_check_envelope(&db, &q) ==
+    assert_true(aero_db_check_envelope(&db, &q, NULL) ==
                 ((1u << AERO_ENV_VELOCITY) | (1u << AERO_ENV_ALPHA)));
     q.knudsen = 0.01; /* transitional: alpha to 26 deg */
     q.velocity_mps = 5000.0;
-    assert_true(aero_db_check_envelope(&db, &q) == 0u);
+    assert_true(aero_db_check_envelope(&db, &q, NULL) == 0u);
     load_default(AERO_DB_MICROPROBE);
     q = query(0.8, 15.0); /* Mach 0.65-1: 13.5 deg */
-    assert_true(aero_db_check_envelope(&db, &q) == (1u << AERO_ENV_ALPHA));
+    assert_true(aero_db_check_envelope(&db, &q, NULL) == (1u << AERO_ENV_ALPHA));
     q = query(12.0, 170.0); /* Newtonian set: 180 deg sweep */
-    assert_true(aero_db_check_envelope(&db, &q) == 0u);
+    assert_true(aero_db_check_envelope(&db, &q, NULL) == 0u);
     load_default(AERO_DB_HIAD);
     q = query(0.2, 35.0);
     q.dynamic_pressure_pa = 1e5; /* 1 bar */
-    assert_true(aero_db_check_envelope(&db, &q) == ((1u << AERO_ENV_MACH) | (1u << AERO_ENV_ALPHA) |
-                                                    (1u << AERO_ENV_DYNAMIC_PRESSURE)));
+    assert_true(
+        aero_db_check_envelope(&db, &q, NULL) ==
+        ((1u << AERO_ENV_MACH) | (1u << AERO_ENV_ALPHA) | (1u << AERO_ENV_DYNAMIC_PRESSURE)));
 }
 
 /* ------------------------------------------------------------- trim */

@@ -54,7 +54,7 @@ void dyn_test_propagate(const dyn_env_t *env, dyn_state_t *s, int64_t t0_ns, int
     int64_t t_ns = t0_ns;
     while (t_ns < t_end_ns) {
         int64_t h_ns = (t_end_ns - t_ns < dt_ns) ? t_end_ns - t_ns : dt_ns;
-        assert_int_equal(dyn_rk4_step(env, t_ns, h_ns, &u, s, &aux), 0);
+        assert_int_equal(dyn_rk4_step(env, NULL, t_ns, h_ns, &u, s, &aux), 0);
         t_ns += h_ns;
         if (observer != NULL) {
             observer(ctx, t_ns, s);

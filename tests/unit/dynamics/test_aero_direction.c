@@ -79,7 +79,7 @@ static vec3_t sensed(aero_fixture_t *f, const dyn_state_t *s, double bank_rad, d
 {
     dyn_controls_t u = {.bank_rad = bank_rad, .alpha_rad = 0.0};
     dyn_deriv_t d;
-    assert_int_equal(dyn_eval(&f->env, 0, s, &u, &d, aux), 0);
+    assert_int_equal(dyn_eval(&f->env, NULL, 0, s, &u, &d, aux), 0);
     vec3_t expect_dv = vec3_add(aux->gravity_mps2, aux->sensed_accel_mps2);
     assert_true(vec3_norm(vec3_sub(d.dv_mps2, expect_dv)) < TOL * vec3_norm(expect_dv));
     return aux->sensed_accel_mps2;

@@ -64,7 +64,7 @@ static void fly_to_peak(double fpa_rad, peak_t *peak)
     *peak = (peak_t){0};
     int64_t t_ns = 0;
     for (int i = 0; i < MAX_STEPS; ++i) {
-        assert_int_equal(dyn_rk4_step(&env, t_ns, STEP_NS, &u, &s, &aux), 0);
+        assert_int_equal(dyn_rk4_step(&env, NULL, t_ns, STEP_NS, &u, &s, &aux), 0);
         t_ns += STEP_NS;
         if (aux.sensed_accel_g > peak->accel_g) {
             *peak = (peak_t){aux.sensed_accel_g, aux.relative.speed_mps, aux.geodetic.alt_m,

@@ -51,7 +51,7 @@ static void test_mass_lost_equals_flow_integral(void **state)
         integral_kg += thrust * (double)frame * 1e-9 / (DYN_G0_MPS2 * 360.0);
         for (int i = 0; i < 4; i++) {
             dyn_aux_t aux;
-            assert_int_equal(dyn_rk4_step(&r.env, t, dt, &u, &s, &aux), 0);
+            assert_int_equal(dyn_rk4_step(&r.env, NULL, t, dt, &u, &s, &aux), 0);
             assert_true(aux.thrust_n == thrust);
             t += dt;
         }
@@ -73,7 +73,7 @@ static void test_rocket_equation(void **state)
         .engine_on = true, .throttle = 1.0, .thrust_dir_pcpf = vec3_make(0.0, 0.0, 2.0)};
     for (int64_t t = 0; t < 30000000000; t += 10000000) {
         dyn_aux_t aux;
-        assert_int_equal(dyn_rk4_step(&r.env, t, 10000000, &u, &s, &aux), 0);
+        assert_int_equal(dyn_rk4_step(&r.env, NULL, t, 10000000, &u, &s, &aux), 0);
     }
     double m1 = 60000.0 - 8.0e5 * 30.0 / (DYN_G0_MPS2 * 360.0);
     double dv = DYN_G0_MPS2 * 360.0 * log(60000.0 / m1);

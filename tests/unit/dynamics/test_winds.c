@@ -77,7 +77,7 @@ static void test_venus_superrotation(void **state)
     const dyn_controls_t u = {0};
     dyn_deriv_t d;
     dyn_aux_t aux;
-    assert_int_equal(dyn_eval(&f->env, 0, &s, &u, &d, &aux), 0);
+    assert_int_equal(dyn_eval(&f->env, NULL, 0, &s, &u, &d, &aux), 0);
     assert_true(fabs(aux.atmos.wind_east_mps + 100.0) < 1e-9);
     assert_true(fabs(aux.airspeed_mps - 100.0) < 1e-6);
     assert_true(aux.relative.speed_mps < 1e-6);
@@ -106,7 +106,7 @@ static void test_profile_east_and_north(void **state)
     const dyn_controls_t u = {0};
     dyn_deriv_t d;
     dyn_aux_t aux;
-    assert_int_equal(dyn_eval(&f->env, 0, &s, &u, &d, &aux), 0);
+    assert_int_equal(dyn_eval(&f->env, NULL, 0, &s, &u, &d, &aux), 0);
     const vec3_t up = vec3_make(cos(lat) * cos(lon), cos(lat) * sin(lon), sin(lat));
     const vec3_t east = vec3_unit(vec3_cross(vec3_make(0.0, 0.0, 1.0), s.r_m));
     const vec3_t north = vec3_cross(up, east);

@@ -102,7 +102,7 @@ static void plant_fly(const planet_t *p, double bank_rad, double *lat, double *l
     double h_prev = 125000.0;
     for (int i = 0; i < 100000; i++) {
         prev = s;
-        assert_int_equal(dyn_rk4_step(&env, t_ns, step, &u, &s, &aux), 0);
+        assert_int_equal(dyn_rk4_step(&env, NULL, t_ns, step, &u, &s, &aux), 0);
         t_ns += step;
         double h = vec3_norm(s.r_m) - p->eq_radius_m;
         if (h <= DALT_M) {
