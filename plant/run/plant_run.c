@@ -2,9 +2,9 @@
  *
  * The plant's lockstep run loop (DESIGN §2-§3). Per base frame k: Sensors(k) from the state
  * at t_k, Commands(k) back, held over [t_k, t_k+1) while RK4 takes frame/dt steps. Stop
- * conditions and events are checked on every plant step; outputs are written at the output
+ * conditions and events are checked on every plant step; rows go to the sink at the output
  * rate and once more at the stop. A failure (FSW silent, bad state) ends the run with what
- * was computed so far on disk and the reason in summary.json. Each run has its own context
+ * was computed so far in the sink and the reason in the summary. Each run has its own context
  * (run_t): the set-up it flies is only read, so runs in several threads can share one.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -19,7 +19,6 @@
 
 #include "aero_trim.h"
 #include "orbit.h"
-#include "run_aero_output.h"
 #include "run_output.h"
 #include "run_summary.h"
 
@@ -27,7 +26,6 @@
 typedef struct {
     const plant_setup_t *ps;
     const plant_run_options_t *opt;
-    run_output_t out;
     run_summary_t summary;
     lockstep_plant_t lockstep;
     atmos_pert_t atmos_pert;  /* the correlated perturbations along this run's path */
@@ -43,7 +41,6 @@ typedef struct {
     bool event_armed[SCENARIO_EVENTS_MAX];
     double last_bank_sign;
     double wall_start_s, last_progress_s;
-    timing_hist_t frame_round_trip;
     uint32_t staging_request;            /* latest Commands.staging_request */
     double pending_drop_kg;              /* mass of staging events fired in this step */
     bool envelope_fired[AERO_ENV_COUNT]; /* database envelope: first occurrence recorded */
@@ -231,9 +228,9 @@ static int at_step(run_t *r, const dyn_aux_t *aux, bool record)
     r->summary.final = now;
     r->summary.have_final = true;
     const char *stop = stop_condition(r, aux);
-    if (record || stop != NULL) {
-        run_output_trajectory(&r->out, &now);
-        run_aero_output_row(&r->out, &r->ps->aero_db, r->t_ns, aux, &r->controls);
+    const run_sink_t *sink = &r->opt->sink;
+    if ((record || stop != NULL) && sink->sample != NULL) {
+        sink->sample(sink->ctx, r->t_ns, &now, aux, &r->controls);
     }
     if (stop != NULL) {
         r->summary.completed = true;
@@ -367,7 +364,7 @@ static int exchange(run_t *r, uint32_t frame)
         fail(r, "fsw_timeout", r->lockstep.error);
         return -1;
     }
-    timing_hist_add(&r->frame_round_trip, (uint64_t)((wall_now_s() - sent_s) * 1e9));
+    timing_hist_add(&r->summary.frame_round_trip, (uint64_t)((wall_now_s() - sent_s) * 1e9));
     apply_commands(r, &cmd, &aux);
     r->controls.beta_rad = 0.0;
     if (cmd.use_trim != 0u && r->ps->aero.kind == AERO_DATABASE &&
@@ -375,8 +372,9 @@ static int exchange(run_t *r, uint32_t frame)
         fly_trim(r, &aux, cmd.alpha_rad);
     }
     count_bank_reversal(r, cmd.bank_rad);
-    if (have_tlm) {
-        run_output_fsw(&r->out, r->t_ns, &tlm);
+    const run_sink_t *sink = &r->opt->sink;
+    if (have_tlm && sink->telemetry != NULL) {
+        sink->telemetry(sink->ctx, r->t_ns, &tlm);
     }
     r->summary.frames = frame + 1u;
     return 0;
@@ -467,7 +465,7 @@ void plant_run(const plant_setup_t *ps, bus_t *bus, const plant_run_options_t *o
                plant_result_t *res)
 {
     memset(res, 0, sizeof *res);
-    run_t *r = calloc(1u, sizeof *r); /* about 20 KB of summary samples: kept off the stack */
+    run_t *r = calloc(1u, sizeof *r); /* about 17 KB (summary samples, histogram): off the stack */
     if (r == NULL) {
         refuse(res, "out_of_memory", "no memory for the run context");
         return;
@@ -482,24 +480,21 @@ void plant_run(const plant_setup_t *ps, bus_t *bus, const plant_run_options_t *o
     r->summary.scenario = &ps->scenario;
     r->summary.transport = opt->transport_name;
     r->summary.run_id = opt->run_id;
-    timing_hist_reset(&r->frame_round_trip);
-    r->summary.frame_round_trip = &r->frame_round_trip;
+    timing_hist_reset(&r->summary.frame_round_trip);
     lockstep_plant_init(&r->lockstep, bus, opt->run_id, &opt->timing);
+    const run_sink_t *sink = &opt->sink;
     char err[320];
-    const aero_db_t *db = ps->aero.kind == AERO_DATABASE ? &ps->aero_db : NULL;
-    if (run_output_open(&r->out, opt->out_dir, err, sizeof err) != 0 ||
-        run_aero_output_open(&r->out, db, err, sizeof err) != 0) {
-        (void)run_output_close(&r->out);
+    if (sink->open != NULL && sink->open(sink->ctx, ps, err, sizeof err) != 0) {
         refuse(res, "output_error", err);
         free(r);
         return;
     }
     fly(r);
     finish_summary(r);
-    if (run_output_close(&r->out) != 0) {
-        fail(r, "output_error", "writing trajectory.csv, fsw.csv or aero.csv failed");
+    if (sink->end != NULL && sink->end(sink->ctx, err, sizeof err) != 0) {
+        fail(r, "output_error", err);
     }
-    if (run_summary_write(opt->out_dir, &r->summary, err, sizeof err) != 0) {
+    if (sink->summary != NULL && sink->summary(sink->ctx, &r->summary, err, sizeof err) != 0) {
         fail(r, "output_error", err);
     }
     report(r, res);

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * The plant's lockstep run (DESIGN §3, §9): flies a set-up scenario (plant_setup.h) over a
- * bus, writing trajectory.csv, fsw.csv and summary.json.
+ * bus; its rows and summary go to the sink the caller chooses (run_sink.h: files, memory or
+ * summary only).
  */
 #ifndef EDL_PLANT_RUN_H
 #define EDL_PLANT_RUN_H
@@ -14,9 +15,10 @@
 #include "lockstep.h"
 #include "lockstep_rt.h"
 #include "plant_setup.h"
+#include "run_sink.h"
 
 typedef struct {
-    const char *out_dir;
+    run_sink_t sink;            /* where the rows and the summary go */
     const char *transport_name; /* for the summary */
     uint32_t run_id;
     lockstep_timing_t timing;

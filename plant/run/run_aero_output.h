@@ -3,7 +3,7 @@
  * aero.csv of a database run (report Table 5.1.6.2 outputs at the output rate): time, Mach,
  * speed, alpha, beta, total alpha, KNUDSEN, XCG_OVER_D and the nominal and dispersed
  * coefficient sets (standard at the cg and totals at the nose). The row re-evaluates the
- * database at the sampled state without touching its envelope counters.
+ * database at the sampled state without counting envelope violations.
  */
 #ifndef EDL_RUN_AERO_OUTPUT_H
 #define EDL_RUN_AERO_OUTPUT_H

@@ -53,7 +53,7 @@ static void *fsw_thread(void *arg)
 }
 
 int inproc_run_realtime(const plant_setup_t *ps, plant_run_options_t *opt, const cli_rt_t *rt,
-                        plant_result_t *res, fsw_app_result_t *fsw_res)
+                        const char *out_dir, plant_result_t *res, fsw_app_result_t *fsw_res)
 {
     static fsw_thread_t fsw;
     static lockstep_rt_t plant_rt;
@@ -83,8 +83,8 @@ int inproc_run_realtime(const plant_setup_t *ps, plant_run_options_t *opt, const
     bus_close(fsw_end);
     *fsw_res = fsw.res;
     char path[PATH_LEN];
-    snprintf(path, sizeof path, "%s/%s", opt->out_dir, RUN_TIMING_FSW_FILE);
-    bool ok = run_write_plant_timing(opt->out_dir, &knobs, &plant_rt) == 0 &&
+    snprintf(path, sizeof path, "%s/%s", out_dir, RUN_TIMING_FSW_FILE);
+    bool ok = run_write_plant_timing(out_dir, &knobs, &plant_rt) == 0 &&
               (fsw.rt.app == NULL || fsw_rt_write_timing(path, &knobs, &fsw.rt) == 0);
     return ok ? 0 : -1;
 }
@@ -110,8 +110,11 @@ static int lockstep_reference(const char *scenario, const char *ref_dir)
     if (run_load(scenario, &scn, &ps) != 0) {
         return -1;
     }
-    plant_run_options_t opt = {ref_dir, "inproc", run_new_id(), run_default_timing(),
-                               false,   NULL,     NULL};
+    run_files_t files;
+    plant_run_options_t opt = {.sink = run_sink_files(&files, ref_dir),
+                               .transport_name = "inproc",
+                               .run_id = run_new_id(),
+                               .timing = run_default_timing()};
     plant_result_t res;
     fsw_app_result_t fsw;
     return inproc_run(&ps, &opt, &res, &fsw) == 0 && res.exit_code == 0 ? 0 : -1;

@@ -121,7 +121,7 @@ static void add_counters(cJSON *root, const run_summary_t *s)
     cJSON_AddNumberToObject(l, "stale_ignored", (double)s->counters.stale_ignored);
     cJSON_AddNumberToObject(l, "foreign_ignored", (double)s->counters.foreign_ignored);
     cJSON_AddNumberToObject(l, "unexpected", (double)s->counters.unexpected);
-    const timing_hist_t *h = s->frame_round_trip;
+    const timing_hist_t *h = &s->frame_round_trip;
     cJSON *rt = cJSON_AddObjectToObject(l, "frame_round_trip_us");
     cJSON_AddNumberToObject(rt, "n", (double)h->n);
     cJSON_AddNumberToObject(rt, "mean", timing_hist_mean(h) * 1e-3);

@@ -25,6 +25,7 @@ typedef struct {
     traj_sample_t at;
 } run_event_t;
 
+/* scenario and transport point into the run's set-up and options. */
 typedef struct {
     const scenario_t *scenario;
     const char *transport;
@@ -55,8 +56,8 @@ typedef struct {
     bool have_aero_envelope;                /* vehicle.aero is a database */
     uint64_t aero_envelope[AERO_ENV_COUNT]; /* its envelope counts per variable */
     lockstep_counters_t counters;
-    const timing_hist_t *frame_round_trip; /* wall time from Sensors(k) out to frame k complete */
-    bool have_can;                         /* a CAN run: frame and reject counters below */
+    timing_hist_t frame_round_trip; /* wall time from Sensors(k) out to frame k complete */
+    bool have_can;                  /* a CAN run: frame and reject counters below */
     bus_can_stats_t can;
     uint32_t frames;
     double lockstep_wall_s; /* wall time of the frame loop (frames per second = frames / this) */

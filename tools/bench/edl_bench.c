@@ -37,8 +37,11 @@ int main(int argc, char **argv)
     }
     plant_result_t res;
     for (int i = 0; i < runs; i++) {
-        plant_run_options_t opt = {
-            "out/bench", "inproc", (uint32_t)i + 1u, run_default_timing(), false, NULL, NULL};
+        run_files_t files;
+        plant_run_options_t opt = {.sink = run_sink_files(&files, "out/bench"),
+                                   .transport_name = "inproc",
+                                   .run_id = (uint32_t)i + 1u,
+                                   .timing = run_default_timing()};
         fsw_app_result_t fsw;
         if (run_load(path, &scn, &ps) != 0 || inproc_run(&ps, &opt, &res, &fsw) != 0 ||
             res.exit_code != 0) {

@@ -71,17 +71,18 @@ static int cmd_validate(const char *path)
     return 0;
 }
 
-static int run_inproc(plant_setup_t *ps, plant_run_options_t *opt, const cli_rt_t *rt)
+static int run_inproc(const plant_setup_t *ps, plant_run_options_t *opt, const char *out_dir,
+                      const cli_rt_t *rt)
 {
     plant_result_t res;
     fsw_app_result_t fsw;
-    int started = rt->realtime ? inproc_run_realtime(ps, opt, rt, &res, &fsw)
+    int started = rt->realtime ? inproc_run_realtime(ps, opt, rt, out_dir, &res, &fsw)
                                : inproc_run(ps, opt, &res, &fsw);
     if (started != 0) {
         fputs("edl: cannot start the in-process run\n", stderr);
         return EXIT_RUN_FAILED;
     }
-    run_print_result(&res, opt->out_dir);
+    run_print_result(&res, out_dir);
     if (fsw.exit_code != 0 && res.exit_code == 0) {
         fprintf(stderr, "FSW: %s\n", fsw.message);
         return EXIT_RUN_FAILED;
@@ -121,9 +122,13 @@ static int cmd_run(const char *path, run_cli_t *cli)
         two_process_options_t two = {path, out_dir, &cli->bus, run_new_id(), progress, &cli->rt};
         rc = two_process_run(&two);
     } else {
-        plant_run_options_t opt = {out_dir,  "inproc", run_new_id(), run_default_timing(),
-                                   progress, NULL,     NULL};
-        rc = run_inproc(&ps, &opt, &cli->rt);
+        run_files_t files;
+        plant_run_options_t opt = {.sink = run_sink_files(&files, out_dir),
+                                   .transport_name = "inproc",
+                                   .run_id = run_new_id(),
+                                   .timing = run_default_timing(),
+                                   .progress = progress};
+        rc = run_inproc(&ps, &opt, out_dir, &cli->rt);
     }
     if (rc == 0 && cli->rt.realtime &&
         run_realtime_finish(path, out_dir, inproc ? "inproc" : cli->bus.transport) != 0) {

@@ -154,7 +154,8 @@ int main(int argc, char **argv)
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    plant_run_options_t opt = {out_dir,
+    run_files_t files;
+    plant_run_options_t opt = {run_sink_files(&files, out_dir),
                                cli.bus.transport,
                                cli.run_id != 0u ? cli.run_id : run_new_id(),
                                cli.timing,

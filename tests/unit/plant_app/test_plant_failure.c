@@ -62,8 +62,11 @@ static void test_silent_fsw_leaves_complete_outputs(void **state)
     char out_dir[] = "/tmp/edl_test_failure_XXXXXX";
     assert_non_null(mkdtemp(out_dir));
     /* Short timeouts: with the pump, a missing answer is known at once anyway. */
-    plant_run_options_t opt = {out_dir, "inproc", 77u, {10000000LL, 2u, 100000000LL},
-                               false,   NULL,     NULL};
+    run_files_t files;
+    plant_run_options_t opt = {.sink = run_sink_files(&files, out_dir),
+                               .transport_name = "inproc",
+                               .run_id = 77u,
+                               .timing = {10000000LL, 2u, 100000000LL}};
     plant_result_t res;
     plant_run(&ps, plant_end, &opt, &res);
     bus_close(plant_end);
