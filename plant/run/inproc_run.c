@@ -4,6 +4,8 @@
  */
 #include "inproc_run.h"
 
+#include <stdlib.h>
+
 typedef struct {
     fsw_app_t app;
     fsw_app_result_t result;
@@ -17,21 +19,24 @@ static void fsw_pump(void *ctx)
     }
 }
 
-int inproc_run(const plant_setup_t *ps, plant_run_options_t *opt, plant_result_t *res,
+int inproc_run(const plant_setup_t *ps, const plant_run_options_t *opt, plant_result_t *res,
                fsw_app_result_t *fsw_res)
 {
-    static fsw_side_t fsw; /* one run at a time per process */
+    fsw_side_t *fsw = calloc(1u, sizeof *fsw); /* about 85 KB (frame cache, table buffer) */
     bus_t *plant_end = NULL, *fsw_end = NULL;
-    if (bus_inproc_open_pair(&plant_end, &fsw_end) != BUS_OK) {
+    if (fsw == NULL || bus_inproc_open_pair(&plant_end, &fsw_end) != BUS_OK) {
+        free(fsw);
         return -1;
     }
-    fsw_app_init(&fsw.app, fsw_end, 0u, &fsw.result);
-    (void)bus_inproc_set_pump(plant_end, fsw_pump, &fsw);
-    opt->transport_name = "inproc";
-    plant_run(ps, plant_end, opt, res);
-    fsw_pump(&fsw); /* lets the FSW see the Stop */
+    fsw_app_init(&fsw->app, fsw_end, 0u, &fsw->result);
+    (void)bus_inproc_set_pump(plant_end, fsw_pump, fsw);
+    plant_run_options_t inproc = *opt;
+    inproc.transport_name = "inproc";
+    plant_run(ps, plant_end, &inproc, res);
+    fsw_pump(fsw); /* lets the FSW see the Stop */
     bus_close(plant_end);
     bus_close(fsw_end);
-    *fsw_res = fsw.result;
+    *fsw_res = fsw->result;
+    free(fsw);
     return 0;
 }

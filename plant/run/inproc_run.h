@@ -2,7 +2,8 @@
  *
  * In-process lockstep run: plant and FSW partition in one thread over the inproc bus, the
  * bus pump running the FSW whenever the plant waits for it (bus_inproc_set_pump), so a frame
- * costs no thread hand-off. Shared by the edl driver and the benchmark.
+ * costs no thread hand-off. Shared by the edl driver and the benchmark. Each call has its own
+ * bus pair, FSW and run context: several threads may run at once, also on one set-up.
  */
 #ifndef EDL_INPROC_RUN_H
 #define EDL_INPROC_RUN_H
@@ -11,7 +12,7 @@
 #include "plant_run.h"
 
 /* 0 when the bus could be opened (results in res / fsw_res), -1 otherwise. */
-int inproc_run(const plant_setup_t *ps, plant_run_options_t *opt, plant_result_t *res,
+int inproc_run(const plant_setup_t *ps, const plant_run_options_t *opt, plant_result_t *res,
                fsw_app_result_t *fsw_res);
 
 #endif

@@ -20,7 +20,7 @@ const char *run_data_dir(void)
 
 int run_load(const char *path, scenario_t *scn, plant_setup_t *ps)
 {
-    static scenario_errors_t errs;
+    scenario_errors_t errs; /* 8 KB of message text */
     memset(&errs, 0, sizeof errs);
     if (scenario_load(path, scn, &errs) != 0) {
         fputs(errs.text, stderr);
@@ -34,6 +34,22 @@ int run_load(const char *path, scenario_t *scn, plant_setup_t *ps)
         return EXIT_BAD_INPUT;
     }
     return 0;
+}
+
+run_loaded_t *run_load_new(const char *path, int *rc)
+{
+    run_loaded_t *l = calloc(1u, sizeof *l);
+    if (l == NULL) {
+        fprintf(stderr, "%s: out of memory; nothing was run\n", path);
+        *rc = EXIT_RUN_FAILED;
+        return NULL;
+    }
+    *rc = run_load(path, &l->scn, &l->ps);
+    if (*rc != 0) {
+        free(l);
+        return NULL;
+    }
+    return l;
 }
 
 uint32_t run_new_id(void)

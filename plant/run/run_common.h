@@ -19,8 +19,18 @@
 /* $EDL_DATA_DIR, or the source tree's data/ */
 const char *run_data_dir(void);
 
+/* A loaded scenario and its set-up (about 420 KB: callers allocate it). */
+typedef struct {
+    scenario_t scn;
+    plant_setup_t ps;
+} run_loaded_t;
+
 /* Loads, validates and sets up; 0, or EXIT_BAD_INPUT with every error printed to stderr. */
 int run_load(const char *path, scenario_t *scn, plant_setup_t *ps);
+
+/* run_load into a new run_loaded_t (free() it); NULL with *rc the exit status (EXIT_BAD_INPUT,
+ * or EXIT_RUN_FAILED out of memory). */
+run_loaded_t *run_load_new(const char *path, int *rc);
 
 /* A run id that differs between runs (and processes); never 0. */
 uint32_t run_new_id(void);

@@ -52,62 +52,82 @@ static void *fsw_thread(void *arg)
     return NULL;
 }
 
-int inproc_run_realtime(const plant_setup_t *ps, plant_run_options_t *opt, const cli_rt_t *rt,
-                        const char *out_dir, plant_result_t *res, fsw_app_result_t *fsw_res)
+/* Both sides of an in-process real-time run: large (timing histograms), so allocated. */
+typedef struct {
+    fsw_thread_t fsw;
+    lockstep_rt_t plant;
+} realtime_sides_t;
+
+/* Flies the run with the FSW on a thread; -1 if the bus or the thread could not start. */
+static int fly_realtime(const plant_setup_t *ps, const plant_run_options_t *opt, const cli_rt_t *rt,
+                        realtime_sides_t *sides, plant_result_t *res)
 {
-    static fsw_thread_t fsw;
-    static lockstep_rt_t plant_rt;
-    rt_knobs_report_t knobs;
-    if (cli_rt_apply(rt, "edl", &knobs, stderr) != 0) {
-        return -1;
-    }
     bus_t *plant_end = NULL, *fsw_end = NULL;
     if (bus_inproc_open_pair(&plant_end, &fsw_end) != BUS_OK) {
         return -1;
     }
-    memset(&fsw, 0, sizeof fsw);
-    fsw.bus = fsw_end;
-    fsw.ro.policy = rt->catch_up > 0u ? RT_POLICY_CATCH_UP : RT_POLICY_SKIP;
-    fsw.ro.max_catch_up = rt->catch_up;
+    sides->fsw.bus = fsw_end;
+    sides->fsw.ro.policy = rt->catch_up > 0u ? RT_POLICY_CATCH_UP : RT_POLICY_SKIP;
+    sides->fsw.ro.max_catch_up = rt->catch_up;
     pthread_t thread;
-    if (pthread_create(&thread, NULL, fsw_thread, &fsw) != 0) {
+    if (pthread_create(&thread, NULL, fsw_thread, &sides->fsw) != 0) {
         bus_close(plant_end);
         bus_close(fsw_end);
         return -1;
     }
-    opt->transport_name = "inproc";
-    opt->realtime = &plant_rt;
-    plant_run(ps, plant_end, opt, res);
+    plant_run_options_t paced = *opt;
+    paced.transport_name = "inproc";
+    paced.realtime = &sides->plant;
+    plant_run(ps, plant_end, &paced, res);
     pthread_join(thread, NULL);
     bus_close(plant_end);
     bus_close(fsw_end);
-    *fsw_res = fsw.res;
+    return 0;
+}
+
+int inproc_run_realtime(const plant_setup_t *ps, const plant_run_options_t *opt, const cli_rt_t *rt,
+                        const char *out_dir, plant_result_t *res, fsw_app_result_t *fsw_res)
+{
+    rt_knobs_report_t knobs;
+    if (cli_rt_apply(rt, "edl", &knobs, stderr) != 0) {
+        return -1;
+    }
+    realtime_sides_t *sides = calloc(1u, sizeof *sides);
+    if (sides == NULL || fly_realtime(ps, opt, rt, sides, res) != 0) {
+        free(sides);
+        return -1;
+    }
+    *fsw_res = sides->fsw.res;
     char path[PATH_LEN];
     snprintf(path, sizeof path, "%s/%s", out_dir, RUN_TIMING_FSW_FILE);
-    bool ok = run_write_plant_timing(out_dir, &knobs, &plant_rt) == 0 &&
-              (fsw.rt.app == NULL || fsw_rt_write_timing(path, &knobs, &fsw.rt) == 0);
+    bool ok = run_write_plant_timing(out_dir, &knobs, &sides->plant) == 0 &&
+              (sides->fsw.rt.app == NULL || fsw_rt_write_timing(path, &knobs, &sides->fsw.rt) == 0);
+    free(sides);
     return ok ? 0 : -1;
 }
 
 static cJSON *read_json(const char *path)
 {
-    FILE *f = fopen(path, "rb");
-    if (f == NULL) {
-        return NULL;
+    enum { JSON_MAX = 1 << 20 };
+    char *buf = malloc(JSON_MAX);
+    FILE *f = buf != NULL ? fopen(path, "rb") : NULL;
+    cJSON *json = NULL;
+    if (f != NULL) {
+        size_t n = fread(buf, 1u, JSON_MAX - 1u, f);
+        fclose(f);
+        buf[n] = '\0';
+        json = cJSON_Parse(buf);
     }
-    static char buf[1u << 20];
-    size_t n = fread(buf, 1u, sizeof buf - 1u, f);
-    fclose(f);
-    buf[n] = '\0';
-    return cJSON_Parse(buf);
+    free(buf);
+    return json;
 }
 
 /* Flies the scenario in lockstep (inproc) into DIR/lockstep_reference. 0 or -1. */
 static int lockstep_reference(const char *scenario, const char *ref_dir)
 {
-    static scenario_t scn;
-    static plant_setup_t ps;
-    if (run_load(scenario, &scn, &ps) != 0) {
+    int rc;
+    run_loaded_t *l = run_load_new(scenario, &rc);
+    if (l == NULL) {
         return -1;
     }
     run_files_t files;
@@ -117,7 +137,9 @@ static int lockstep_reference(const char *scenario, const char *ref_dir)
                                .timing = run_default_timing()};
     plant_result_t res;
     fsw_app_result_t fsw;
-    return inproc_run(&ps, &opt, &res, &fsw) == 0 && res.exit_code == 0 ? 0 : -1;
+    rc = inproc_run(&l->ps, &opt, &res, &fsw) == 0 && res.exit_code == 0 ? 0 : -1;
+    free(l);
+    return rc;
 }
 
 /* {"field": realtime - lockstep, ...} over the numbers of summary.json "final". */

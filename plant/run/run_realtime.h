@@ -25,7 +25,7 @@ int run_write_plant_timing(const char *out_dir, const rt_knobs_report_t *knobs,
 /* In-process real time: the FSW on its own thread (own timer), the plant paced on this one;
  * the timing parts go to out_dir. Knobs apply to the process. 0 ran (res says how), -1 could
  * not start. */
-int inproc_run_realtime(const plant_setup_t *ps, plant_run_options_t *opt, const cli_rt_t *rt,
+int inproc_run_realtime(const plant_setup_t *ps, const plant_run_options_t *opt, const cli_rt_t *rt,
                         const char *out_dir, plant_result_t *res, fsw_app_result_t *fsw_res);
 
 /* After a real-time run: the lockstep reference, timing.json, the difference printed.

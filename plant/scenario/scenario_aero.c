@@ -8,7 +8,6 @@
 #include "scenario_aero.h"
 
 #include <math.h>
-#include <stdio.h>
 
 const char *const scn_aero_keys[] = {"model",
                                      "cd",
@@ -36,37 +35,51 @@ static const scn_range_t LENGTH = {-1e3, 1e3, false, false};
 static const scn_range_t POS_LENGTH = {0.0, 1e3, true, false};
 static const scn_range_t ANGLE = {-90.0, 90.0, false, false};
 
-static const char *const coef_names[AERO_UNC_N] = {"cat", "cnt", "cmt", "cy", "cw"};
-
-#define DISP_KEYS (1 + AERO_UNC_N * 6 + 3 + 1)
-static char disp_key_text[DISP_KEYS][32];
-static const char *disp_keys[DISP_KEYS + 1];
-
-static void make_disp_keys(void)
-{
-    size_t n = 0;
-    snprintf(disp_key_text[n++], 32, "idisp");
-    for (int k = 0; k < AERO_UNC_N; k++) {
-        for (int r = 1; r <= 3; r++) {
-            snprintf(disp_key_text[n++], 32, "%s_unc%d_mult", coef_names[k], r);
-            snprintf(disp_key_text[n++], 32, "%s_unc%d_add", coef_names[k], r);
-        }
-    }
-    for (int r = 1; r <= 3; r++) {
-        snprintf(disp_key_text[n++], 32, "cmq_cwr_unc%d_add", r);
-    }
-    snprintf(disp_key_text[n++], 32, "cmq_cwr_unc3_mult");
-    for (size_t i = 0; i < DISP_KEYS; i++) {
-        disp_keys[i] = disp_key_text[i];
-    }
-    disp_keys[DISP_KEYS] = NULL;
-}
+/* dispersions: keys: idisp, then per coefficient (cat cnt cmt cy cw) and regime 1..3
+ * _unc<r>_mult and _unc<r>_add, then cmq_cwr_unc1..3_add and cmq_cwr_unc3_mult. */
+static const char *const disp_keys[] = {"idisp",
+                                        "cat_unc1_mult",
+                                        "cat_unc1_add",
+                                        "cat_unc2_mult",
+                                        "cat_unc2_add",
+                                        "cat_unc3_mult",
+                                        "cat_unc3_add",
+                                        "cnt_unc1_mult",
+                                        "cnt_unc1_add",
+                                        "cnt_unc2_mult",
+                                        "cnt_unc2_add",
+                                        "cnt_unc3_mult",
+                                        "cnt_unc3_add",
+                                        "cmt_unc1_mult",
+                                        "cmt_unc1_add",
+                                        "cmt_unc2_mult",
+                                        "cmt_unc2_add",
+                                        "cmt_unc3_mult",
+                                        "cmt_unc3_add",
+                                        "cy_unc1_mult",
+                                        "cy_unc1_add",
+                                        "cy_unc2_mult",
+                                        "cy_unc2_add",
+                                        "cy_unc3_mult",
+                                        "cy_unc3_add",
+                                        "cw_unc1_mult",
+                                        "cw_unc1_add",
+                                        "cw_unc2_mult",
+                                        "cw_unc2_add",
+                                        "cw_unc3_mult",
+                                        "cw_unc3_add",
+                                        "cmq_cwr_unc1_add",
+                                        "cmq_cwr_unc2_add",
+                                        "cmq_cwr_unc3_add",
+                                        "cmq_cwr_unc3_mult",
+                                        NULL};
+_Static_assert(sizeof disp_keys / sizeof disp_keys[0] == 1 + AERO_UNC_N * 6 + 3 + 1 + 1,
+               "one key per dispersion input, in the order load_dispersions reads them");
 
 static void load_dispersions(const scn_map_t *aero, aero_disp_t *d)
 {
     static const scn_range_t mult = {-1.0, 10.0, true, false};
     static const scn_range_t add = {-10.0, 10.0, false, false};
-    make_disp_keys();
     scn_map_t m;
     if (scn_get_map(aero, "dispersions", false, disp_keys, &m) != SCN_OK) {
         return;

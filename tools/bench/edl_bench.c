@@ -24,17 +24,9 @@ static int compare_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-int main(int argc, char **argv)
+/* Flies ps `runs` times (the set-up is only read: loaded once); 0, or 1 after a failure. */
+static int bench(const char *path, const plant_setup_t *ps, int runs, double *wall_s)
 {
-    static scenario_t scn;
-    static plant_setup_t ps;
-    static double wall_s[RUNS_MAX];
-    const char *path = argc > 1 ? argv[1] : "scenarios/mer_ballistic.yaml";
-    int runs = argc > 2 ? atoi(argv[2]) : 21;
-    if (runs < 1 || runs > RUNS_MAX || run_load(path, &scn, &ps) != 0) {
-        fprintf(stderr, "usage: edl-bench [SCENARIO] [RUNS 1..%d]\n", RUNS_MAX);
-        return 2;
-    }
     plant_result_t res;
     for (int i = 0; i < runs; i++) {
         run_files_t files;
@@ -43,8 +35,7 @@ int main(int argc, char **argv)
                                    .run_id = (uint32_t)i + 1u,
                                    .timing = run_default_timing()};
         fsw_app_result_t fsw;
-        if (run_load(path, &scn, &ps) != 0 || inproc_run(&ps, &opt, &res, &fsw) != 0 ||
-            res.exit_code != 0) {
+        if (inproc_run(ps, &opt, &res, &fsw) != 0 || res.exit_code != 0) {
             fprintf(stderr, "edl-bench: run %d failed: %s\n", i, res.message);
             return 1;
         }
@@ -64,4 +55,24 @@ int main(int argc, char **argv)
            res.sim_time_s / median, res.frames / median, median * 1e6 / (double)res.plant_steps);
     printf("peak memory         %ld KiB resident (whole process)\n", ru.ru_maxrss);
     return 0;
+}
+
+int main(int argc, char **argv)
+{
+    const char *path = argc > 1 ? argv[1] : "scenarios/mer_ballistic.yaml";
+    int runs = argc > 2 ? atoi(argv[2]) : 21;
+    if (runs < 1 || runs > RUNS_MAX) {
+        fprintf(stderr, "usage: edl-bench [SCENARIO] [RUNS 1..%d]\n", RUNS_MAX);
+        return 2;
+    }
+    int rc;
+    run_loaded_t *l = run_load_new(path, &rc);
+    if (l == NULL) {
+        fprintf(stderr, "usage: edl-bench [SCENARIO] [RUNS 1..%d]\n", RUNS_MAX);
+        return 2;
+    }
+    double wall_s[RUNS_MAX];
+    rc = bench(path, &l->ps, runs, wall_s);
+    free(l);
+    return rc;
 }

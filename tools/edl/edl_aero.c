@@ -138,6 +138,65 @@ static int parse(int argc, char **argv, aero_args_t *a)
     return rc;
 }
 
+/* Loads the model into db and prints its row at the flight condition of a; exit status. */
+static int evaluate(const char *model, const aero_args_t *a, aero_db_id_t id, const char *data_dir,
+                    aero_db_t *db)
+{
+    aero_db_config_t cfg;
+    aero_db_default_config(&cfg, a->ref_len, !a->earth);
+    cfg.xcg_m = a->xcg;
+    cfg.zcg_m = a->zcg;
+    cfg.body_flap_deg = a->flap;
+    cfg.speed_brake_deg = a->brake;
+    char err[512];
+    if (aero_db_load(db, id, data_dir, &cfg, err, sizeof err) != 0) {
+        fprintf(stderr, "edl aero: %s\n", err);
+        return EXIT_BAD_INPUT;
+    }
+    aero_db_query_t q = {a->mach,
+                         a->have_velocity ? a->velocity : a->mach * 207.65,
+                         a->alpha_deg * DEG,
+                         a->beta_deg * DEG,
+                         a->kn,
+                         a->qbar};
+    static const char *const methods[] = {"gradient", "bisection", "limit"};
+    const char *trim_text = "off";
+    char text[48];
+    if (a->trim != AERO_TRIM_OFF) {
+        aero_trim_config_t tc;
+        aero_trim_result_t tr;
+        aero_trim_default_config(&tc, a->trim);
+        aero_trim_solve(db, &tc, &q, &tr);
+        q.alpha_rad = tr.alpha_rad;
+        q.beta_rad = tr.beta_rad;
+        snprintf(text, sizeof text, "%s %s", methods[tr.method], tr.stable ? "stable" : "unstable");
+        trim_text = text;
+    }
+    aero_db_result_t r;
+    unsigned outside = aero_db_check_envelope(db, &q, NULL);
+    aero_db_eval_pure(db, &q, &r);
+    double ca = r.dis.ca, cn = r.dis.cn, al = q.alpha_rad;
+    double cd = ca * cos(al) + cn * sin(al), cl = cn * cos(al) - ca * sin(al);
+    printf("model,mach,velocity_mps,alpha_deg,beta_deg,alpha_total_deg,KNUDSEN,XCG_OVER_D,");
+    print_set("NOM", NULL, NULL, true);
+    print_set("DIS", NULL, NULL, true);
+    printf("CD,CL,L_over_D,trim,envelope\n");
+    printf("%s,%.6g,%.6g,%.6f,%.6f,%.6f,%.6g,%.6f,", model, q.mach, q.velocity_mps, al / DEG,
+           q.beta_rad / DEG, r.alpha_total_rad / DEG, r.knudsen, r.xcg_over_d);
+    print_set("NOM", &r.nom, &r.total_nom, false);
+    print_set("DIS", &r.dis, &r.total_dis, false);
+    printf("%.6f,%.6f,%.6f,%s,", cd, cl, cd != 0.0 ? cl / cd : 0.0, trim_text);
+    bool first = true;
+    for (int v = 0; v < AERO_ENV_COUNT; v++) {
+        if ((outside >> v) & 1u) {
+            printf("%s%s", first ? "" : "|", aero_env_var_name((aero_env_var_t)v));
+            first = false;
+        }
+    }
+    printf("%s\n", first ? "ok" : "");
+    return 0;
+}
+
 int edl_aero_main(int argc, char **argv, const char *data_dir)
 {
     aero_args_t a = {.kn = 1e-6, .qbar = 1e4, .ref_len = 1.0, .trim = AERO_TRIM_OFF};
@@ -166,58 +225,12 @@ int edl_aero_main(int argc, char **argv, const char *data_dir)
                         "> 0)\n");
         return EXIT_BAD_INPUT;
     }
-    static aero_db_t db;
-    aero_db_config_t cfg;
-    aero_db_default_config(&cfg, a.ref_len, !a.earth);
-    cfg.xcg_m = a.xcg;
-    cfg.zcg_m = a.zcg;
-    cfg.body_flap_deg = a.flap;
-    cfg.speed_brake_deg = a.brake;
-    char err[512];
-    if (aero_db_load(&db, (aero_db_id_t)id, data_dir, &cfg, err, sizeof err) != 0) {
-        fprintf(stderr, "edl aero: %s\n", err);
-        return EXIT_BAD_INPUT;
+    aero_db_t *db = calloc(1u, sizeof *db); /* about 140 KB of tables */
+    if (db == NULL) {
+        fputs("edl aero: out of memory\n", stderr);
+        return 1;
     }
-    aero_db_query_t q = {a.mach,
-                         a.have_velocity ? a.velocity : a.mach * 207.65,
-                         a.alpha_deg * DEG,
-                         a.beta_deg * DEG,
-                         a.kn,
-                         a.qbar};
-    static const char *const methods[] = {"gradient", "bisection", "limit"};
-    const char *trim_text = "off";
-    if (a.trim != AERO_TRIM_OFF) {
-        aero_trim_config_t tc;
-        aero_trim_result_t tr;
-        aero_trim_default_config(&tc, a.trim);
-        aero_trim_solve(&db, &tc, &q, &tr);
-        q.alpha_rad = tr.alpha_rad;
-        q.beta_rad = tr.beta_rad;
-        static char text[48];
-        snprintf(text, sizeof text, "%s %s", methods[tr.method], tr.stable ? "stable" : "unstable");
-        trim_text = text;
-    }
-    aero_db_result_t r;
-    unsigned outside = aero_db_check_envelope(&db, &q, NULL);
-    aero_db_eval_pure(&db, &q, &r);
-    double ca = r.dis.ca, cn = r.dis.cn, al = q.alpha_rad;
-    double cd = ca * cos(al) + cn * sin(al), cl = cn * cos(al) - ca * sin(al);
-    printf("model,mach,velocity_mps,alpha_deg,beta_deg,alpha_total_deg,KNUDSEN,XCG_OVER_D,");
-    print_set("NOM", NULL, NULL, true);
-    print_set("DIS", NULL, NULL, true);
-    printf("CD,CL,L_over_D,trim,envelope\n");
-    printf("%s,%.6g,%.6g,%.6f,%.6f,%.6f,%.6g,%.6f,", argv[1], q.mach, q.velocity_mps, al / DEG,
-           q.beta_rad / DEG, r.alpha_total_rad / DEG, r.knudsen, r.xcg_over_d);
-    print_set("NOM", &r.nom, &r.total_nom, false);
-    print_set("DIS", &r.dis, &r.total_dis, false);
-    printf("%.6f,%.6f,%.6f,%s,", cd, cl, cd != 0.0 ? cl / cd : 0.0, trim_text);
-    bool first = true;
-    for (int v = 0; v < AERO_ENV_COUNT; v++) {
-        if ((outside >> v) & 1u) {
-            printf("%s%s", first ? "" : "|", aero_env_var_name((aero_env_var_t)v));
-            first = false;
-        }
-    }
-    printf("%s\n", first ? "ok" : "");
-    return 0;
+    int rc = evaluate(argv[1], &a, (aero_db_id_t)id, data_dir, db);
+    free(db);
+    return rc;
 }

@@ -226,9 +226,37 @@ static int parse_options(int argc, char **argv, atmos_config_t *cfg, profile_arg
     return 0;
 }
 
+/* Sets up the model of body b in *model and prints the profile of a; exit status. */
+static int profile(const char *body, int b, atmos_config_t *cfg, const profile_args_t *a,
+                   const char *data_dir, atmos_model_t *model)
+{
+    planet_t planet;
+    char err[600];
+    if (planet_load(data_dir, body, &planet, err, sizeof err) != 0) {
+        return bad("%s", err);
+    }
+    cfg->kind = KINDS[b];
+    cfg->body_radius_m = planet.eq_radius_m;
+    if (atmos_init(model, cfg, data_dir, err, sizeof err) != 0) {
+        return bad("%s", err);
+    }
+    double lo_m, hi_m;
+    atmos_alt_range(model, &lo_m, &hi_m);
+    if (a->from_km * 1e3 < lo_m - 1e-6 || a->to_km * 1e3 > hi_m + 1e-6) {
+        char msg[160];
+        (void)snprintf(msg, sizeof msg, "--alt-km: the %s model covers %.0f to %.0f km", body,
+                       lo_m * 1e-3, hi_m * 1e-3);
+        return bad("%s", msg);
+    }
+    print_profile(model, a);
+    if (fflush(stdout) != 0) {
+        return bad("%s", "write to stdout failed");
+    }
+    return 0;
+}
+
 int edl_atmos_main(int argc, char **argv, const char *data_dir)
 {
-    static atmos_model_t model;
     atmos_config_t cfg;
     memset(&cfg, 0, sizeof cfg);
     cfg.rpscale = 1.0;
@@ -243,27 +271,12 @@ int edl_atmos_main(int argc, char **argv, const char *data_dir)
         return bad("unknown body '%s' (earth mars venus titan neptune uranus jupiter saturn)",
                    body);
     }
-    planet_t planet;
-    char err[600];
-    if (planet_load(data_dir, body, &planet, err, sizeof err) != 0) {
-        return bad("%s", err);
+    atmos_model_t *model = calloc(1u, sizeof *model); /* about 65 KB of tables */
+    if (model == NULL) {
+        fputs("edl atmos: out of memory\n", stderr);
+        return 1;
     }
-    cfg.kind = KINDS[b];
-    cfg.body_radius_m = planet.eq_radius_m;
-    if (atmos_init(&model, &cfg, data_dir, err, sizeof err) != 0) {
-        return bad("%s", err);
-    }
-    double lo_m, hi_m;
-    atmos_alt_range(&model, &lo_m, &hi_m);
-    if (a.from_km * 1e3 < lo_m - 1e-6 || a.to_km * 1e3 > hi_m + 1e-6) {
-        char msg[160];
-        (void)snprintf(msg, sizeof msg, "--alt-km: the %s model covers %.0f to %.0f km", body,
-                       lo_m * 1e-3, hi_m * 1e-3);
-        return bad("%s", msg);
-    }
-    print_profile(&model, &a);
-    if (fflush(stdout) != 0) {
-        return bad("%s", "write to stdout failed");
-    }
-    return 0;
+    rc = profile(body, b, &cfg, &a, data_dir, model);
+    free(model);
+    return rc;
 }

@@ -10,6 +10,7 @@
 
 #include <getopt.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "bus.h"
@@ -59,19 +60,20 @@ static void usage(FILE *f)
 
 static int cmd_validate(const char *path)
 {
-    static scenario_t scn;
-    static plant_setup_t ps;
-    int rc = run_load(path, &scn, &ps);
-    if (rc != 0) {
+    int rc;
+    run_loaded_t *l = run_load_new(path, &rc);
+    if (l == NULL) {
         return rc;
     }
+    const scenario_t *scn = &l->scn;
     printf("%s: ok (scenario %s, planet %s, FSW %.0f Hz, plant dt %.6g s, table %zu bytes)\n", path,
-           scn.name, scn.planet, scn.fsw.frame_hz, (double)scn.plant.dt_ns * 1e-9,
-           ps.fsw_table_len);
+           scn->name, scn->planet, scn->fsw.frame_hz, (double)scn->plant.dt_ns * 1e-9,
+           l->ps.fsw_table_len);
+    free(l);
     return 0;
 }
 
-static int run_inproc(const plant_setup_t *ps, plant_run_options_t *opt, const char *out_dir,
+static int run_inproc(const plant_setup_t *ps, const plant_run_options_t *opt, const char *out_dir,
                       const cli_rt_t *rt)
 {
     plant_result_t res;
@@ -99,21 +101,20 @@ typedef struct {
 
 static int cmd_run(const char *path, run_cli_t *cli)
 {
-    static scenario_t scn;
-    static plant_setup_t ps;
     bool inproc = strcmp(cli->bus.transport, "inproc") == 0;
     char err[160];
     if (!inproc && cli_bus_finish(&cli->bus, err, sizeof err) != 0) {
         fprintf(stderr, "edl: %s\n", err);
         return EXIT_BAD_INPUT;
     }
-    int rc = run_load(path, &scn, &ps);
-    if (rc != 0) {
+    int rc;
+    run_loaded_t *l = run_load_new(path, &rc);
+    if (l == NULL) {
         return rc;
     }
     char out_dir[600];
     if (cli->out_dir == NULL) {
-        run_default_out_dir(&scn, out_dir, sizeof out_dir);
+        run_default_out_dir(&l->scn, out_dir, sizeof out_dir);
     } else {
         snprintf(out_dir, sizeof out_dir, "%s", cli->out_dir);
     }
@@ -128,8 +129,9 @@ static int cmd_run(const char *path, run_cli_t *cli)
                                    .run_id = run_new_id(),
                                    .timing = run_default_timing(),
                                    .progress = progress};
-        rc = run_inproc(&ps, &opt, out_dir, &cli->rt);
+        rc = run_inproc(&l->ps, &opt, out_dir, &cli->rt);
     }
+    free(l);
     if (rc == 0 && cli->rt.realtime &&
         run_realtime_finish(path, out_dir, inproc ? "inproc" : cli->bus.transport) != 0) {
         rc = EXIT_RUN_FAILED;

@@ -12,6 +12,7 @@
 #include <getopt.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "bus.h"
@@ -117,35 +118,22 @@ static int parse(int argc, char **argv, plant_cli_t *cli)
     return 2;
 }
 
-int main(int argc, char **argv)
+/* Flies the loaded scenario over the bus of cli, pacing into *rt in real time; exit status. */
+static int fly(const plant_cli_t *cli, const run_loaded_t *l, lockstep_rt_t *rt)
 {
-    static scenario_t scn;
-    static plant_setup_t ps;
-    plant_cli_t cli = {NULL, NULL, {0}, 0u, run_default_timing(), false, false, {0}};
-    cli_bus_defaults(&cli.bus, "dds");
-    cli_rt_defaults(&cli.rt);
-    int rc = parse(argc, argv, &cli);
-    if (rc != 0) {
-        return rc == 1 ? 0 : EXIT_BAD_INPUT;
-    }
-    rc = run_load(cli.scenario, &scn, &ps);
-    if (rc != 0) {
-        return rc;
-    }
     char out_dir[600], err[256];
-    if (cli.out_dir == NULL) {
-        run_default_out_dir(&scn, out_dir, sizeof out_dir);
+    if (cli->out_dir == NULL) {
+        run_default_out_dir(&l->scn, out_dir, sizeof out_dir);
     } else {
-        snprintf(out_dir, sizeof out_dir, "%s", cli.out_dir);
+        snprintf(out_dir, sizeof out_dir, "%s", cli->out_dir);
     }
     /* knobs first: the transport's threads (Cyclone DDS receive threads) inherit them */
-    static lockstep_rt_t rt;
     rt_knobs_report_t knobs;
-    if (cli.rt.realtime && cli_rt_apply(&cli.rt, "edl-plant", &knobs, stderr) != 0) {
+    if (cli->rt.realtime && cli_rt_apply(&cli->rt, "edl-plant", &knobs, stderr) != 0) {
         return EXIT_RUN_FAILED;
     }
     bus_t *bus = NULL;
-    if (cli_bus_open(&cli.bus, BUS_ROLE_PLANT, &bus, err, sizeof err) != 0) {
+    if (cli_bus_open(&cli->bus, BUS_ROLE_PLANT, &bus, err, sizeof err) != 0) {
         fprintf(stderr, "edl-plant: %s\n", err);
         return EXIT_RUN_FAILED;
     }
@@ -156,19 +144,44 @@ int main(int argc, char **argv)
     sigaction(SIGTERM, &sa, NULL);
     run_files_t files;
     plant_run_options_t opt = {run_sink_files(&files, out_dir),
-                               cli.bus.transport,
-                               cli.run_id != 0u ? cli.run_id : run_new_id(),
-                               cli.timing,
-                               cli.progress || run_progress_wanted(cli.quiet),
+                               cli->bus.transport,
+                               cli->run_id != 0u ? cli->run_id : run_new_id(),
+                               cli->timing,
+                               cli->progress || run_progress_wanted(cli->quiet),
                                &interrupted,
-                               cli.rt.realtime ? &rt : NULL};
+                               cli->rt.realtime ? rt : NULL};
     plant_result_t res;
-    plant_run(&ps, bus, &opt, &res);
+    plant_run(&l->ps, bus, &opt, &res);
     bus_close(bus);
-    if (cli.rt.realtime && run_write_plant_timing(out_dir, &knobs, &rt) != 0) {
+    if (cli->rt.realtime && run_write_plant_timing(out_dir, &knobs, rt) != 0) {
         fprintf(stderr, "edl-plant: cannot write %s/%s\n", out_dir, RUN_TIMING_PLANT_FILE);
         res.exit_code = EXIT_RUN_FAILED;
     }
     run_print_result(&res, out_dir);
     return res.exit_code;
+}
+
+int main(int argc, char **argv)
+{
+    plant_cli_t cli = {NULL, NULL, {0}, 0u, run_default_timing(), false, false, {0}};
+    cli_bus_defaults(&cli.bus, "dds");
+    cli_rt_defaults(&cli.rt);
+    int rc = parse(argc, argv, &cli);
+    if (rc != 0) {
+        return rc == 1 ? 0 : EXIT_BAD_INPUT;
+    }
+    run_loaded_t *l = run_load_new(cli.scenario, &rc);
+    if (l == NULL) {
+        return rc;
+    }
+    lockstep_rt_t *rt = calloc(1u, sizeof *rt); /* real-time statistics (histograms) */
+    if (rt == NULL) {
+        fputs("edl-plant: out of memory\n", stderr);
+        rc = EXIT_RUN_FAILED;
+    } else {
+        rc = fly(&cli, l, rt);
+    }
+    free(rt);
+    free(l);
+    return rc;
 }
