@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(EDL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EDL_SANITIZE_THREAD "Build with ThreadSanitizer (not with EDL_SANITIZE)" OFF)
 option(EDL_WITH_DDS "Build the Cyclone DDS transport (Debian: cyclonedds-dev, cyclonedds-tools)" ON)
 option(EDL_WITH_CAN "Build the SocketCAN transport (Linux; Debian: libsocketcan-dev)" ON)
 option(EDL_WITH_MPI "Build the MPI Monte Carlo driver" OFF)
@@ -20,6 +21,14 @@ add_compile_options(-Wall -Wextra)
 if(EDL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(EDL_SANITIZE_THREAD)
+  if(EDL_SANITIZE)
+    message(FATAL_ERROR "EDL_SANITIZE_THREAD and EDL_SANITIZE exclude each other")
+  endif()
+  # -O1 after the build type's -O flags: TSan wants light optimisation and debug information.
+  add_compile_options(-fsanitize=thread -O1 -g -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Where the shipped data files live; EDL_DATA_DIR in the environment overrides it at run time.
