@@ -45,8 +45,9 @@ static void sample_aero(plant_setup_t *ps, const scenario_npc_t *sn, fsw_npc_con
         }
         aero_query_t q = {mach, v, alpha, 0.0, NPC_SAMPLE_RHO, NPC_SAMPLE_Q_PA};
         aero_coeffs_t c;
-        aero_eval(&ps->aero, &q, NULL, &c); /* not part of the flight: not counted */
-        if (sn->given[SCN_NPC_CL]) {        /* the FSW's own constants: body axes at alpha */
+        /* the samples are not part of the flight: no envelope counts from them */
+        aero_eval(&ps->aero, &q, NULL, &c);
+        if (sn->given[SCN_NPC_CL]) { /* the FSW's own constants: body axes at alpha */
             c.cl = sn->num[SCN_NPC_CL];
             c.cd = sn->num[SCN_NPC_CD];
             c.ca = c.cd * cos(alpha) - c.cl * sin(alpha);
