@@ -51,8 +51,8 @@ typedef struct {
     dyn_engines_t engines;
 } dyn_env_t;
 
-/* One run's state as the dynamics see it (NULL where a function takes it: the unperturbed
- * atmosphere of the mode, no envelope counts). */
+/* One run's state as the dynamics see it. Passing NULL instead: the mode's unperturbed
+ * atmosphere and no envelope counts. */
 typedef struct {
     const atmos_pert_t *atmos_pert; /* perturbation state, advanced by the run loop; NULL = none */
     aero_envelope_t *envelope;      /* the run's aerodynamic envelope counts; NULL = not counted */

@@ -40,8 +40,8 @@ typedef struct {
     double propellant_used_kg;
 } plant_result_t;
 
-/* Flies the set-up over bus. ps is only read: several threads may fly one set-up at once (each
- * with its own bus and options). */
+/* Flies the set-up over bus. ps is only read: several threads may fly one set-up at once, each
+ * with its own bus, options and sink context. */
 void plant_run(const plant_setup_t *ps, bus_t *bus, const plant_run_options_t *opt,
                plant_result_t *res);
 
