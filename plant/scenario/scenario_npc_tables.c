@@ -52,7 +52,8 @@ static void sample_aero(plant_setup_t *ps, const scenario_slot_t *ss, npc_config
         }
         aero_query_t q = {mach, v, alpha, 0.0, NPC_SAMPLE_RHO, NPC_SAMPLE_Q_PA};
         aero_coeffs_t c;
-        aero_eval(&ps->aero, &q, &c);
+        /* the samples are not part of the flight: no envelope counts from them */
+        aero_eval(&ps->aero, &q, NULL, &c);
         if (ss->extra_given[NPC_X_CL]) { /* the FSW's own constants: body axes at alpha */
             c.cl = ss->extra[NPC_X_CL];
             c.cd = ss->extra[NPC_X_CD];
@@ -68,9 +69,6 @@ static void sample_aero(plant_setup_t *ps, const scenario_slot_t *ss, npc_config
             n->alpha_nom_rad = alpha;
         }
     }
-    /* the samples are not part of the flight: no envelope counts from them */
-    ps->aero.envelope_violations = 0u;
-    memset(ps->aero_db.envelope, 0, sizeof ps->aero_db.envelope);
 }
 
 static void sample_atmos(const plant_setup_t *ps, npc_config_t *n)

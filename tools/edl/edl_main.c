@@ -10,6 +10,7 @@
 
 #include <getopt.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "bus.h"
@@ -59,29 +60,31 @@ static void usage(FILE *f)
 
 static int cmd_validate(const char *path)
 {
-    static scenario_t scn;
-    static plant_setup_t ps;
-    int rc = run_load(path, &scn, &ps);
-    if (rc != 0) {
+    int rc;
+    run_loaded_t *l = run_load_new(path, &rc);
+    if (l == NULL) {
         return rc;
     }
+    const scenario_t *scn = &l->scn;
     printf("%s: ok (scenario %s, planet %s, FSW %.0f Hz, plant dt %.6g s, table %zu bytes)\n", path,
-           scn.name, scn.planet, scn.fsw.frame_hz, (double)scn.plant.dt_ns * 1e-9,
-           ps.fsw_table_len);
+           scn->name, scn->planet, scn->fsw.frame_hz, (double)scn->plant.dt_ns * 1e-9,
+           l->ps.fsw_table_len);
+    free(l);
     return 0;
 }
 
-static int run_inproc(plant_setup_t *ps, plant_run_options_t *opt, const cli_rt_t *rt)
+static int run_inproc(const plant_setup_t *ps, const plant_run_options_t *opt, const char *out_dir,
+                      const cli_rt_t *rt)
 {
     plant_result_t res;
     fsw_app_result_t fsw;
-    int started = rt->realtime ? inproc_run_realtime(ps, opt, rt, &res, &fsw)
+    int started = rt->realtime ? inproc_run_realtime(ps, opt, rt, out_dir, &res, &fsw)
                                : inproc_run(ps, opt, &res, &fsw);
     if (started != 0) {
         fputs("edl: cannot start the in-process run\n", stderr);
         return EXIT_RUN_FAILED;
     }
-    run_print_result(&res, opt->out_dir);
+    run_print_result(&res, out_dir);
     if (fsw.exit_code != 0 && res.exit_code == 0) {
         fprintf(stderr, "FSW: %s\n", fsw.message);
         return EXIT_RUN_FAILED;
@@ -98,21 +101,20 @@ typedef struct {
 
 static int cmd_run(const char *path, run_cli_t *cli)
 {
-    static scenario_t scn;
-    static plant_setup_t ps;
     bool inproc = strcmp(cli->bus.transport, "inproc") == 0;
     char err[160];
     if (!inproc && cli_bus_finish(&cli->bus, err, sizeof err) != 0) {
         fprintf(stderr, "edl: %s\n", err);
         return EXIT_BAD_INPUT;
     }
-    int rc = run_load(path, &scn, &ps);
-    if (rc != 0) {
+    int rc;
+    run_loaded_t *l = run_load_new(path, &rc);
+    if (l == NULL) {
         return rc;
     }
     char out_dir[600];
     if (cli->out_dir == NULL) {
-        run_default_out_dir(&scn, out_dir, sizeof out_dir);
+        run_default_out_dir(&l->scn, out_dir, sizeof out_dir);
     } else {
         snprintf(out_dir, sizeof out_dir, "%s", cli->out_dir);
     }
@@ -121,10 +123,15 @@ static int cmd_run(const char *path, run_cli_t *cli)
         two_process_options_t two = {path, out_dir, &cli->bus, run_new_id(), progress, &cli->rt};
         rc = two_process_run(&two);
     } else {
-        plant_run_options_t opt = {out_dir,  "inproc", run_new_id(), run_default_timing(),
-                                   progress, NULL,     NULL};
-        rc = run_inproc(&ps, &opt, &cli->rt);
+        run_files_t files;
+        plant_run_options_t opt = {.sink = run_sink_files(&files, out_dir),
+                                   .transport_name = "inproc",
+                                   .run_id = run_new_id(),
+                                   .timing = run_default_timing(),
+                                   .progress = progress};
+        rc = run_inproc(&l->ps, &opt, out_dir, &cli->rt);
     }
+    free(l);
     if (rc == 0 && cli->rt.realtime &&
         run_realtime_finish(path, out_dir, inproc ? "inproc" : cli->bus.transport) != 0) {
         rc = EXIT_RUN_FAILED;
