@@ -53,6 +53,11 @@ if(NOT EDL_FSW_ONLY)
   endif()
 endif()
 
+# Layers point down: a file including a header of a layer above it fails the build.
+add_custom_target(check_layers ALL
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/layering/check_layers.py ${CMAKE_SOURCE_DIR}
+  COMMENT "Checking that every #include points down the layers (tests/layering)")
+
 add_subdirectory(fsw/lib)
 add_subdirectory(idl)
 add_subdirectory(rt)

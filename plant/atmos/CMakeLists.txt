@@ -5,3 +5,8 @@ add_library(edl_atmos STATIC atmos.c atmos_table.c atmos_us76.c atmos_profile.c 
   atmos_pert.c atmos_aux.c)
 target_include_directories(edl_atmos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edl_atmos PUBLIC ${MATH_LIB})
+# The mean profiles of the tabulated bodies (data/atmos/<body>_mean.txt) from their published
+# checkpoints (tools/gen/gen_atmos.c writes them; tests/unit/atmos checks them byte for byte).
+add_library(edl_gen_atmos STATIC atmos_profile_gen.c atmos_gen_bodies.c)
+target_include_directories(edl_gen_atmos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(edl_gen_atmos PUBLIC ${MATH_LIB})

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * The five vehicle databases (plant/aero/aero_db.c), their generator's panel methods
- * (tools/gen/aero_panels.c) and the trim solver (plant/aero/aero_trim.c), against:
+ * (plant/aero/aero_panels.c) and the trim solver (plant/trim/aero_trim.c), against:
  *  - Newtonian closed forms: sharp cone C_A, C_N vs alpha; blunted cone C_A at alpha 0
  *    (environment facts §3; Wells & Armstrong NASA TR R-127); free-molecular sharp cone at
  *    alpha 0: C_A = 2 + sqrt(pi) sin(theta_c) / s_w (hyperthermal diffuse);

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * Shared by the atmosphere tests that check a shipped data/atmos/<body>_mean.txt against its
- * generator (tools/gen/atmos_profile_gen.c, linked in): regenerate into a temporary file and
+ * generator (plant/atmos/atmos_profile_gen.c, linked in): regenerate into a temporary file and
  * compare byte for byte, naming the first differing byte and line.
  */
 #ifndef EDL_TESTS_ATMOS_GEN_TEST_UTIL_H

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * Mars mean profile: (a) data/atmos/mars_mean.txt is byte for byte what the generator core
- * (tools/gen/atmos_profile_gen.c, linked into this test) writes; (b) the model reproduces
+ * (plant/atmos/atmos_profile_gen.c, linked into this test) writes; (b) the model reproduces
  * the Mars-GRAM 18N Ls 5 checkpoints it was built from; (c) dP/dh = -rho g with
  * g = GM/(R+h)^2 between rows; plus the surface state and the behaviour outside the table.
  */

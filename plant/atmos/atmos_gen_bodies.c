@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Inputs of the generated mean atmospheres (tools/gen/atmos_profile_gen.c): published
+ * Inputs of the generated mean atmospheres (plant/atmos/atmos_profile_gen.c): published
  * checkpoints and temperature nodes, with their sources. Checkpoints (density kg/m3,
  * temperature K) are the coarse GRAM-mean values collected in the project's environment notes
  * (GRAM Suite means: Mars-GRAM 18N Ls 5; Venus VIRA, Seiff et al. 1985, Adv. Space Res.
