@@ -19,7 +19,6 @@ option(EDL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(EDL_SANITIZE_THREAD "Build with ThreadSanitizer (not with EDL_SANITIZE)" OFF)
 option(EDL_WITH_DDS "Build the Cyclone DDS transport (Debian: cyclonedds-dev, cyclonedds-tools)" ON)
 option(EDL_WITH_CAN "Build the SocketCAN transport (Linux; Debian: libsocketcan-dev)" ON)
-option(EDL_WITH_MPI "Build the MPI Monte Carlo driver" OFF)
 option(EDL_BUILD_TESTS "Build the cmocka unit and integration tests" ON)
 
 add_compile_options(-Wall -Wextra)

@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * The transport-neutral bus API: the only public face of bus/ (STYLE: Cyclone DDS layering).
- * A bus endpoint sends and receives bus_msg_t with a timeout; backends (inproc, Cyclone DDS,
- * SocketCAN) live behind it privately. Every call returns a bus_status_t the caller checks.
+ * The transport-neutral bus API: the only public face of bus/ (docs/style.md: the Cyclone DDS
+ * layering). A bus endpoint sends and receives bus_msg_t with a timeout; backends (inproc, Cyclone
+ * DDS, SocketCAN) live behind it privately. Every call returns a bus_status_t the caller checks.
  */
 #ifndef EDL_BUS_H
 #define EDL_BUS_H

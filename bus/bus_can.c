@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * SocketCAN backend of the bus API (DESIGN §4; catalogue in can_catalogue.c, transfers in
+ * SocketCAN backend of the bus API (docs/design.md §4; catalogue in can_catalogue.c, transfers in
  * can_codec.c). A raw CAN socket on one interface, CAN FD frames by default (classic 8-byte
  * frames as an option), kernel receive filters for the peer's identifier ranges, error frames
  * received and counted, kernel receive timestamps (SO_TIMESTAMPNS) and drop counts

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Eclipse Cyclone DDS backend of the bus API (DESIGN §3-§4; idl/edl.idl). One participant
+ * Eclipse Cyclone DDS backend of the bus API (docs/design.md §3-§4; idl/edl.idl). One participant
  * per endpoint; one keyless topic per message and direction; the endpoint writes the topics
  * of its role and reads the peer's. QoS, set explicitly on both ends: RELIABLE, KEEP_ALL,
  * VOLATILE -- nothing is ever dropped or overwritten, and the lockstep protocol bounds what

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * The CAN frame catalogue of the bus messages (DESIGN §4; idl/edl.idl). Each message and
+ * The CAN frame catalogue of the bus messages (docs/design.md §4; idl/edl.idl). Each message and
  * direction has a base CAN identifier (11-bit; lower = higher priority: Stop and Commands
  * first); frame i of a transfer goes out on base + i. A message travels as one transfer:
  * its payload (header {run_id, seq, t_ns} then the body fields in IDL order, little-endian,

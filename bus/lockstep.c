@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Lockstep protocol, plant side (see lockstep.h and DESIGN §3).
+ * Lockstep protocol, plant side (see lockstep.h and docs/design.md §3).
  */
 #include "lockstep.h"
 

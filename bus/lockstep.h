@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Lockstep protocol, plant side (DESIGN §3: the plant owns time). Start-up: Hello until the
+ * Lockstep protocol, plant side (docs/design.md §3: the plant owns time). Start-up: Hello until the
  * FSW answers, then the FSW table in segments until a TableAck echoes its CRC-32. Frame k:
  * send Sensors(k), wait for Commands(k) of this run (and the FswTelemetry(k) it announces),
  * ignoring and counting foreign or stale samples; re-send Sensors(k) a bounded number of

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Real-time mode, plant side (`edl run --realtime`; bus-rt notes §3): instead of waiting for
+ * Real-time mode, plant side (`edl run --realtime`; docs/real-time.md): instead of waiting for
  * each Commands(k), the plant paces frames on the monotonic clock. Frame k is due at
  * start + k * P (start: the first frame): the plant sleeps until then (absolute
  * clock_nanosleep), sends Sensors(k), and collects Commands(k) (and the FswTelemetry(k) they

@@ -56,3 +56,14 @@ if(EDL_WITH_DDS AND NOT EDL_FSW_ONLY)
   target_link_libraries(edl_idl PRIVATE edl_idl_gen PUBLIC CycloneDDS::ddsc edl_idl_core)
   target_include_directories(edl_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+
+# docs/generated/ holds the committed copy of the ICD tables (a reader of the repository finds
+# them without building); `cmake --build build --target docs` refreshes it, and the test
+# docs_generated_current fails when it lags behind the descriptions.
+add_custom_target(docs
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_SOURCE_DIR}/docs/generated
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${EDL_GEN_DIR}/docs/icd-messages.md
+    ${EDL_GEN_DIR}/docs/icd-blocks.md ${EDL_GEN_DIR}/docs/telemetry.md
+    ${CMAKE_SOURCE_DIR}/docs/generated/
+  DEPENDS ${gen_outputs}
+  COMMENT "Copying the generated ICD tables into docs/generated/")

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * The executive's clock (bus-rt notes §3): one interface, two implementations. The sim clock
+ * The executive's clock (docs/real-time.md): one interface, two implementations. The sim clock
  * is integer nanoseconds set from the frame being served (time = frame x frame period, driven
  * by the Sensors in lockstep); sleeping on it only moves it forward. The monotonic clock is
  * CLOCK_MONOTONIC with absolute clock_nanosleep (EINTR retried). Code run by the executive

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Fixed-rate executive with rate groups (bus-rt notes §3; anchors: cFS SCH slot table with
+ * Fixed-rate executive with rate groups (docs/real-time.md; anchors: cFS SCH slot table with
  * its skipped/multiple-slot counters, F Prime ActiveRateGroup with RgMaxTime and
  * RgCycleSlips). One base frame of period P; each group runs its job on the frames f with
  * f % divisor == offset, groups in the order they were added. Every job run is timed on the

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Real-time knobs for a host process (bus-rt notes §3): mlockall(MCL_CURRENT | MCL_FUTURE)
+ * Real-time knobs for a host process (docs/real-time.md): mlockall(MCL_CURRENT | MCL_FUTURE)
  * with a prefaulted stack, SCHED_FIFO at a priority, CPU affinity to one core, and the timer
  * slack (prctl PR_SET_TIMERSLACK; SCHED_OTHER threads have 50 us by default). Each requested
  * knob is reported as granted or refused with the errno; refusal is fatal only when strict.

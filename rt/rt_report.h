@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Reporting for timing runs (bus-rt notes §3): the host facts every timing figure needs
+ * Reporting for timing runs (docs/real-time.md): the host facts every timing figure needs
  * (kernel release and version string, CPU count, load average), a percentile row of a
  * timing histogram in microseconds (N, min, p50, p90, p99, p99.9, max) for terminals, and the
  * same as a JSON object for timing.json.

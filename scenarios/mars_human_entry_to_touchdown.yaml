@@ -5,8 +5,8 @@
 # Where the numbers come from:
 #   DRA 5.0 (Drake ed., NASA/SP-2009-566 and -ADD): 2 g constant-deceleration entry, then
 #   full lift up, ~3 g powered descent on throttled engines, ~4 g deconditioned-crew limit;
-#   LOX/CH4 descent engines (Isp ~360 s). EDL-SA / follow-on human-class studies as
-#   summarised in the guidance notes §7: ~59 t, L/D ~0.54, entry 4.7 km/s at 125 km,
+#   LOX/CH4 descent engines (Isp ~360 s). EDL-SA (Dwyer Cianciolo et al., NASA/TM-2010-216720)
+#   and follow-on human-class studies: ~59 t, L/D ~0.54, entry 4.7 km/s at 125 km,
 #   flight-path angle -10.2 deg, powered descent near 2.5 km and ~480 m/s.
 # Engineering choices (not published values): 62 t at entry; C_D 0.80 / C_L 0.43 on 200 m^2
 #   (L/D 0.54, ballistic coefficient ~390 kg/m^2); initial bank 70 deg and capture at 1 g (a

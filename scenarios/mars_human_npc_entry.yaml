@@ -1,7 +1,7 @@
 # Human-class Mars entry (EDL-SA / DRA 5.0 class, report §5.2.2) flown by the numerical
 # predictor-corrector from entry interface to the start of powered descent.
 # Where the numbers come from: the vehicle and entry state of mars_human_entry_to_touchdown.yaml
-#   (EDL-SA follow-on human-class studies as summarised in the guidance notes §7: ~59 t,
+#   (EDL-SA, NASA/TM-2010-216720, and follow-on human-class studies: ~59 t,
 #   L/D ~0.54, entry 4.7 km/s at 125 km, flight-path angle -10.2 deg, powered descent near
 #   2.5 km altitude); 8 LOX/CH4 engines of 250 kN, Isp 360 s (PC_GTVAC, PC_GISPV).
 # Engineering choices (not published values): 62 t, C_D 0.80 / C_L 0.43 on 200 m^2; target

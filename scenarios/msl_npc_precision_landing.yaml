@@ -1,6 +1,6 @@
 # MSL-like precision-landing entry flown by the numerical predictor-corrector guidance
 # (report §5.2.2, NPC after Powell, AIAA 98-4574).
-# Where the numbers come from (the public MSL-like reference case of the guidance notes §2):
+# Where the numbers come from (the public MSL-like reference case of the docs/guidance/npc.md):
 #   3300 kg, S = 15.588 m^2, C_L 0.348, C_D 1.45 (L/D 0.24, beta ~146 kg/m^2); entry at 125 km,
 #   inertial 6083 m/s, flight-path angle -15.49 deg, azimuth 93.2 deg at latitude -3.92 deg,
 #   longitude 126.72 deg E; target latitude -4.55 deg, longitude 137.43 deg E (Gale crater);

@@ -2,7 +2,7 @@
 # drogue-deploy Mach.
 # Where the numbers come from (published Stardust SRC values, rounded):
 #   mass 45.8 kg, diameter 0.811 m (60 deg sphere-cone), nose radius 0.2202 m, continuum
-#   C_D ~1.45 (see the project's environment notes for the 60 deg cone), inertial entry speed
+#   C_D ~1.45 (the 60 deg cone of docs/models.md), inertial entry speed
 #   12.9 km/s at inertial flight-path angle -8.2 deg, entry interface 125 km altitude:
 #   Desai, Lyons, Tooley & Kangas, "Entry, Descent, and Landing Operations Analysis for the
 #   Stardust Entry Capsule", JSR 45(6), 2008; drogue deployment near Mach 1.4 (same paper).

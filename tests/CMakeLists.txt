@@ -4,3 +4,13 @@ add_subdirectory(integration)
 add_subdirectory(vcan)
 add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/layering/check_layers.py
   ${CMAKE_SOURCE_DIR})
+# The committed ICD tables are those the descriptions generate (refresh: --target docs).
+add_test(NAME docs_generated_current
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${EDL_GEN_DIR}/docs/icd-blocks.md
+    ${CMAKE_SOURCE_DIR}/docs/generated/icd-blocks.md)
+add_test(NAME docs_generated_messages_current
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${EDL_GEN_DIR}/docs/icd-messages.md
+    ${CMAKE_SOURCE_DIR}/docs/generated/icd-messages.md)
+add_test(NAME docs_generated_telemetry_current
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${EDL_GEN_DIR}/docs/telemetry.md
+    ${CMAKE_SOURCE_DIR}/docs/generated/telemetry.md)

@@ -3,7 +3,7 @@
  * edl-fsw: the flight-software process. Opens the bus (Cyclone DDS or SocketCAN), waits for a
  * plant,
  * answers its Hello, takes the configuration table over the bus (it reads no files), then
- * serves one Sensors -> Commands frame at a time until Stop (DESIGN §3). Started by
+ * serves one Sensors -> Commands frame at a time until Stop (docs/design.md §3). Started by
  * `edl run`, or by hand on another machine for a hardware-in-the-loop set-up (README).
  * Exit status: 0 after a completed run, 1 when the run failed or the plant went silent,
  * 2 on bad usage.

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * The FSW application in real-time mode (`edl run --realtime`; bus-rt notes §3). Start-up is
- * the lockstep one (Hello, table, DESIGN §3); then the FSW runs on its own timer: the
+ * The FSW application in real-time mode (`edl run --realtime`; docs/real-time.md). Start-up is
+ * the lockstep one (Hello, table, docs/design.md §3); then the FSW runs on its own timer: the
  * partition's rate groups (fsw_exec.h) on the monotonic clock, between a bus input group,
  * which takes the newest Sensors of the run (older ones are dropped), and a bus output group,
  * which sends Commands (+ FswTelemetry) echoing that sample's sequence number and time. The

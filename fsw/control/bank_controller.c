@@ -1,13 +1,12 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * Bank-angle controller: perfect mode and the bank pseudo-controller (report §5.4.1, Tables
- * 5.4.1.1-2; guidance notes §5). Time-optimal bang-bang with exact constant-acceleration
- * kinematics inside each CTRL_DT step (the rate limit is hit mid-step, not a step late).
- * Braking starts when one more accelerating step could no longer stop on the command; it
- * then uses the constant deceleration w^2 / (2 |e|) that stops exactly there, which is at
- * most CTRL_MAXACCEL unless the command moved (normal mode then overshoots, no-overshoot mode
- * exceeds the limit, no-wrong-way mode snaps to the command once the rate points away).
- * Embedded-safe.
+ * 5.4.1.1-2; docs/guidance/bank-controller.md). Time-optimal bang-bang with exact
+ * constant-acceleration kinematics inside each CTRL_DT step (the rate limit is hit mid-step, not a
+ * step late). Braking starts when one more accelerating step could no longer stop on the command;
+ * it then uses the constant deceleration w^2 / (2 |e|) that stops exactly there, which is at most
+ * CTRL_MAXACCEL unless the command moved (normal mode then overshoots, no-overshoot mode exceeds
+ * the limit, no-wrong-way mode snaps to the command once the rate points away). Embedded-safe.
  */
 #include "bank_controller.h"
 

@@ -6,8 +6,8 @@
  * bank dynamics, |bank_ddot| <= CTRL_MAXACCEL and |bank_dot| <= CTRL_MAXRATE, with its own
  * states integrated at CTRL_DT (several steps per base frame), overshoot modes normal / no
  * overshoot / no wrong way (CTRL_OSMODE 0/1/2) and direction modes under / left / shortest /
- * right / over (CTRL_IDIR_FLAG -2..2). Equations: guidance notes §5 (time-optimal bang-bang
- * towards the command, braking at the constant deceleration that stops on the command).
+ * right / over (CTRL_IDIR_FLAG -2..2). Equations: docs/guidance/bank-controller.md (time-optimal
+ * bang-bang towards the command, braking at the constant deceleration that stops on the command).
  */
 #ifndef EDL_BANK_CONTROLLER_H
 #define EDL_BANK_CONTROLLER_H

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  * angle.h - angle wrapping shared by the bank controller and the guidance (header-only,
- * embedded rules, DESIGN.md §5).
+ * embedded rules, docs/design.md §5).
  */
 #ifndef EDL_ANGLE_H
 #define EDL_ANGLE_H

@@ -2,7 +2,7 @@
  *
  * Byte codec: explicit little-endian encoding of fixed-width integers and IEEE-754 doubles.
  * Used by the FSW configuration table and the bus message codecs, so that every transport
- * carries the exact bits (DESIGN §3: full doubles, never rounded). Embedded-safe.
+ * carries the exact bits (docs/design.md §3: full doubles, never rounded). Embedded-safe.
  */
 #ifndef EDL_BYTE_CODEC_H
 #define EDL_BYTE_CODEC_H

@@ -3,7 +3,7 @@
  * velocity and flight-path angles. PCI: z along the spin axis, coincident with PCPF at
  * t = 0; PCPF rotates about +z at the signed rate omega (negative for retrograde
  * bodies such as Venus and Uranus), so the rotation angle is omega * t. Relative
- * velocity is the transport theorem v_rel = v - omega z x r. Embedded rules (DESIGN §5).
+ * velocity is the transport theorem v_rel = v - omega z x r. Embedded rules (docs/design.md §5).
  */
 #ifndef EDL_FRAMES_H
 #define EDL_FRAMES_H

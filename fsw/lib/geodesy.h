@@ -4,7 +4,7 @@
  * measured along that normal. Forward map: the prime-vertical radius of curvature
  * N = a / sqrt(1 - e^2 sin^2 lat) (any geodesy text, e.g. NIMA TR8350.2 §4). Inverse:
  * safeguarded Newton iteration on the parametric latitude of the foot point, with a
- * fixed iteration bound (embedded rules, DESIGN.md §5).
+ * fixed iteration bound (embedded rules, docs/design.md §5).
  */
 #ifndef EDL_GEODESY_H
 #define EDL_GEODESY_H

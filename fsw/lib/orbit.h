@@ -22,7 +22,7 @@ typedef struct {
 /* 0 ok; -1 for a degenerate state (r = 0, mu <= 0, rectilinear h = 0). */
 int orbit_from_state(double mu_m3s2, vec3_t r_m, vec3_t v_mps, orbit_elements_t *out);
 
-/* Impulsive corrections from an elliptic orbit to a target (guidance notes §1, vis-viva):
+/* Impulsive corrections from an elliptic orbit to a target (docs/guidance/hypas.md, vis-viva):
  * raise (or lower) the periapsis to rp* and change the plane by di in one burn at the apoapsis
  * (va0 to va1 across the angle di: sqrt(va0^2 + va1^2 - 2 va0 va1 cos di), the usual way to
  * pay for a plane change where the speed is lowest), then correct the apoapsis to ra* with a

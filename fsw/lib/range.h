@@ -6,7 +6,7 @@
  * Review 23(176), 1975), iteration bounded; near-antipodal points where it does not converge
  * fall back to the great circle on the mean sphere and say so. The downrange/crossrange split
  * uses spherical trigonometry on the mean radius (2a+b)/3 with the ellipsoidal distance.
- * Embedded rules (DESIGN.md §5).
+ * Embedded rules (docs/design.md §5).
  */
 #ifndef EDL_RANGE_H
 #define EDL_RANGE_H

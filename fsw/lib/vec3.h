@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  * vec3.h - three-component double vectors for the shared FSW/plant math library.
- * Header-only static inline functions (embedded rules, DESIGN.md §5): no state, no
+ * Header-only static inline functions (embedded rules, docs/design.md §5): no state, no
  * allocation, only <math.h>. Components carry whatever unit the caller's name says
  * (r_pci_m, v_pcpf_mps, ...). Plain vector algebra; no external source needed.
  */

@@ -927,9 +927,28 @@ def gen_docs(constants, structs, messages, core, mods, chans, flat):
            "Every message starts with `Header {u32 run_id, u32 seq, i64 t_ns}`. Types: u32/i32 4 bytes,",
            "i64/f64 8 bytes, u8 1 byte; C structs use natural alignment (DDS); CAN payloads pack the fields",
            "little-endian in this order, then a CRC-32 (docs/icd.md).", ""]
-    msg.append("| message | sender | DDS topic | CAN base id | body bytes (C) |\n|---|---|---|---|---|")
+    def payload(s):
+        if s.telemetry:
+            n = sum(TYPES[t.base][1] * t.count for t in core.tlm + core.exec_tlm)
+            n += sum(TYPES[t.base][1] * t.count for m in mods for t in m.tlm)
+        else:
+            n = 0
+            for base, count, n_, unit, doc in s.fields:
+                if base in structs:
+                    n += sum(TYPES[b][1] * c for b, c, _, _, _ in structs[base].fields) * count
+                else:
+                    n += TYPES[base][1] * count
+        return 16 + n
+    msg.append("| message | sender | DDS topic | CAN base id | CAN payload bytes (with the header, before the CRC) |")
+    msg.append("|---|---|---|---|---|")
     for base, s, snd in chans:
-        msg.append(f"| {s.name} | {snd['role']} | `{snd['topic']}` | 0x{base:03X} | |")
+        msg.append(f"| {s.name} | {snd['role']} | `{snd['topic']}` | 0x{base:03X} | {payload(s)} |")
+    msg.append("\nConstants: " + ", ".join(f"`{k} = {v}`" for k, v in constants.items()) + ".")
+    for e in tomllib_cache["msgs"].get("enum", []) + tomllib_cache["msgs"].get("flags", []):
+        msg.append(f"\n**{e['name']}** ({e['doc']}):\n")
+        for row in e["values"]:
+            v = f"0x{row[1]:X}" if e in tomllib_cache["msgs"].get("flags", []) else str(row[1])
+            msg.append(f"- `{row[0]}` = {v}" + (f": {row[2]}" if len(row) > 2 else ""))
     for s in messages:
         msg.append(f"\n## {s.name}\n\n{s.doc}.\n")
         msg.append("| field | type | unit | meaning |\n|---|---|---|---|")

@@ -5,7 +5,7 @@
  * turn into wind-axis ones by the usual rotation through alpha:
  *   C_D = C_A cos a + C_N sin a,  C_L = C_N cos a - C_A sin a.
  * Queries outside a table are clipped to its edge and counted (the envelope monitor the
- * report says the originals lack, DESIGN §6). A table may carry C_Y as a fifth column (the
+ * report says the originals lack, docs/design.md §6). A table may carry C_Y as a fifth column (the
  * report's NPC(8)=1 input tables). AERO_DATABASE evaluates one of the report's five vehicle
  * databases (aero_db.h) and flies its dispersed coefficients at the cg.
  * A loaded model is read-only: the counts go to the caller's aero_envelope_t, so runs in

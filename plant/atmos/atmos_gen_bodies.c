@@ -2,7 +2,7 @@
  *
  * Inputs of the generated mean atmospheres (plant/atmos/atmos_profile_gen.c): published
  * checkpoints and temperature nodes, with their sources. Checkpoints (density kg/m3,
- * temperature K) are the coarse GRAM-mean values collected in the project's environment notes
+ * temperature K) are coarse GRAM-mean values (docs/models.md, Atmospheres) from
  * (GRAM Suite means: Mars-GRAM 18N Ls 5; Venus VIRA, Seiff et al. 1985, Adv. Space Res.
  * 5(11):3; Titan Yelle et al. 1997, ESA SP-1177, recommended model; Neptune and Uranus
  * Voyager-based GRAM profiles; Jupiter Galileo probe ASI, Seiff et al. 1998, JGR 103:22857).

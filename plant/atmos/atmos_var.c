@@ -2,14 +2,14 @@
  *
  * GRAM-style variability and winds of each body: 1-sigma density (percent of the mean),
  * perturbation correlation scales L_z, L_h, mean winds and 1-sigma winds, as piecewise-linear
- * curves of altitude. Sources (collected in the project's environment notes, section 1.2):
+ * curves of altitude. Sources (docs/models.md, Atmospheres):
  *   1-sigma density - Venus-, Titan-, Neptune-, Mars- and Earth-GRAM variability as published
  *     in the GRAM series descriptions (Justus et al.; Duvall, Justus and Keller, AIAA
  *     2005-1239); Uranus uses the Neptune curve (same GRAM family); Jupiter and Saturn have
  *     no perturbation model (tables only, report 5.5.5.6-8): sigma 0.
  *   L_z, L_h - Venus, Titan as published; Neptune/Uranus "34-200 km" taken as linear 34 km at
  *     0 km to 200 km at 500 km (assumption); Earth and Mars 10 km with L_h = 100 L_z
- *     (assumption: the notes give no value).
+ *     (assumption: no published value found).
  *   Mean winds (east = increasing longitude of data/planets.txt, north) - engineering,
  *     latitude-independent profiles: Venus Pioneer Venus probe zonal winds (Counselman et al.
  *     1980, JGR 85:8026; superrotation, westward = negative); Titan Huygens DWE (Bird et al.

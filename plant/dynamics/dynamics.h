@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * 3-DoF translational dynamics in planet-centred inertial (PCI) coordinates on a rotating
- * oblate planet (DESIGN §6): r' = v, v' = g(r) + a_aero + T/m, m' = -T/(g0 Isp) (engines:
+ * oblate planet (docs/design.md §6): r' = v, v' = g(r) + a_aero + T/m, m' = -T/(g0 Isp) (engines:
  * thrust T = throttle * thrust_max along the commanded direction, throttle clamped to the
  * engines' range while they are on). The atmosphere moves with the planet and its winds, so
  * aerodynamics use the air-relative v_air = v - w x r - wind. Lift is rotated
  * about v_air by the bank angle (positive bank: lift to the right of the velocity).
- * Integration: classical fixed-step RK4 with an integer-nanosecond step (DESIGN §2).
+ * Integration: classical fixed-step RK4 with an integer-nanosecond step (docs/design.md §2).
  * The environment (dyn_env_t) is read-only and may be shared by runs in several threads; what
  * a run changes as it flies is its own (dyn_run_state_t).
  */

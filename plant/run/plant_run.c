@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * The plant's lockstep run loop (DESIGN §2-§3). Per base frame k: Sensors(k) from the state
+ * The plant's lockstep run loop (docs/design.md §2-§3). Per base frame k: Sensors(k) from the state
  * at t_k, Commands(k) back, held over [t_k, t_k+1) while RK4 takes frame/dt steps. Stop
  * conditions and events are checked on every plant step; rows go to the sink at the output
  * rate and once more at the stop. A failure (FSW silent, bad state) ends the run with what

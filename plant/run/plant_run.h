@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * The plant's lockstep run (DESIGN §3, §9): flies a set-up scenario (plant_setup.h) over a
+ * The plant's lockstep run (docs/design.md §3, §9): flies a set-up scenario (plant_setup.h) over a
  * bus; its rows and summary go to the sink the caller chooses (run_sink.h: files, memory or
  * summary only).
  */

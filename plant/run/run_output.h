@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Run outputs (DESIGN §9): trajectory.csv and fsw.csv with `name_unit` header rows, written
+ * Run outputs (docs/design.md §9): trajectory.csv and fsw.csv with `name_unit` header rows, written
  * as the run goes and flushed when it ends (also when it fails), and summary.json built with
  * cJSON. One column list serves the CSV rows and the summary's final{} block.
  */

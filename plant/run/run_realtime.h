@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * `edl run --realtime` (bus-rt notes §3): the pieces shared by the in-process run and the
+ * `edl run --realtime` (docs/real-time.md): the pieces shared by the in-process run and the
  * two processes. Each side writes its part (timing_plant.json by the plant, timing_fsw.json
  * by the FSW); when both are done edl flies the same scenario in lockstep (inproc) into
  * DIR/lockstep_reference, merges the parts with the host facts and the difference of the

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * summary.json (DESIGN §9): stop reason, final state, peaks, events, orbit when relevant,
+ * summary.json (docs/design.md §9): stop reason, final state, peaks, events, orbit when relevant,
  * counters and run metadata, built with cJSON and written atomically (temp file + rename).
  */
 #ifndef EDL_RUN_SUMMARY_H

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# edl_scenario: the scenario YAML loader (DESIGN §8, libyaml document API) and the plant set-up
+# edl_scenario: the scenario YAML loader (docs/design.md §8, libyaml document API) and the plant set-up
 # that turns a loaded scenario into the plant's models and the FSW table image.
 add_library(edl_scenario STATIC scenario_load.c scenario_yaml.c scenario_atmos.c scenario_aero.c
   scenario_propulsion.c scenario_fsw.c scenario_modules.c scenario_npc_tables.c scenario_table.c

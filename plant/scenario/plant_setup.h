@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * Plant set-up: turns a validated scenario into the plant's models (planet, gravity,
- * atmosphere, aerodynamics, initial state) and the FSW configuration table image (DESIGN §5:
- * the table is built on the host). Every check that can fail on bad input happens here, before
+ * atmosphere, aerodynamics, initial state) and the FSW configuration table image (docs/design.md
+ * §5: the table is built on the host). Every check that can fail on bad input happens here, before
  * anything is written, so bad input leaves no output behind. A set-up is read-only once built:
  * runs in several threads may fly one set-up at once, each with its own state (plant_run.c).
  */

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Scenario: the validated, typed, SI-unit form of a scenario YAML file (DESIGN §8).
+ * Scenario: the validated, typed, SI-unit form of a scenario YAML file (docs/design.md §8).
  * scenario_load() parses a file with libyaml, checks every key's type and range, rejects
  * unknown keys and reports every error of the file at once as
  * "file:line:column: key: message". Angles are stored in radians, everything else in SI.

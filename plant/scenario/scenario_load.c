@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * scenario_load(): reads a scenario YAML file (DESIGN §8) with the libyaml document API,
+ * scenario_load(): reads a scenario YAML file (docs/design.md §8) with the libyaml document API,
  * checks every key against the schema below (type, range, unknown and duplicate keys, keys
  * that do not belong to the chosen model) and fills a scenario_t in SI units, radians and
  * integer nanoseconds. Every error of the file is reported, in file order, as

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * Typed reads of libyaml document nodes for scenario_load() and the diagnostics they raise
- * (DESIGN §8: "file:line:column: key: message"). libyaml marks are 0-based; every message
+ * (docs/design.md §8: "file:line:column: key: message"). libyaml marks are 0-based; every message
  * shows them 1-based. Numbers and booleans must be plain (unquoted) scalars, as in the YAML
  * 1.2 core schema: "5" in quotes is text, not a number.
  */

@@ -60,3 +60,10 @@ add_test(NAME integration_realtime
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_realtime PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=42" TIMEOUT 300)
+# Adding a guidance mode: a copy of the tree with tests/demo_mode/demo_bank and one line in
+# fsw/modules.cmake builds and flies it (about 2 minutes: a build of its own).
+if(EDL_WITH_DDS)
+  add_test(NAME integration_demo_mode
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_demo_mode.sh ${CMAKE_SOURCE_DIR} 43)
+  set_tests_properties(integration_demo_mode PROPERTIES LABELS demo TIMEOUT 900)
+endif()

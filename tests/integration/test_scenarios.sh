@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Every shipped scenario through the real CLI: exit 0 over the default transport (edl-plant
-# and edl-fsw processes over Cyclone DDS), the three outputs present with the DESIGN §9
+# and edl-fsw processes over Cyclone DDS), the three outputs present with the docs/design.md §9
 # columns, summary.json equal to its golden (tests/regression/<scenario>.json), and a second
 # run over the in-process transport bit-identical to the first (lockstep results do not
-# depend on the transport, DESIGN §3), and both files byte-identical to the reviewed digests in
+# depend on the transport, docs/design.md §3), and both files byte-identical to the reviewed digests in
 # tests/regression/csv_digests.sha256 (tests/regression/make_csv_digests.sh).
 # usage: test_scenarios.sh EDL_BINARY SOURCE_DIR
 set -u

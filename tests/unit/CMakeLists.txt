@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# One folder per module under test (STYLE.md "Tests").
+# One folder per module under test (docs/style.md, "Tests").
 add_subdirectory(geodesy)
 add_subdirectory(gravity)
 add_subdirectory(planet)

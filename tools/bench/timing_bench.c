@@ -3,7 +3,7 @@
  * edl-bench-timing: the FSW base-frame loop (the partition's rate groups on the rt/ executive,
  * monotonic clock, absolute clock_nanosleep) for a fixed duration at the scenario's frame
  * rate, then cyclictest with the same period, priority, affinity and duration, in the same
- * run on the same machine (bus-rt notes §3). Prints the host (kernel, CPUs, load), the knobs
+ * run on the same machine (docs/real-time.md). Prints the host (kernel, CPUs, load), the knobs
  * granted, both wake-up latency rows (N, min, p50, p90, p99, p99.9, max), the ratio of the p99
  * latencies, per-group execution times and the overrun counters. Goal (issue 5): FSW p99 <=
  * 1.5 x cyclictest p99 and no overruns at 50 Hz in 60 s on an idle machine.

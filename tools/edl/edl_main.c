@@ -4,7 +4,7 @@
  * builds the plant and the FSW table, then runs plant and FSW in lockstep over the chosen
  * transport (default: edl-plant and edl-fsw processes over Cyclone DDS) and writes the outputs;
  * `edl validate` only checks the file. Exit status
- * (DESIGN §9): 0 success, 1 run failed, 2 bad input or usage.
+ * (docs/design.md §9): 0 success, 1 run failed, 2 bad input or usage.
  */
 #define _POSIX_C_SOURCE 200809L
 

@@ -3,7 +3,7 @@
  * edl-plant: the plant process. Loads and checks the scenario, builds the models and the FSW
  * configuration table, opens the bus (Cyclone DDS or SocketCAN), waits for a flight-software
  * process,
- * then owns time in lockstep (DESIGN §3) and writes trajectory.csv, fsw.csv, summary.json.
+ * then owns time in lockstep (docs/design.md §3) and writes trajectory.csv, fsw.csv, summary.json.
  * SIGINT/SIGTERM end the run cleanly at the next frame (outputs complete, summary says why).
  * Exit status: 0 completed, 1 run failed, 2 bad input or usage.
  */

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * `edl run --transport dds|can`: plant and flight software as two processes (edl-plant and
- * edl-fsw, DESIGN §2) talking over Cyclone DDS or SocketCAN in lockstep; edl supervises them.
+ * edl-fsw, docs/design.md §2) talking over Cyclone DDS or SocketCAN in lockstep; edl supervises
+ * them.
  */
 #ifndef EDL_TWO_PROCESS_RUN_H
 #define EDL_TWO_PROCESS_RUN_H

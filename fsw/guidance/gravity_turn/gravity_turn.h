@@ -1,14 +1,13 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Gravity-turn terminal descent guidance (report §5.2.3.1-3, Tables 5.2.3.3-4; guidance
- * notes §4). Flat planet, drag neglected, thrust anti-parallel to the planet-relative
- * velocity; psi = angle of the velocity from the downward vertical, n = T/(m g):
- *   V' = g cos psi - n g,  psi' = -(g/V) sin psi,  h' = -V cos psi,  x' = V sin psi.
- * Constant n, u = tan(psi/2): V = V0 (u/u0)^(n-1) (1+u^2)/(1+u0^2), and from it, in closed
- * form between u0 and the u_f where V = GT_VTARG (found by bisection),
- *   dh = w^2/g [1/(2n-2) - u^4/(2n+2)],  t = w/g [1/(n-1) + u^2/(n+1)],
- *   x = 2 w^2/g [u/(2n-1) + u^3/(2n+1)],  w = K u^(n-1), each evaluated u0 minus u_f
- * (for V_f = 0 these are the notes' stopping formulas). A linear profile n(t) = n0 + n1 t
+ * Gravity-turn terminal descent guidance (report §5.2.3.1-3, Tables 5.2.3.3-4;
+ * docs/guidance/theoretical.md, gravity turn). Flat planet, drag neglected, thrust anti-parallel to
+ * the planet-relative velocity; psi = angle of the velocity from the downward vertical, n = T/(m
+ * g): V' = g cos psi - n g,  psi' = -(g/V) sin psi,  h' = -V cos psi,  x' = V sin psi. Constant n,
+ * u = tan(psi/2): V = V0 (u/u0)^(n-1) (1+u^2)/(1+u0^2), and from it, in closed form between u0 and
+ * the u_f where V = GT_VTARG (found by bisection), dh = w^2/g [1/(2n-2) - u^4/(2n+2)],  t = w/g
+ * [1/(n-1) + u^2/(n+1)], x = 2 w^2/g [u/(2n-1) + u^3/(2n+1)],  w = K u^(n-1), each evaluated u0
+ * minus u_f (for V_f = 0 these are the notes' stopping formulas). A linear profile n(t) = n0 + n1 t
  * (GT_THRUST_PROFILE 1) is integrated (RK4, bounded steps). GT_THRUST_TYPE selects whether the
  * profile value is thrust-to-mass [m/s^2] or thrust-to-weight [-] (they differ by GT_G).
  * Modes (GT_MODE): 0 predict - altitude loss of the nominal profile each cycle, ignition when

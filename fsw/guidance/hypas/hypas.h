@@ -31,7 +31,7 @@
  *     the periapsis; an exit phase from there would shed it in a slow climb, whose drag
  *     lowers the periapsis and so costs correction dV (Venus nominal 84 -> 76 m/s).
  *   exit: cos(bank) = CP1 - K_hdot_exit * (rdot - rdot_ref) / q, the reference radial rate
- *     from Kepler at the current radius (guidance notes §1, reconstruction): speed at the exit
+ *     from Kepler at the current radius (docs/guidance/hypas.md, reconstruction): speed at the exit
  *     after the remaining drag loss, V' = V exp(-D T / V), T = int_0^inf exp(-(h(t) - h)/H) dt
  *     the drag exposure of the climb out of the exponential atmosphere with h(t) = h + rdot t
  *     + a t^2 / 2, a = V^2/r - g (lift and the change of a neglected): in closed form

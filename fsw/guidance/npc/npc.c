@@ -114,7 +114,7 @@ typedef struct {
     double r, lon, lat, v, fpa, azi;
 } npc_deriv_t;
 
-/* Planet-relative 3-DoF equations of motion (guidance notes §2), bank held. */
+/* Planet-relative 3-DoF equations of motion (docs/guidance/npc.md), bank held. */
 static npc_deriv_t eom(const npc_config_t *c, const npc_traj_t *x, double bank, double k_rho,
                        double k_ld)
 {

@@ -2,7 +2,7 @@
  *
  * Numerical predictor-corrector (NPC) entry guidance for precision landing (report §5.2.2,
  * Tables 5.2.2.1-5.2.2.3; after Powell, AIAA 98-4574). Reconstruction from the report text and
- * the guidance notes §2 (the POST2 source was not available). All models are FSW-side and come
+ * the docs/guidance/npc.md (the POST2 source was not available). All models are FSW-side and come
  * from the FSW table (npc_config_t); nothing here calls the plant.
  *
  * Internal models:
@@ -16,7 +16,7 @@
  *    inflates it; K = 0.02 per unit optical depth, an assumption, not a GRAM fit);
  *  - aerodynamics: C_L, C_D vs Mach at the nominal alpha (PC_CLT, PC_CDT; PC_CAT, PC_CNT
  *    are carried and reported), nominal mass and PC_GSREF.
- * Predictor: RK4 of the planet-relative 3-DoF equations (guidance notes §2) at a fixed step,
+ * Predictor: RK4 of the planet-relative 3-DoF equations (docs/guidance/npc.md) at a fixed step,
  * at most FSW_NPC_STEPS_MAX steps, to the end condition h <= PC_DALT or V <= PC_DVELTD.
  * Estimators: K_rho = rho_meas / rho_model(h) with rho_meas = 2 m D / (C_D S V^2) and
  * K_LD = (L/D)_meas / (L/D)_model from the sensed acceleration split along and across the

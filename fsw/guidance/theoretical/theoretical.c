@@ -50,7 +50,7 @@ theoretical_range_t theoretical_range(const theoretical_state_t *st, const nav_s
     return r;
 }
 
-/* Bank magnitude of the constant-deceleration law, guidance notes §3. */
+/* Bank magnitude of the constant-deceleration law, docs/guidance/theoretical.md. */
 static double decel_hold_bank(const theoretical_state_t *st, const nav_state_t *nav,
                               theoretical_output_t *out)
 {

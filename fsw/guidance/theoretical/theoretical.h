@@ -2,7 +2,7 @@
  *
  * Theoretical entry guidance (report §5.2.3, Tables 5.2.3.1-2): the realizable DRA 5.0
  * pseudo-guidance. Initial bank until the deceleration is captured, then a constant
- * deceleration D_ref held by linear feedback on the bank (guidance notes §3):
+ * deceleration D_ref held by linear feedback on the bank (docs/guidance/theoretical.md):
  *   u = (g - V^2/r) / D_ref + K_D (D - D_ref) - K_hdot (hdot - hdot_ref),
  *   hdot_ref = -2 H D_ref / V,  K_D = w_n^2 H / D_ref^2,  K_hdot = 2 zeta w_n / D_ref,
  *   cos(bank) = u / (L/D), clipped to [-1, 1],

@@ -3,8 +3,8 @@
  * The tabulated mean atmospheres of Venus, Titan, Neptune, Uranus, Jupiter and Saturn, and the
  * GRAM-style envelopes of all eight bodies:
  *   (a) each shipped data/atmos/<body>_mean.txt is byte for byte what the generator writes;
- *   (b) the profiles pass through the published GRAM-mean checkpoints (environment notes
- *       section 1.4, copied here independently of the generator's inputs);
+ *   (b) the profiles pass through the published GRAM-mean checkpoints (docs/models.md,
+ *       Atmospheres; copied here independently of the generator's inputs);
  *   (c) hydrostatic balance dP/dh = -rho g, g = GM/(R+h)^2, and the ideal-gas law with the
  *       profile's constant M, between rows;
  *   (d) speed of sound sqrt(gamma P / rho) with the report's gamma values;
@@ -196,7 +196,7 @@ static void test_envelope_ordering(void **state)
     }
 }
 
-/* The 1-sigma density and L_z curves against the published formulas (environment notes 1.2). */
+/* The 1-sigma density and L_z curves against the published formulas (docs/models.md). */
 static void test_sigma_curves(void **state)
 {
     (void)state;

@@ -2,7 +2,7 @@
  * test_inproc.c - cmocka tests of the in-process bus transport (bus/bus_inproc.c) through
  * the public API (bus/bus.h): FIFO order, the bounded queue (depth 64, BUS_E_FULL and no
  * silent drop), receive timeouts, peer close, whole-message copies and a two-thread
- * ping-pong. Expected behaviour: bus.h and DESIGN §3-§4.
+ * ping-pong. Expected behaviour: bus.h and docs/design.md §3-§4.
  */
 #define _POSIX_C_SOURCE 200809L
 

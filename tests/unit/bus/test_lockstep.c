@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: Apache-2.0
- * test_lockstep.c - cmocka tests of the lockstep protocol (DESIGN §3): the plant side
+ * test_lockstep.c - cmocka tests of the lockstep protocol (docs/design.md §3): the plant side
  * (bus/lockstep.c) against the real FSW application (fsw/app/fsw_app.c) over an in-process
  * bus pair in one thread, the FSW served by the bus pump as tools/edl/edl_main.c does.
  * Covers handshake and table ack, per-frame Commands(k), foreign/stale sample filtering,
@@ -357,7 +357,7 @@ static void test_stop_ends_fsw_cleanly(void **state)
     assert_int_equal(fsw_app_poll(&r->app, 0, &r->result), FSW_APP_DONE);
 }
 
-/* The FSW notices a plant that went away, also when it only polls (DESIGN §3 item 3). */
+/* The FSW notices a plant that went away, also when it only polls (docs/design.md §3 item 3). */
 static void test_fsw_sees_closed_plant(void **state)
 {
     rig_t *r = *state;

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  * test_bank_pseudo_controller.c - cmocka tests of the bank pseudo-controller (report §5.4.1,
- * guidance notes §5): rest-to-rest time against the minimum-time formula
+ * docs/guidance/bank-controller.md): rest-to-rest time against the minimum-time formula
  * t = D/w + w/a (D >= w^2/a) or 2 sqrt(D/a), rate and acceleration limits on every CTRL_DT
  * step, the arc each direction mode takes in a reversal, no-wrong-way never moving away
  * from the command, no-overshoot never passing it, and the perfect mode being exact.

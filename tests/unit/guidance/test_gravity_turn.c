@@ -1,9 +1,9 @@
 /* SPDX-License-Identifier: Apache-2.0
  * test_gravity_turn.c - cmocka tests of the gravity-turn guidance (report §5.2.3.1-3,
- * guidance notes §4): the predictor against the notes' constant-T/W stopping formulas, against
- * an independent fine RK4 integration of the flat-planet equations for a non-zero target
- * speed, and the linear profile against the vertical closed form; the execute-mode throttle
- * against the root of the notes' quadratic; and a closed loop on the flat planet that must
+ * docs/guidance/theoretical.md, gravity turn): the predictor against the notes' constant-T/W
+ * stopping formulas, against an independent fine RK4 integration of the flat-planet equations for a
+ * non-zero target speed, and the linear profile against the vertical closed form; the execute-mode
+ * throttle against the root of the notes' quadratic; and a closed loop on the flat planet that must
  * reach GT_HTARG at GT_VTARG with ETA <= 1.
  */
 #include <math.h>

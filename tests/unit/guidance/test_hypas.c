@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: Apache-2.0
- * test_hypas.c - cmocka tests of HYPAS aerocapture guidance (report §5.2.1, guidance notes §1)
+ * test_hypas.c - cmocka tests of HYPAS aerocapture guidance (report §5.2.1, docs/guidance/hypas.md)
  * and of the orbit tools it relies on: the equilibrium-glide bank against the force balance;
  * orbit elements from a state vector against Kepler; the exit-phase reference radial rate
  * against the orbit it should produce, and its fixed point with the loss of its own climb; the

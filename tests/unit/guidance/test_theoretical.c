@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  * test_theoretical.c - cmocka tests of the theoretical entry guidance (report §5.2.3,
- * guidance notes §3): the gains against Apollo's published constant-drag gains, and the
+ * docs/guidance/theoretical.md): the gains against Apollo's published constant-drag gains, and the
  * closed loop of the law with the bank pseudo-controller on a planar entry (exponential
  * atmosphere, Mars gravity): the drag settles on D_ref and the oscillation's damping ratio,
  * measured by the logarithmic decrement of successive peaks, is the designed one.

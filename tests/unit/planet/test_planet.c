@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  * test_planet.c - cmocka tests of plant/planet: all nine bodies load from data/planets.txt
- * with the published constants (environment notes §2) and consistent derived values; an
+ * with the published constants (data/planets.txt header) and consistent derived values; an
  * unknown body and malformed copies of the file (written to a temporary directory)
  * produce "unknown planet 'x'" and "path:line: message" errors.
  */

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * A run that fails mid-way (DESIGN §3.3, §9): the FSW answers frames 0..49 and then goes
+ * A run that fails mid-way (docs/design.md §3.3, §9): the FSW answers frames 0..49 and then goes
  * silent. The plant must stop within its bounded re-sends, exit 1, and leave complete
  * outputs: trajectory.csv up to the last frame flown and a summary.json with status
  * "failed", the reason and a message naming the transport and the frame.

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Unit tests of scenario_load() (DESIGN §8) and of the CRC-32 used as the scenario digest.
+ * Unit tests of scenario_load() (docs/design.md §8) and of the CRC-32 used as the scenario digest.
  * good/: files that load, checked value by value in SI units, radians and integer ns.
  * bad/: one broken file per error class, each checked against its exact first message
  * "file:line:column: key.path: message" and its error count; bad/EXPECTED.txt carries the

@@ -1,4 +1,4 @@
-# Every key of the scenario schema (DESIGN §8) set to a non-default value.
+# Every key of the scenario schema (docs/design.md §8) set to a non-default value.
 scenario: mars_ballistic-1
 planet: mars
 rotation: false
