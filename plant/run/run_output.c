@@ -172,7 +172,9 @@ void run_output_trajectory(run_output_t *o, const traj_sample_t *row)
 }
 
 /* One column per telemetry value, as the descriptions list them (EDL_TLM_COLUMNS): integers
- * with %u, the rest with %.10g, angles scaled to degrees where the column name says so. */
+ * with %u, the rest with %.10g, angles scaled to degrees where the column name says so. Most
+ * columns of a run are those of modules not in use, all zero: they are written without printf
+ * ("0" and "-0" are what %u and %.10g would give). */
 void run_output_fsw(run_output_t *o, int64_t t_ns, const fsw_telemetry_t *t)
 {
     const uint8_t *base = (const uint8_t *)t;
@@ -182,11 +184,20 @@ void run_output_fsw(run_output_t *o, int64_t t_ns, const fsw_telemetry_t *t)
         if (c->type == EDL_T_U32) {
             uint32_t u;
             memcpy(&u, base + c->offset, sizeof u);
-            fprintf(o->fsw, ",%u", u);
+            if (u == 0u) {
+                fputs(",0", o->fsw);
+            } else {
+                fprintf(o->fsw, ",%u", u);
+            }
         } else {
             double v;
             memcpy(&v, base + c->offset, sizeof v);
-            fprintf(o->fsw, ",%.10g", c->scale != 1.0 ? v * c->scale : v);
+            v = c->scale != 1.0 ? v * c->scale : v;
+            if (v == 0.0) {
+                fputs(signbit(v) ? ",-0" : ",0", o->fsw);
+            } else {
+                fprintf(o->fsw, ",%.10g", v);
+            }
         }
     }
     fputc('\n', o->fsw);
