@@ -4,7 +4,7 @@
  * plant,
  * answers its Hello, takes the configuration table over the bus (it reads no files), then
  * serves one Sensors -> Commands frame at a time until Stop (docs/design.md §3). Started by
- * `edl run`, or by hand on another machine for a hardware-in-the-loop set-up (README).
+ * `edl run`, or by hand on another machine for a hardware-in-the-loop set-up (docs/transports.md).
  * Exit status: 0 after a completed run, 1 when the run failed or the plant went silent,
  * 2 on bad usage.
  */

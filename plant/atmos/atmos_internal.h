@@ -51,7 +51,7 @@ typedef struct {
     } node[ATMOS_CURVE_MAX];
 } atmos_curve_t;
 
-/* A body's GRAM-style variability and winds (atmos_var.c, sources there and in README). */
+/* A body's GRAM-style variability and winds (atmos_var.c, sources there and in docs/models.md). */
 struct atmos_var_spec {
     atmos_kind_t kind;
     const char *body;

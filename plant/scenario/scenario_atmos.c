@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * The atmosphere: mapping of a scenario (README "Scenario format"): the model (none,
+ * The atmosphere: mapping of a scenario (docs/scenarios.md): the model (none,
  * exponential, or one of the eight body models), and the GRAM-style inputs of report section
  * 5.5.1 mapped to keys: perturbation {mode (IATMFL3 0-9 by name), seed (IATMFL2; the same
  * seed gives the same, correlated atmosphere - IATMFL1), rpscale (RPSCALE), corlmin

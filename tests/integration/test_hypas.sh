@@ -3,7 +3,7 @@
 # HYPAS aerocapture (issue 9) through the real CLI: each of the five aerocapture scenarios
 # leaves the atmosphere captured, with summary.json's aerocapture block (outcome, apoapsis
 # error, plane error, correction dV) and the HP_* columns in fsw.csv; the exit apoapsis error
-# within the bound this reconstruction reaches on the mean atmosphere (README "HYPAS"); and
+# within the bound this reconstruction reaches on the mean atmosphere (docs/guidance/hypas.md); and
 # the sweep script prints its table and summary lines; closed loop across the entry corridor:
 # `hypas_sweep.py --corridor` bisects, in each of the mean and +-3 sigma atmospheres, the
 # corridor of the same vehicle (steepest angle at which full lift up still reaches the target

@@ -3,7 +3,7 @@
  * `edl atmos BODY --alt-km FROM:TO:STEP [--lat-deg X] [--lon-deg X] [--mode NAME] [--seed N]
  *  [--rpscale X] [--corlmin X] [--winds none|mean|perturbed] [--fminmax X]`: evaluates the
  * body's atmosphere model (plant/atmos, the same code the plant flies) along a vertical
- * profile and prints CSV with a header of name_unit columns (README "edl atmos"). In the
+ * profile and prints CSV with a header of name_unit columns (docs/command-line.md). In the
  * perturbed modes the perturbation state walks the profile from FROM to TO, so the printed
  * profile is one correlated sample of that seed. Altitudes outside the model's range are an
  * error (exit 2), not a silent clamp.

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * `edl atmos`: prints an atmosphere profile of one body as CSV (README "edl atmos").
+ * `edl atmos`: prints an atmosphere profile of one body as CSV (docs/command-line.md).
  */
 #ifndef EDL_TOOLS_EDL_ATMOS_H
 #define EDL_TOOLS_EDL_ATMOS_H

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * `edl`: the command-line driver (README "Command line"). `edl run` validates the scenario,
+ * `edl`: the command-line driver (docs/command-line.md). `edl run` validates the scenario,
  * builds the plant and the FSW table, then runs plant and FSW in lockstep over the chosen
  * transport (default: edl-plant and edl-fsw processes over Cyclone DDS) and writes the outputs;
  * `edl validate` only checks the file. Exit status
