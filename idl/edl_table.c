@@ -45,21 +45,22 @@ void *fsw_table_slot_config_mut(fsw_table_t *t, edl_slot_t slot)
     return (uint8_t *)t + EDL_SLOT_OFFSET[slot];
 }
 
-/* ---- one element of a field, as a double for the range checks ---- */
+/* ---- one element of a field, read or written as a double ---- */
 
-static double element(const void *config, const edl_field_t *f, uint16_t i)
+typedef union {
+    uint8_t u8;
+    uint32_t u32;
+    int32_t i32;
+    int64_t i64;
+    float f32;
+    double f64;
+} field_bits_t;
+
+double fsw_field_element(const void *config, const edl_field_t *f, uint16_t i)
 {
-    const uint8_t *p = (const uint8_t *)config + f->offset;
     uint32_t size = edl_type_bytes(f->type);
-    union {
-        uint8_t u8;
-        uint32_t u32;
-        int32_t i32;
-        int64_t i64;
-        float f32;
-        double f64;
-    } v;
-    memcpy(&v, p + (size_t)size * i, size);
+    field_bits_t v;
+    memcpy(&v, (const uint8_t *)config + f->offset + (size_t)size * i, size);
     switch (f->type) {
     case EDL_T_U8:
         return (double)v.u8;
@@ -74,6 +75,33 @@ static double element(const void *config, const edl_field_t *f, uint16_t i)
     default:
         return v.f64;
     }
+}
+
+void fsw_field_store(void *config, const edl_field_t *f, uint16_t i, double v)
+{
+    uint32_t size = edl_type_bytes(f->type);
+    field_bits_t x;
+    switch (f->type) {
+    case EDL_T_U8:
+        x.u8 = (uint8_t)v;
+        break;
+    case EDL_T_U32:
+        x.u32 = (uint32_t)v;
+        break;
+    case EDL_T_I32:
+        x.i32 = (int32_t)v;
+        break;
+    case EDL_T_I64:
+        x.i64 = (int64_t)round(v);
+        break;
+    case EDL_T_F32:
+        x.f32 = (float)v;
+        break;
+    default:
+        x.f64 = v;
+        break;
+    }
+    memcpy((uint8_t *)config + f->offset + (size_t)size * i, &x, size);
 }
 
 static int in_range(double v, const edl_field_t *f)
@@ -93,20 +121,20 @@ int fsw_field_valid(const edl_block_t *b, const void *config, uint16_t k)
     const edl_field_t *f = &b->fields[k];
     uint16_t n = f->count;
     if (f->count_field >= 0) {
-        double used = element(config, &b->fields[f->count_field], 0u);
+        double used = fsw_field_element(config, &b->fields[f->count_field], 0u);
         if (!(used >= 0.0 && used <= (double)f->count)) {
             return 0;
         }
         n = (uint16_t)used;
     }
     for (uint16_t i = 0u; i < n; i++) {
-        if (!in_range(element(config, f, i), f)) {
+        if (!in_range(fsw_field_element(config, f, i), f)) {
             return 0;
         }
     }
-    double v = element(config, f, 0u);
-    int ge_ok = f->ge_field < 0 || v >= element(config, &b->fields[f->ge_field], 0u);
-    int le_ok = f->le_field < 0 || v <= element(config, &b->fields[f->le_field], 0u);
+    double v = fsw_field_element(config, f, 0u);
+    int ge_ok = f->ge_field < 0 || v >= fsw_field_element(config, &b->fields[f->ge_field], 0u);
+    int le_ok = f->le_field < 0 || v <= fsw_field_element(config, &b->fields[f->le_field], 0u);
     return ge_ok && le_ok;
 }
 

@@ -55,6 +55,13 @@ fsw_table_status_t fsw_table_decode(const uint8_t *image, size_t len, fsw_table_
  * count rows) finite and in range, and the value within its >= / <= fields. */
 int fsw_field_valid(const edl_block_t *block, const void *config, uint16_t k);
 
+/* Element i of field f in config, as a double (integers converted exactly up to 2^53). */
+double fsw_field_element(const void *config, const edl_field_t *f, uint16_t i);
+
+/* Stores v as element i of field f in config, converted to the field's type (i64 rounded to
+ * nearest, other integers truncated; the caller has range-checked v). */
+void fsw_field_store(void *config, const edl_field_t *f, uint16_t i, double v);
+
 /* The field ranges (with their >= / <= links and array counts) of one block. */
 fsw_table_status_t fsw_block_validate(const edl_block_t *block, const void *config);
 

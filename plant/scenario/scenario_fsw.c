@@ -90,40 +90,6 @@ scenario_loc_t scn_loc(const yaml_node_t *node)
 
 /* ---- one key ---- */
 
-static void store(void *cfg, const edl_field_t *f, double v)
-{
-    uint8_t *p = (uint8_t *)cfg + f->offset;
-    union {
-        uint8_t u8;
-        uint32_t u32;
-        int32_t i32;
-        int64_t i64;
-        float f32;
-        double f64;
-    } x;
-    switch (f->type) {
-    case EDL_T_U8:
-        x.u8 = (uint8_t)v;
-        break;
-    case EDL_T_U32:
-        x.u32 = (uint32_t)v;
-        break;
-    case EDL_T_I32:
-        x.i32 = (int32_t)v;
-        break;
-    case EDL_T_I64:
-        x.i64 = (int64_t)llround(v);
-        break;
-    case EDL_T_F32:
-        x.f32 = (float)v;
-        break;
-    default:
-        x.f64 = v;
-        break;
-    }
-    memcpy(p, &x, edl_type_bytes(f->type));
-}
-
 static bool in_range(double v, double lo, double hi, uint8_t flags)
 {
     bool lo_ok = (flags & EDL_F_LO_OPEN) != 0u ? v > lo : v >= lo;
@@ -243,7 +209,7 @@ static void read_field(module_maps_t *mm, const edl_module_info_t *m, size_t i, 
     const edl_key_t *k = &m->keys[i];
     const edl_field_t *f = &m->block->fields[i];
     if (k->default_kind == EDL_DEF_VALUE) {
-        store(cfg, f, k->default_si);
+        fsw_field_store(cfg, f, 0u, k->default_si);
     }
     const char *leaf = NULL;
     const scn_map_t *map = k->key != NULL ? map_of(mm, m, k->key, &leaf) : NULL;
@@ -262,7 +228,7 @@ static void read_field(module_maps_t *mm, const edl_module_info_t *m, size_t i, 
     ss->given[i] = true;
     ss->field_at[i] = scn_loc(node);
     ss->key_si[i] = si;
-    store(cfg, f, si);
+    fsw_field_store(cfg, f, 0u, si);
 }
 
 static void read_extra(module_maps_t *mm, const edl_module_info_t *m, size_t i, scenario_slot_t *ss)
@@ -285,33 +251,6 @@ static void read_extra(module_maps_t *mm, const edl_module_info_t *m, size_t i, 
     ss->extra[i] = si;
     ss->extra_given[i] = true;
     ss->extra_at[i] = scn_loc(node);
-}
-
-static double field_value(const void *cfg, const edl_field_t *f)
-{
-    union {
-        uint8_t u8;
-        uint32_t u32;
-        int32_t i32;
-        int64_t i64;
-        float f32;
-        double f64;
-    } x;
-    memcpy(&x, (const uint8_t *)cfg + f->offset, edl_type_bytes(f->type));
-    switch (f->type) {
-    case EDL_T_U8:
-        return x.u8;
-    case EDL_T_U32:
-        return x.u32;
-    case EDL_T_I32:
-        return x.i32;
-    case EDL_T_I64:
-        return (double)x.i64;
-    case EDL_T_F32:
-        return x.f32;
-    default:
-        return x.f64;
-    }
 }
 
 static void load_module(const scn_map_t *slot_map, const edl_module_info_t *m, uint8_t slot,
@@ -340,7 +279,7 @@ static void load_module(const scn_map_t *slot_map, const edl_module_info_t *m, u
         const edl_key_t *k = &m->keys[i];
         if (!ss->given[i] && k->default_kind == EDL_DEF_FIELD) {
             const edl_field_t *src = &m->block->fields[k->default_ref];
-            store(cfg, &m->block->fields[i], field_value(cfg, src));
+            fsw_field_store(cfg, &m->block->fields[i], 0u, fsw_field_element(cfg, src, 0u));
         }
     }
     for (size_t i = 0u; i < m->n_extras; i++) {
@@ -532,7 +471,7 @@ static void scenario_defaults(scn_ctx_t *c, scenario_t *s, uint8_t slot)
         const char *why = NULL;
         double v = scenario_context(s, k->default_ref, &why);
         if (!isnan(v)) {
-            store(cfg, &m->block->fields[i], v);
+            fsw_field_store(cfg, &m->block->fields[i], 0u, v);
         } else if (why != NULL) {
             char path[SCN_KEYPATH_MAX];
             scn_join(path, sizeof path, ss->path, k->key != NULL ? k->key : k->name);

@@ -38,11 +38,6 @@ static double planet_context(const plant_setup_t *ps, int16_t ctx)
     }
 }
 
-static void store_f64(void *cfg, const edl_field_t *f, double v)
-{
-    memcpy((uint8_t *)cfg + f->offset, &v, sizeof v); /* planet values go to f64 fields */
-}
-
 static void fill_core(plant_setup_t *ps)
 {
     fsw_core_config_t *c = &ps->scenario.fsw.table.core;
@@ -65,10 +60,10 @@ static void fill_planet_fields(plant_setup_t *ps, uint32_t slot)
         const edl_field_t *f = &m->block->fields[i];
         if (!ss->given[i] && k->default_kind == EDL_DEF_CONTEXT &&
             !isnan(planet_context(ps, k->default_ref))) {
-            store_f64(cfg, f, planet_context(ps, k->default_ref));
+            fsw_field_store(cfg, f, 0u, planet_context(ps, k->default_ref));
         }
         if (ss->given[i] && k->offset_ctx >= 0) {
-            store_f64(cfg, f, planet_context(ps, k->offset_ctx) + ss->key_si[i]);
+            fsw_field_store(cfg, f, 0u, planet_context(ps, k->offset_ctx) + ss->key_si[i]);
         }
     }
 }
@@ -104,33 +99,6 @@ static void where(const plant_setup_t *ps, uint32_t slot, uint16_t i, char *text
              k->key != NULL ? k->key : k->name);
 }
 
-static double value_of(const void *cfg, const edl_field_t *f)
-{
-    double v = 0.0;
-    float x = 0.0f;
-    int64_t i64 = 0;
-    uint32_t u32 = 0u;
-    int32_t i32 = 0;
-    const uint8_t *p = (const uint8_t *)cfg + f->offset;
-    switch (f->type) {
-    case EDL_T_F64:
-        memcpy(&v, p, sizeof v);
-        return v;
-    case EDL_T_F32:
-        memcpy(&x, p, sizeof x);
-        return x;
-    case EDL_T_I64:
-        memcpy(&i64, p, sizeof i64);
-        return (double)i64;
-    case EDL_T_I32:
-        memcpy(&i32, p, sizeof i32);
-        return i32;
-    default:
-        memcpy(&u32, p, sizeof u32);
-        return u32;
-    }
-}
-
 static bool plain_range(double v, const edl_field_t *f)
 {
     bool lo_ok = (f->flags & EDL_F_LO_OPEN) != 0u ? v > f->lo : v >= f->lo;
@@ -148,9 +116,10 @@ static void range_problem(const plant_setup_t *ps, uint32_t slot, uint16_t i, me
     const void *cfg = fsw_table_slot_config(&ps->scenario.fsw.table, (edl_slot_t)slot);
     char at[SCENARIO_PATH_MAX + SCENARIO_KEYPATH_MAX + 64];
     where(ps, slot, i, at, sizeof at);
-    double v = value_of(cfg, f);
+    double v = fsw_field_element(cfg, f, 0u);
     if (f->count == 1u && plain_range(v, f)) { /* then a >= / <= link failed */
-        bool ge = f->ge_field >= 0 && !(v >= value_of(cfg, &mod->block->fields[f->ge_field]));
+        bool ge = f->ge_field >= 0 &&
+                  !(v >= fsw_field_element(cfg, &mod->block->fields[f->ge_field], 0u));
         const edl_key_t *o = &mod->keys[ge ? f->ge_field : f->le_field];
         say(m, "%s: must be %s %s\n", at, ge ? ">=" : "<=", o->key != NULL ? o->key : o->name);
         return;
