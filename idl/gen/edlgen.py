@@ -256,9 +256,18 @@ class TlmField:
         return f"{TYPES[self.base][0]} {self.name}{dim};"
 
 
+REPO_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def repo_path(path):
+    """path as the repository names it (generated text must not depend on where the clone is)."""
+    rel = os.path.relpath(os.path.abspath(path), REPO_ROOT)
+    return path if rel.startswith("..") else rel.replace(os.sep, "/")
+
+
 class Module:
     def __init__(self, path, core=False):
-        self.path = path
+        self.path = repo_path(path)
         with open(path, "rb") as f:
             try:
                 d = tomllib.load(f)
