@@ -1,14 +1,14 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Eclipse Cyclone DDS backend of the bus API (docs/design.md §3-§4; idl/edl.idl). One participant
- * per endpoint; one keyless topic per message and direction; the endpoint writes the topics
- * of its role and reads the peer's. QoS, set explicitly on both ends: RELIABLE, KEEP_ALL,
- * VOLATILE -- nothing is ever dropped or overwritten, and the lockstep protocol bounds what
- * is in flight (one Sensors, one Commands, one FswTelemetry; a table of at most 32 segments).
- * Samples are converted to bus_msg_t by copying the header and the body, whose layouts are
- * the IDL's one for one: both are generated from idl/messages.toml, and edl_dds_map.h asserts
- * every member's offset at compile time. The domain is created from the project's loopback-only
- * configuration unless CYCLONEDDS_URI says otherwise.
+ * Eclipse Cyclone DDS backend of the bus API (docs/design.md §3-§4; the IDL generated from
+ * idl/messages.toml). One participant per endpoint; one keyless topic per message and direction;
+ * the endpoint writes the topics of its role and reads the peer's. QoS, set explicitly on both
+ * ends: RELIABLE, KEEP_ALL, VOLATILE -- nothing is ever dropped or overwritten, and the lockstep
+ * protocol bounds what is in flight (one Sensors, one Commands, one FswTelemetry; a table of at
+ * most BUS_TABLE_SEGMENTS_MAX = 23 segments). Samples are converted to bus_msg_t by copying the
+ * header and the body, whose layouts are the IDL's one for one: both are generated from
+ * idl/messages.toml, and edl_dds_map.h asserts every member's offset at compile time. The domain is
+ * created from the project's loopback-only configuration unless CYCLONEDDS_URI says otherwise.
  */
 #define _POSIX_C_SOURCE 200809L
 

@@ -17,7 +17,14 @@
 #include "edl_host_desc.h"
 
 #define CAN_ID_STRIDE   0x80u /* identifiers per message: at most 128 frames a transfer */
-#define CAN_PAYLOAD_MAX 1024u /* bytes of the largest message payload (checked at start) */
+#define CAN_PAYLOAD_MAX 1024u /* bytes of the largest message payload (checked below) */
+
+/* A module whose telemetry outgrows CAN fails the build here, not the first run: the largest
+ * message (FswTelemetry, which grows with the module list) must fit the transfer buffer and,
+ * in classic frames of 7 payload bytes with its CRC-32, the identifiers of one message. */
+_Static_assert(BUS_MSG_PACKED_MAX <= CAN_PAYLOAD_MAX, "a message outgrew the CAN transfer buffer");
+_Static_assert((BUS_MSG_PACKED_MAX + 4u + 6u) / 7u <= CAN_ID_STRIDE,
+               "a message needs more classic CAN frames than it has identifiers");
 
 /* One catalogue entry: a message and its sender, its base identifier and field list
  * (generated from idl/messages.toml, edl_host_desc.h). */

@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "crc32.h"
 #include "edl_host_desc.h"
 #include "edl_table.h"
 
@@ -68,13 +67,34 @@ static bus_status_t wait_for(lockstep_plant_t *lp, bus_msg_type_t type, uint32_t
     }
 }
 
+/* The FSW's Hello: same protocol version and same message layouts, or a refusal in words. */
+static lockstep_status_t check_peer_hello(lockstep_plant_t *lp, const bus_hello_t *h)
+{
+    if (h->protocol_version != BUS_PROTOCOL_VERSION) {
+        snprintf(lp->error, sizeof lp->error,
+                 "%s: the FSW speaks bus protocol version %u, this plant version %u: refusing "
+                 "to run",
+                 bus_transport_name(lp->bus), h->protocol_version, BUS_PROTOCOL_VERSION);
+        return LOCKSTEP_E_REJECTED;
+    }
+    if (h->layout_id != BUS_MSG_LAYOUT_ID) {
+        snprintf(lp->error, sizeof lp->error,
+                 "%s: the FSW was built with other message layouts (layout id 0x%08x, this "
+                 "plant 0x%08x: another module list or idl/messages.toml): refusing to run",
+                 bus_transport_name(lp->bus), h->layout_id, BUS_MSG_LAYOUT_ID);
+        return LOCKSTEP_E_REJECTED;
+    }
+    return LOCKSTEP_OK;
+}
+
 static lockstep_status_t handshake(lockstep_plant_t *lp, const uint8_t *table, size_t len)
 {
     bus_msg_t hello = make_msg(lp, BUS_MSG_HELLO, 0u, 0);
     hello.body.hello.role = BUS_ROLE_PLANT;
     hello.body.hello.protocol_version = BUS_PROTOCOL_VERSION;
+    hello.body.hello.layout_id = BUS_MSG_LAYOUT_ID;
     hello.body.hello.table_len = (uint32_t)len;
-    hello.body.hello.table_crc = crc32_compute(table, len);
+    hello.body.hello.table_crc = fsw_table_body_crc(table, len);
     int64_t waited_ns = 0;
     bus_msg_t reply;
     bus_status_t peer = bus_wait_peer(lp->bus, lp->timing.startup_timeout_ns);
@@ -90,15 +110,7 @@ static lockstep_status_t handshake(lockstep_plant_t *lp, const uint8_t *table, s
         }
         bus_status_t st = wait_for(lp, BUS_MSG_HELLO, 0u, false, HELLO_PERIOD_NS, &reply);
         if (st == BUS_OK && reply.body.hello.role == BUS_ROLE_FSW) {
-            if (reply.body.hello.protocol_version == BUS_PROTOCOL_VERSION) {
-                return LOCKSTEP_OK;
-            }
-            snprintf(lp->error, sizeof lp->error,
-                     "%s: the FSW speaks bus protocol version %u, this plant version %u: "
-                     "refusing to run",
-                     bus_transport_name(lp->bus), reply.body.hello.protocol_version,
-                     BUS_PROTOCOL_VERSION);
-            return LOCKSTEP_E_REJECTED;
+            return check_peer_hello(lp, &reply.body.hello);
         }
         if (st != BUS_OK && st != BUS_E_TIMEOUT) {
             snprintf(lp->error, sizeof lp->error, "%s: waiting for the FSW's Hello: %s",
@@ -147,7 +159,7 @@ void lockstep_describe_ack(const bus_table_ack_t *ack, char *text, size_t len)
 static lockstep_status_t send_table(lockstep_plant_t *lp, const uint8_t *table, size_t len)
 {
     uint32_t count = (uint32_t)((len + BUS_TABLE_SEGMENT_BYTES - 1u) / BUS_TABLE_SEGMENT_BYTES);
-    uint32_t crc = crc32_compute(table, len);
+    uint32_t crc = fsw_table_body_crc(table, len);
     for (uint32_t i = 0u; i < count; i++) {
         bus_msg_t seg = make_msg(lp, BUS_MSG_TABLE_LOAD, i, 0);
         bus_table_load_t *tl = &seg.body.table_load;
@@ -180,7 +192,7 @@ lockstep_status_t lockstep_plant_start(lockstep_plant_t *lp, const uint8_t *tabl
                                                        lp->timing.reply_timeout_ns, &ack)
                                             : BUS_E_TRANSPORT;
         if (bs == BUS_OK) {
-            uint32_t crc = crc32_compute(table, len);
+            uint32_t crc = fsw_table_body_crc(table, len);
             if (ack.body.table_ack.table_crc == crc && ack.body.table_ack.status == 0u) {
                 return LOCKSTEP_OK;
             }

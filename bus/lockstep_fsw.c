@@ -7,8 +7,6 @@
 #include <stddef.h>
 #include <string.h>
 
-#include "crc32.h"
-
 void lockstep_fsw_init(lockstep_fsw_t *l, uint32_t run_id, const lockstep_fsw_hooks_t *hooks)
 {
     memset(l, 0, sizeof *l);
@@ -35,7 +33,8 @@ static void reply(const lockstep_fsw_t *l, bus_msg_t *m, bus_msg_type_t type)
     m->header.t_ns = 0;
 }
 
-/* Answers a plant's Hello, refusing (after the answer) a plant of another protocol version. */
+/* Answers a plant's Hello, refusing (after the answer) a plant of another protocol version or
+ * other message layouts. */
 static lockstep_fsw_event_t on_hello(lockstep_fsw_t *l, const bus_msg_t *in, bus_msg_t *out,
                                      uint32_t *n_out)
 {
@@ -49,13 +48,17 @@ static lockstep_fsw_event_t on_hello(lockstep_fsw_t *l, const bus_msg_t *in, bus
     l->run_id = in->header.run_id;
     l->have_run = true;
     l->peer_version = in->body.hello.protocol_version;
+    l->peer_layout = in->body.hello.layout_id;
     memset(&out[0], 0, sizeof out[0]);
     reply(l, &out[0], BUS_MSG_HELLO);
     out[0].body.hello.role = BUS_ROLE_FSW;
     out[0].body.hello.protocol_version = BUS_PROTOCOL_VERSION; /* so the plant can say so */
+    out[0].body.hello.layout_id = BUS_MSG_LAYOUT_ID;
     *n_out = 1u;
-    return in->body.hello.protocol_version == BUS_PROTOCOL_VERSION ? LOCKSTEP_FSW_CONTINUE
-                                                                   : LOCKSTEP_FSW_VERSION;
+    if (l->peer_version != BUS_PROTOCOL_VERSION) {
+        return LOCKSTEP_FSW_VERSION;
+    }
+    return l->peer_layout == BUS_MSG_LAYOUT_ID ? LOCKSTEP_FSW_CONTINUE : LOCKSTEP_FSW_LAYOUT;
 }
 
 /* A segment that belongs to a table this FSW can hold, at its place in it. */
@@ -101,13 +104,22 @@ static void on_table_load(lockstep_fsw_t *l, const bus_msg_t *in, bus_msg_t *out
         return;
     }
     memset(l->segments_seen, 0, sizeof l->segments_seen);
-    fsw_table_status_t s = l->hooks.configure(l->hooks.ctx, l->table, l->table_len);
-    l->configured = s.code == FSW_TABLE_OK;
-    l->table_status = s;
+    uint32_t crc = fsw_table_body_crc(l->table, l->table_len);
+    fsw_table_status_t s = l->table_status;
+    if (!l->configured) {
+        s = l->hooks.configure(l->hooks.ctx, l->table, l->table_len);
+        l->configured = s.code == FSW_TABLE_OK;
+        l->table_status = s;
+        l->accepted_crc = crc;
+        l->accepted_len = l->table_len;
+    } else if (crc != l->accepted_crc || l->table_len != l->accepted_len) {
+        s = fsw_table_status(FSW_TABLE_E_CONFIGURED); /* the partition keeps its table */
+        l->counters.unexpected++;
+    } /* else: a re-sent copy of the accepted table (its ack was lost): acknowledge it again */
     memset(&out[0], 0, sizeof out[0]);
     reply(l, &out[0], BUS_MSG_TABLE_ACK);
     bus_table_ack_t *ack = &out[0].body.table_ack;
-    ack->table_crc = crc32_compute(l->table, l->table_len);
+    ack->table_crc = crc;
     ack->status = s.code;
     ack->block_id = s.block_id;
     ack->block_version = s.version_found;

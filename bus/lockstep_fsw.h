@@ -25,8 +25,10 @@ typedef struct {
     uint64_t resends;         /* plant: Sensors re-sent after a timeout */
 } lockstep_counters_t;
 
-/* The FSW behind the protocol. configure: a whole table arrived (CRC already checked against
- * the announcement, not yet decoded): decode it, start the partition, return the verdict.
+/* The FSW behind the protocol. configure: a whole table arrived (not yet decoded; the plant
+ * compares the CRC echoed in TableAck with its own): decode it, start the partition, return
+ * the verdict. It runs at most once per accepted table: a re-sent copy of that table is
+ * acknowledged again without it, and any other table is refused (FSW_TABLE_E_CONFIGURED).
  * frame: run frame seq on sensors; fill cmd and, returning true, tlm. */
 typedef struct {
     fsw_table_status_t (*configure)(void *ctx, const uint8_t *image, uint32_t len);
@@ -42,9 +44,12 @@ typedef struct {
     uint32_t run_id;
     bool have_run;         /* run_id is set: pinned at init or adopted from the first Hello */
     uint32_t peer_version; /* the plant's protocol version (its last Hello) */
+    uint32_t peer_layout;  /* ... and its message layout id */
     uint8_t table[BUS_TABLE_SEGMENT_BYTES * BUS_TABLE_SEGMENTS_MAX];
     uint32_t table_len;
-    uint32_t table_crc; /* CRC-32 announced by the transfer being assembled */
+    uint32_t table_crc;    /* CRC-32 announced by the transfer being assembled */
+    uint32_t accepted_crc; /* fsw_table_body_crc of the table accepted (when configured) */
+    uint32_t accepted_len;
     uint32_t segment_count;
     uint32_t segments_seen[LOCKSTEP_FSW_SEGMENT_WORDS]; /* bit per received segment */
     bool configured;
@@ -62,7 +67,8 @@ typedef enum {
     LOCKSTEP_FSW_CONTINUE = 0,    /* go on (replies, if any, are to be sent) */
     LOCKSTEP_FSW_STOP_OK = 1,     /* Stop after a completed run */
     LOCKSTEP_FSW_STOP_FAILED = 2, /* Stop after a run the plant aborted */
-    LOCKSTEP_FSW_VERSION = 3      /* the plant speaks another protocol version (reply sent) */
+    LOCKSTEP_FSW_VERSION = 3,     /* the plant speaks another protocol version (reply sent) */
+    LOCKSTEP_FSW_LAYOUT = 4       /* the plant has other message layouts (reply sent) */
 } lockstep_fsw_event_t;
 
 #define LOCKSTEP_FSW_REPLIES_MAX 2u

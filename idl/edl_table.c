@@ -345,7 +345,7 @@ fsw_table_status_t fsw_table_decode(const uint8_t *image, size_t len, fsw_table_
     uint32_t blocks = 0u;
     fsw_table_status_t s = check_header(&r, len, &blocks);
     if (s.code == FSW_TABLE_OK &&
-        crc32_compute(image, len - FSW_TABLE_CRC_BYTES) != fsw_table_image_crc(image, len)) {
+        fsw_table_body_crc(image, len) != fsw_table_image_crc(image, len)) {
         s = fsw_table_status(FSW_TABLE_E_CRC);
     }
     if (s.code == FSW_TABLE_OK && (blocks < 1u || blocks > FSW_TABLE_BLOCKS_MAX)) {
@@ -369,6 +369,13 @@ uint32_t fsw_table_image_crc(const uint8_t *image, size_t len)
     return byte_get_u32(&c);
 }
 
+uint32_t fsw_table_body_crc(const uint8_t *image, size_t len)
+{
+    return image == NULL || len < FSW_TABLE_CRC_BYTES
+               ? 0u
+               : crc32_compute(image, len - FSW_TABLE_CRC_BYTES);
+}
+
 const char *fsw_table_strerror(uint32_t code)
 {
     static const char *const text[] = {
@@ -384,6 +391,7 @@ const char *fsw_table_strerror(uint32_t code)
         "FSW table blocks out of order (core first, one block per slot)",
         "FSW table refused by its module's configuration check",
         "the FSW partition could not start on the table",
+        "the FSW already runs on another table (one table per run)",
     };
     return code < sizeof text / sizeof text[0] ? text[code] : "unknown FSW table status";
 }

@@ -31,7 +31,8 @@ typedef enum {
     FSW_TABLE_E_LAYOUT = 9,        /* no core block first, two blocks for one slot, or a count
                                       that disagrees with the blocks */
     FSW_TABLE_E_CHECK = 10,        /* a module's own check refused a field (block_id, field) */
-    FSW_TABLE_E_START = 11         /* the partition could not start on the table */
+    FSW_TABLE_E_START = 11,        /* the partition could not start on the table */
+    FSW_TABLE_E_CONFIGURED = 12    /* another table after one was accepted (one per run) */
 } fsw_table_code_t;
 
 /* A verdict with its details: what TableAck carries. */
@@ -77,6 +78,12 @@ void *fsw_table_slot_config_mut(fsw_table_t *t, edl_slot_t slot);
 
 /* CRC-32 stored in an encoded image (its last four bytes); 0 for a too-short image. */
 uint32_t fsw_table_image_crc(const uint8_t *image, size_t len);
+
+/* A table's identity in the handshake (Hello, TableLoad, TableAck.table_crc): the CRC-32 of
+ * every byte before the trailing CRC, which for an intact image equals its stored CRC. (The
+ * CRC-32 of a whole image, trailer included, would be the same residue 0x2144DF1C for every
+ * intact image, so it could not tell two tables apart.) 0 for an image shorter than a CRC. */
+uint32_t fsw_table_body_crc(const uint8_t *image, size_t len);
 
 /* A status with no details. */
 fsw_table_status_t fsw_table_status(fsw_table_code_t code);

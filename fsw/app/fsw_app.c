@@ -74,6 +74,11 @@ static int on_end(const fsw_app_t *app, lockstep_fsw_event_t ev, fsw_app_result_
                  "%s: the plant speaks bus protocol version %u, this FSW version %u: refusing "
                  "to run",
                  bus_transport_name(app->bus), c->peer_version, BUS_PROTOCOL_VERSION);
+    } else if (ev == LOCKSTEP_FSW_LAYOUT) {
+        snprintf(res->message, sizeof res->message,
+                 "%s: the plant was built with other message layouts (layout id 0x%08x, this "
+                 "FSW 0x%08x: another module list or idl/messages.toml): refusing to run",
+                 bus_transport_name(app->bus), c->peer_layout, BUS_MSG_LAYOUT_ID);
     } else if (c->table_status.code != FSW_TABLE_OK) {
         snprintf(res->message, sizeof res->message,
                  "the plant stopped the run: this FSW rejected its table (%s)",

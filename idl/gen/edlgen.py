@@ -22,6 +22,7 @@ import math
 import os
 import sys
 import tomllib
+import zlib
 
 TYPES = {  # name: (C type, bytes, IDL type, edl_type_t)
     "u8": ("uint8_t", 1, "octet", "EDL_T_U8"),
@@ -449,12 +450,39 @@ def header_comment(sources, what):
         HEADER_NOTE.format(sources) + "\n */\n"
 
 
-def gen_msg_h(constants, structs, messages, core, mods):
+def packed_bytes(s, structs, core, mods):
+    """Bytes of message s packed (header and fields, little-endian, no padding): its CAN payload."""
+    if s.telemetry:
+        n = sum(TYPES[t.base][1] * t.count for t in core.tlm + core.exec_tlm)
+        n += sum(TYPES[t.base][1] * t.count for m in mods for t in m.tlm)
+    else:
+        n = 0
+        for base, count, n_, unit, doc in s.fields:
+            if base in structs:
+                n += sum(TYPES[b][1] * c for b, c, _, _, _ in structs[base].fields) * count
+            else:
+                n += TYPES[base][1] * count
+    return 16 + n
+
+
+def layout_id(messages, chans, flat):
+    """CRC-32 of every message's flattened layout and of the channel list: two builds talk only
+    if they agree (FswTelemetry grows with the module list, which PROTOCOL_VERSION cannot see)."""
+    parts = [f"{s.name}=" + ",".join(f"{label}:{base}[{count}]" for label, _, base, count in flat[s.name])
+             for s in messages]
+    parts += [f"{base:03X}:{snd['role']}:{snd['topic']}" for base, s, snd in chans]
+    return zlib.crc32("\n".join(parts).encode("ascii"))
+
+
+def gen_msg_h(constants, structs, messages, core, mods, layout):
     o = [header_comment("idl/messages.toml, fsw/core/core.toml and the module descriptions",
                         "The bus messages as C structs (docs/icd.md)."),
          "#ifndef EDL_MSG_H\n#define EDL_MSG_H\n\n#include <stdint.h>\n"]
     for k, v in constants.items():
         o.append(f"#define BUS_{k} {v}u")
+    o.append(f"#define BUS_MSG_LAYOUT_ID 0x{layout:08X}u /* CRC-32 of the message layouts (Hello.layout_id) */")
+    packed = max(packed_bytes(s, structs, core, mods) for s in messages)
+    o.append(f"#define BUS_MSG_PACKED_MAX {packed}u /* bytes of the largest message packed (its CAN payload) */")
     n_channels = sum(len(s.senders) for s in messages)
     o.append(f"#define BUS_MSG_CHANNELS {n_channels}u /* messages x senders (the CAN catalogue's entries) */")
     o.append("")
@@ -936,23 +964,12 @@ def gen_docs(constants, structs, messages, core, mods, chans, flat):
            "Every message starts with `Header {u32 run_id, u32 seq, i64 t_ns}`. Types: u32/i32 4 bytes,",
            "i64/f64 8 bytes, u8 1 byte; C structs use natural alignment (DDS); CAN payloads pack the fields",
            "little-endian in this order, then a CRC-32 (docs/icd.md).", ""]
-    def payload(s):
-        if s.telemetry:
-            n = sum(TYPES[t.base][1] * t.count for t in core.tlm + core.exec_tlm)
-            n += sum(TYPES[t.base][1] * t.count for m in mods for t in m.tlm)
-        else:
-            n = 0
-            for base, count, n_, unit, doc in s.fields:
-                if base in structs:
-                    n += sum(TYPES[b][1] * c for b, c, _, _, _ in structs[base].fields) * count
-                else:
-                    n += TYPES[base][1] * count
-        return 16 + n
     msg.append("| message | sender | DDS topic | CAN base id | CAN payload bytes (with the header, before the CRC) |")
     msg.append("|---|---|---|---|---|")
     for base, s, snd in chans:
-        msg.append(f"| {s.name} | {snd['role']} | `{snd['topic']}` | 0x{base:03X} | {payload(s)} |")
-    msg.append("\nConstants: " + ", ".join(f"`{k} = {v}`" for k, v in constants.items()) + ".")
+        msg.append(f"| {s.name} | {snd['role']} | `{snd['topic']}` | 0x{base:03X} | {packed_bytes(s, structs, core, mods)} |")
+    msg.append("\nConstants: " + ", ".join(f"`{k} = {v}`" for k, v in constants.items()) +
+               f"; message layout id of this module list `0x{layout_id(messages, chans, flat):08X}` (Hello.layout_id).")
     for e in tomllib_cache["msgs"].get("enum", []) + tomllib_cache["msgs"].get("flags", []):
         msg.append(f"\n**{e['name']}** ({e['doc']}):\n")
         for row in e["values"]:
@@ -1052,7 +1069,8 @@ def main():
         return 1
     if args.idl_dir:
         os.makedirs(args.idl_dir, exist_ok=True)
-        write(os.path.join(args.idl_dir, "edl_msg.h"), gen_msg_h(constants, structs, messages, core, mods))
+        write(os.path.join(args.idl_dir, "edl_msg.h"), gen_msg_h(constants, structs, messages, core, mods,
+                                                                    layout_id(messages, chans, flat)))
         write(os.path.join(args.idl_dir, "edl_blocks.h"), gen_blocks_h(core, mods))
         write(os.path.join(args.idl_dir, "edl_table_desc.c"), gen_table_desc_c(core, mods))
         write(os.path.join(args.idl_dir, "edl_host_desc.c"), host_c)

@@ -134,12 +134,13 @@ static bus_status_t recv_type(bus_t *b, bus_msg_type_t type, int64_t timeout_ns,
 }
 
 /* Raw plant side: Hello until the FSW answers; returns the FSW's Hello. */
-static bus_msg_t raw_hello(bus_t *plant, uint32_t run_id, uint32_t version)
+static bus_msg_t raw_hello(bus_t *plant, uint32_t run_id, uint32_t version, uint32_t layout)
 {
     assert_int_equal(bus_wait_peer(plant, WAIT_NS), BUS_OK);
     bus_msg_t hello = msg(BUS_MSG_HELLO, run_id, 0u, 0);
     hello.body.hello.role = BUS_ROLE_PLANT;
     hello.body.hello.protocol_version = version;
+    hello.body.hello.layout_id = layout;
     bus_msg_t reply;
     for (int i = 0; i < 50; i++) {
         assert_int_equal(bus_send(plant, &hello), BUS_OK);
@@ -285,11 +286,11 @@ static void check_table_rejected(bool truncate)
     fsw_proc_t f;
     fsw_start(&f, 0u);
     bus_t *plant = open_end(BUS_ROLE_PLANT);
-    bus_msg_t hello = raw_hello(plant, run, BUS_PROTOCOL_VERSION);
+    bus_msg_t hello = raw_hello(plant, run, BUS_PROTOCOL_VERSION, BUS_MSG_LAYOUT_ID);
     assert_int_equal(hello.body.hello.protocol_version, BUS_PROTOCOL_VERSION);
     uint8_t table[FSW_TABLE_IMAGE_MAX];
     size_t len = good_table(table, sizeof table);
-    uint32_t crc = crc32_compute(table, len);
+    uint32_t crc = fsw_table_body_crc(table, len);
     size_t sent_len = len;
     if (truncate) {
         sent_len = len - 12u; /* the last segment lost its tail */
@@ -299,7 +300,7 @@ static void check_table_rejected(bool truncate)
     bus_table_ack_t ack = raw_table(plant, run, table, sent_len, crc);
     assert_int_not_equal(ack.status, FSW_TABLE_OK);
     assert_int_not_equal(ack.table_crc, crc);
-    assert_int_equal(ack.table_crc, crc32_compute(table, sent_len));
+    assert_int_equal(ack.table_crc, fsw_table_body_crc(table, sent_len));
 
     bus_msg_t s = msg(BUS_MSG_SENSORS, run, 0u, 0);
     s.body.sensors = sensors(0u);
@@ -327,49 +328,72 @@ static void test_truncated_table_rejected(void **state)
     check_table_rejected(true);
 }
 
-/* A plant of another bus protocol version: the FSW answers (so the plant can tell) and then
- * refuses to run. */
-static void test_plant_of_other_version_refused(void **state)
+/* A plant of another bus protocol version, or of the same version with other message layouts
+ * (another module list): the FSW answers with its own (so the plant can tell) and then
+ * refuses to run, saying which. */
+static void check_plant_refused(uint32_t version, uint32_t layout, const char *want)
 {
-    (void)state;
     fsw_proc_t f;
     fsw_start(&f, 0u);
     bus_t *plant = open_end(BUS_ROLE_PLANT);
-    bus_msg_t reply = raw_hello(plant, 0x99u, BUS_PROTOCOL_VERSION + 1u);
+    bus_msg_t reply = raw_hello(plant, 0x99u, version, layout);
     assert_int_equal(reply.body.hello.protocol_version, BUS_PROTOCOL_VERSION);
+    assert_int_equal(reply.body.hello.layout_id, BUS_MSG_LAYOUT_ID);
     fsw_join(&f);
     bus_close(plant);
     assert_int_equal(f.res.exit_code, 1);
-    char want[48];
-    snprintf(want, sizeof want, "protocol version %u", BUS_PROTOCOL_VERSION + 1u);
-    assert_non_null(strstr(f.res.message, want));
-    assert_non_null(strstr(f.res.message, "refusing to run"));
+    if (strstr(f.res.message, want) == NULL || strstr(f.res.message, "refusing to run") == NULL) {
+        fail_msg("%s", f.res.message);
+    }
 }
 
-/* An FSW of another protocol version (played by a raw FSW endpoint): the plant refuses. */
-static void *old_fsw_main(void *arg)
+static void test_plant_of_other_version_refused(void **state)
 {
-    bus_t *fsw = arg;
+    (void)state;
+    char want[48];
+    snprintf(want, sizeof want, "protocol version %u", BUS_PROTOCOL_VERSION + 1u);
+    check_plant_refused(BUS_PROTOCOL_VERSION + 1u, BUS_MSG_LAYOUT_ID, want);
+}
+
+static void test_plant_of_other_layout_refused(void **state)
+{
+    (void)state;
+    char want[80];
+    snprintf(want, sizeof want, "other message layouts (layout id 0x%08x, this FSW 0x%08x",
+             BUS_MSG_LAYOUT_ID ^ 1u, BUS_MSG_LAYOUT_ID);
+    check_plant_refused(BUS_PROTOCOL_VERSION, BUS_MSG_LAYOUT_ID ^ 1u, want);
+}
+
+/* An FSW of another protocol version or layout (played by a raw FSW endpoint answering the
+ * first Hello): the plant refuses, saying which. */
+typedef struct {
+    bus_t *fsw;
+    uint32_t version;
+    uint32_t layout;
+} raw_fsw_t;
+
+static void *raw_fsw_main(void *arg)
+{
+    const raw_fsw_t *r = arg;
     bus_msg_t in;
-    if (bus_wait_peer(fsw, WAIT_NS) != BUS_OK) {
+    if (bus_wait_peer(r->fsw, WAIT_NS) != BUS_OK) {
         return NULL;
     }
-    while (recv_type(fsw, BUS_MSG_HELLO, WAIT_NS, &in) == BUS_OK) {
+    if (recv_type(r->fsw, BUS_MSG_HELLO, WAIT_NS, &in) == BUS_OK) {
         bus_msg_t m = msg(BUS_MSG_HELLO, in.header.run_id, 0u, 0);
         m.body.hello.role = BUS_ROLE_FSW;
-        m.body.hello.protocol_version = 0u; /* a pre-release peer */
-        (void)bus_send(fsw, &m);
-        return NULL;
+        m.body.hello.protocol_version = r->version;
+        m.body.hello.layout_id = r->layout;
+        (void)bus_send(r->fsw, &m);
     }
     return NULL;
 }
 
-static void test_fsw_of_other_version_refused(void **state)
+static void check_fsw_refused(uint32_t version, uint32_t layout, const char *want)
 {
-    (void)state;
-    bus_t *fsw = open_end(BUS_ROLE_FSW);
+    raw_fsw_t raw = {open_end(BUS_ROLE_FSW), version, layout};
     pthread_t th;
-    assert_int_equal(pthread_create(&th, NULL, old_fsw_main, fsw), 0);
+    assert_int_equal(pthread_create(&th, NULL, raw_fsw_main, &raw), 0);
     bus_t *plant = open_end(BUS_ROLE_PLANT);
     lockstep_plant_t lp;
     lockstep_timing_t t = timing();
@@ -377,12 +401,28 @@ static void test_fsw_of_other_version_refused(void **state)
     uint8_t table[FSW_TABLE_IMAGE_MAX];
     size_t len = good_table(table, sizeof table);
     assert_int_equal(lockstep_plant_start(&lp, table, len), LOCKSTEP_E_REJECTED);
-    assert_non_null(strstr(lp.error, "dds"));
-    assert_non_null(strstr(lp.error, "protocol version 0"));
-    assert_non_null(strstr(lp.error, "refusing to run"));
+    if (strstr(lp.error, "dds") == NULL || strstr(lp.error, want) == NULL ||
+        strstr(lp.error, "refusing to run") == NULL) {
+        fail_msg("%s", lp.error);
+    }
     assert_int_equal(pthread_join(th, NULL), 0);
     bus_close(plant);
-    bus_close(fsw);
+    bus_close(raw.fsw);
+}
+
+static void test_fsw_of_other_version_refused(void **state)
+{
+    (void)state;
+    check_fsw_refused(0u, BUS_MSG_LAYOUT_ID, "protocol version 0"); /* a pre-release peer */
+}
+
+static void test_fsw_of_other_layout_refused(void **state)
+{
+    (void)state;
+    char want[80];
+    snprintf(want, sizeof want, "other message layouts (layout id 0x%08x, this plant 0x%08x",
+             BUS_MSG_LAYOUT_ID + 1u, BUS_MSG_LAYOUT_ID);
+    check_fsw_refused(BUS_PROTOCOL_VERSION, BUS_MSG_LAYOUT_ID + 1u, want);
 }
 
 /* A table of another table version (CRC made valid again) is refused by the FSW, and the
@@ -399,10 +439,7 @@ static void test_table_of_other_version_refused(void **state)
     uint8_t table[FSW_TABLE_IMAGE_MAX];
     size_t len = good_table(table, sizeof table);
     table[4] = (uint8_t)(FSW_TABLE_FORMAT_VERSION + 1u); /* format version, little-endian */
-    uint32_t crc = crc32_compute(table, len - 4u);
-    for (int i = 0; i < 4; i++) {
-        table[len - 4u + (size_t)i] = (uint8_t)(crc >> (8 * i));
-    }
+    edl_test_reseal(table, len);
     assert_int_equal(lockstep_plant_start(&lp, table, len), LOCKSTEP_E_REJECTED);
     assert_non_null(strstr(lp.error, "rejected its table"));
     char want[80];
@@ -442,7 +479,9 @@ int main(void)
         cmocka_unit_test(test_corrupted_table_rejected),
         cmocka_unit_test(test_truncated_table_rejected),
         cmocka_unit_test(test_plant_of_other_version_refused),
+        cmocka_unit_test(test_plant_of_other_layout_refused),
         cmocka_unit_test(test_fsw_of_other_version_refused),
+        cmocka_unit_test(test_fsw_of_other_layout_refused),
         cmocka_unit_test(test_table_of_other_version_refused),
         cmocka_unit_test(test_bad_domain_refused),
     };

@@ -377,10 +377,7 @@ static void test_block_version_named(void **state)
     rig_t *r = *state;
     size_t at = 16u + 56u + 2u; /* the constant-bank block's version field */
     r->table[at] = (uint8_t)(CONSTANT_BANK_BLOCK_VERSION + 1u);
-    uint32_t crc = crc32_compute(r->table, r->table_len - 4u);
-    for (int i = 0; i < 4; i++) {
-        r->table[r->table_len - 4u + (size_t)i] = (uint8_t)(crc >> (8 * i));
-    }
+    edl_test_reseal(r->table, r->table_len);
     assert_int_equal(lockstep_plant_start(&r->lp, r->table, r->table_len), LOCKSTEP_E_REJECTED);
     char want[96];
     snprintf(want, sizeof want, "block constant_bank (id %u) version %u, this FSW knows version %u",
@@ -404,7 +401,7 @@ static void test_bad_segments_dropped(void **state)
     m.header.run_id = RUN_ID;
     bus_table_load_t *tl = &m.body.table_load;
     tl->table_len = (uint32_t)r->table_len;
-    tl->table_crc = crc32_compute(r->table, r->table_len);
+    tl->table_crc = fsw_table_body_crc(r->table, r->table_len);
     tl->segment_count = 3u;
     tl->segment_index = 5u; /* beyond the 3 segments of a 104-byte table */
     tl->segment_len = 48u;
@@ -415,6 +412,7 @@ static void test_bad_segments_dropped(void **state)
     hello.header.run_id = RUN_ID;
     hello.body.hello.role = BUS_ROLE_PLANT;
     hello.body.hello.protocol_version = BUS_PROTOCOL_VERSION;
+    hello.body.hello.layout_id = BUS_MSG_LAYOUT_ID;
     assert_int_equal(bus_send(r->plant_end, &hello), BUS_OK);
     assert_int_equal(bus_send(r->plant_end, &m), BUS_OK);
     tl->segment_index = 1u;
@@ -429,6 +427,79 @@ static void test_bad_segments_dropped(void **state)
     }
     start_ok(r); /* the real table still completes */
     frame_ok(r, 0u);
+}
+
+/* Sends image as the plant's TableLoad segments straight into the FSW and returns its
+ * TableAck (what a plant re-sending its table, or a faulty plant, would do). */
+static bus_table_ack_t send_raw_table(rig_t *r, const uint8_t *image, size_t len)
+{
+    uint32_t count = (uint32_t)((len + BUS_TABLE_SEGMENT_BYTES - 1u) / BUS_TABLE_SEGMENT_BYTES);
+    for (uint32_t i = 0u; i < count; i++) {
+        bus_msg_t m;
+        memset(&m, 0, sizeof m);
+        m.type = BUS_MSG_TABLE_LOAD;
+        m.header.run_id = RUN_ID;
+        m.header.seq = i;
+        bus_table_load_t *tl = &m.body.table_load;
+        size_t off = (size_t)i * BUS_TABLE_SEGMENT_BYTES;
+        tl->table_len = (uint32_t)len;
+        tl->table_crc = fsw_table_body_crc(image, len);
+        tl->segment_index = i;
+        tl->segment_count = count;
+        tl->segment_len =
+            (uint32_t)(len - off < BUS_TABLE_SEGMENT_BYTES ? len - off : BUS_TABLE_SEGMENT_BYTES);
+        memcpy(tl->bytes, image + off, tl->segment_len);
+        assert_int_equal(bus_send(r->plant_end, &m), BUS_OK);
+    }
+    fsw_pump(r);
+    bus_msg_t ack;
+    assert_int_equal(bus_recv(r->plant_end, &ack, 0), BUS_OK);
+    assert_int_equal(ack.type, BUS_MSG_TABLE_ACK);
+    return ack.body.table_ack;
+}
+
+/* The handshake names a table by the CRC before its trailer: the stored CRC, different for
+ * two tables (the CRC-32 over an image and its own CRC is one constant for all). */
+static void test_table_crc_names_the_table(void **state)
+{
+    rig_t *r = *state;
+    fsw_table_t other = edl_test_constant_bank_table(PERIOD_NS, TLM_DIV, -BANK_RAD, ALPHA_RAD);
+    uint8_t image[FSW_TABLE_IMAGE_MAX];
+    size_t len = fsw_table_encode(&other, image, sizeof image);
+    assert_int_equal(len, r->table_len);
+    assert_int_equal(fsw_table_body_crc(r->table, r->table_len),
+                     fsw_table_image_crc(r->table, r->table_len));
+    assert_int_not_equal(fsw_table_body_crc(r->table, r->table_len),
+                         fsw_table_body_crc(image, len));
+    assert_int_equal(crc32_compute(r->table, r->table_len), crc32_compute(image, len));
+    start_ok(r);
+}
+
+/* After the table is accepted and frames have run, a re-sent copy of it (its TableAck lost)
+ * is acknowledged again without restarting the partition; another table is refused and the
+ * partition keeps flying the first one. */
+static void test_one_table_per_run(void **state)
+{
+    rig_t *r = *state;
+    start_ok(r);
+    frame_ok(r, 0u);
+    frame_ok(r, 1u);
+    bus_table_ack_t ack = send_raw_table(r, r->table, r->table_len);
+    assert_int_equal(ack.status, FSW_TABLE_OK);
+    assert_int_equal(ack.table_crc, fsw_table_image_crc(r->table, r->table_len));
+    assert_int_equal(r->app.partition.frame, 2u); /* not restarted */
+    assert_int_equal(r->result.counters.unexpected, 0u);
+
+    fsw_table_t other = edl_test_constant_bank_table(PERIOD_NS, TLM_DIV, -BANK_RAD, ALPHA_RAD);
+    uint8_t image[FSW_TABLE_IMAGE_MAX];
+    size_t len = fsw_table_encode(&other, image, sizeof image);
+    ack = send_raw_table(r, image, len);
+    assert_int_equal(ack.status, FSW_TABLE_E_CONFIGURED);
+    assert_int_equal(ack.table_crc, fsw_table_body_crc(image, len));
+    assert_int_equal(r->result.counters.unexpected, 1u);
+    assert_true(r->app.core.configured);
+    frame_ok(r, 2u); /* still BANK_RAD, in step */
+    assert_int_equal(r->app.partition.frame, 3u);
 }
 
 int main(void)
@@ -447,6 +518,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_fsw_sees_closed_plant, rig_setup, rig_teardown),
         cmocka_unit_test_setup_teardown(test_block_version_named, rig_setup, rig_teardown),
         cmocka_unit_test_setup_teardown(test_bad_segments_dropped, rig_setup, rig_teardown),
+        cmocka_unit_test_setup_teardown(test_table_crc_names_the_table, rig_setup, rig_teardown),
+        cmocka_unit_test_setup_teardown(test_one_table_per_run, rig_setup, rig_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

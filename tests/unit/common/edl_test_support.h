@@ -2,7 +2,8 @@
  *
  * Helpers shared by the cmocka unit tests (include after <cmocka.h>): loading a body from
  * the shipped data/planets.txt, and a valid constant-bank FSW table on the Mars ellipsoid
- * (IAU WGCCRE 2015 radii, Mars rotation rate from data/planets.txt).
+ * (IAU WGCCRE 2015 radii, Mars rotation rate from data/planets.txt), and re-sealing an
+ * edited table image.
  */
 #ifndef EDL_TEST_SUPPORT_H
 #define EDL_TEST_SUPPORT_H
@@ -28,6 +29,17 @@ static inline void edl_test_load_planet(const char *name, planet_t *p)
 
 #ifdef EDL_TEST_WITH_FSW_CONFIG
 #include "edl_blocks.h"
+#include "edl_table.h"
+
+/* Rewrites an image's trailing CRC (little-endian) so that a deliberately edited image is
+ * otherwise consistent. */
+static inline void edl_test_reseal(uint8_t *image, size_t len)
+{
+    uint32_t crc = fsw_table_body_crc(image, len);
+    for (size_t i = 0u; i < 4u; i++) {
+        image[len - 4u + i] = (uint8_t)(crc >> (8u * i));
+    }
+}
 
 /* Core block of the Mars ellipsoid with the given frame, telemetry divisor and guidance every
  * frame. */

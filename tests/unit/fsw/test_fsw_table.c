@@ -68,12 +68,6 @@ static void put_u16_le(uint8_t *p, uint16_t v)
     p[1] = (uint8_t)(v >> 8);
 }
 
-/* Rewrites the trailing CRC so that a deliberately edited image is otherwise consistent. */
-static void reseal(uint8_t *image, size_t len)
-{
-    put_u32_le(image + len - 4u, crc32_compute(image, len - 4u));
-}
-
 static size_t encode_ok(const fsw_table_t *t, uint8_t *image, size_t cap)
 {
     size_t len = fsw_table_encode(t, image, cap);
@@ -196,14 +190,14 @@ static void test_wrong_versions_named(void **state)
     uint8_t image[FSW_TABLE_IMAGE_MAX];
     size_t len = encode_ok(&in, image, sizeof image);
     put_u32_le(image + 4, 7u); /* the single-struct format of earlier releases */
-    reseal(image, len);
+    edl_test_reseal(image, len);
     fsw_table_status_t s = fsw_table_decode(image, len, &out);
     assert_int_equal(s.code, FSW_TABLE_E_VERSION);
     assert_int_equal(s.version_found, 7u);
     assert_int_equal(s.version_expected, 8u);
     len = encode_ok(&in, image, sizeof image);
     put_u16_le(image + CB_BLOCK_AT + 2u, CONSTANT_BANK_BLOCK_VERSION + 1u);
-    reseal(image, len);
+    edl_test_reseal(image, len);
     s = fsw_table_decode(image, len, &out);
     assert_int_equal(s.code, FSW_TABLE_E_BLOCK_VERSION);
     assert_int_equal(s.block_id, EDL_MODULE_CONSTANT_BANK);
@@ -220,13 +214,13 @@ static void test_block_layout(void **state)
     uint8_t image[FSW_TABLE_IMAGE_MAX];
     size_t len = encode_ok(&in, image, sizeof image);
     put_u16_le(image + CB_BLOCK_AT, 999u);
-    reseal(image, len);
+    edl_test_reseal(image, len);
     fsw_table_status_t s = fsw_table_decode(image, len, &out);
     assert_int_equal(s.code, FSW_TABLE_E_BLOCK_UNKNOWN);
     assert_int_equal(s.block_id, 999u);
     len = encode_ok(&in, image, sizeof image);
     put_u32_le(image + CB_BLOCK_AT + 4u, CB_BLOCK - 8u + 4u);
-    reseal(image, len);
+    edl_test_reseal(image, len);
     assert_int_equal(fsw_table_decode(image, len, &out).code, FSW_TABLE_E_BLOCK_SIZE);
     /* constant bank block first, then the core block */
     uint8_t swapped[FSW_TABLE_IMAGE_MAX];
@@ -234,7 +228,7 @@ static void test_block_layout(void **state)
     memcpy(swapped, image, 16u);
     memcpy(swapped + 16u, image + CB_BLOCK_AT, CB_BLOCK);
     memcpy(swapped + 16u + CB_BLOCK, image + 16u, CORE_BLOCK);
-    reseal(swapped, len);
+    edl_test_reseal(swapped, len);
     assert_int_equal(fsw_table_decode(swapped, len, &out).code, FSW_TABLE_E_LAYOUT);
     /* the constant bank block twice: the guidance slot given two modules */
     uint8_t twice[FSW_TABLE_IMAGE_MAX];
@@ -242,14 +236,14 @@ static void test_block_layout(void **state)
     memcpy(twice + len - 4u, image + CB_BLOCK_AT, CB_BLOCK);
     put_u32_le(twice + 8, (uint32_t)(len + CB_BLOCK));
     put_u32_le(twice + 12, 3u);
-    reseal(twice, len + CB_BLOCK);
+    edl_test_reseal(twice, len + CB_BLOCK);
     assert_int_equal(fsw_table_decode(twice, len + CB_BLOCK, &out).code, FSW_TABLE_E_LAYOUT);
     /* three blocks announced, two there */
     put_u32_le(image + 12, 3u);
-    reseal(image, len);
+    edl_test_reseal(image, len);
     assert_int_equal(fsw_table_decode(image, len, &out).code, FSW_TABLE_E_SIZE);
     put_u32_le(image + 12, 0u);
-    reseal(image, len);
+    edl_test_reseal(image, len);
     assert_int_equal(fsw_table_decode(image, len, &out).code, FSW_TABLE_E_LAYOUT);
 }
 
@@ -270,7 +264,7 @@ static void test_truncated_and_oversized(void **state)
     uint8_t cut[IMAGE_BYTES];
     memcpy(cut, image, len);
     put_u32_le(cut + 8, (uint32_t)(len - 8u));
-    reseal(cut, len - 8u);
+    edl_test_reseal(cut, len - 8u);
     assert_int_equal(fsw_table_decode(cut, len - 8u, &out).code, FSW_TABLE_E_SIZE);
     assert_int_equal(fsw_table_decode(NULL, len, &out).code, FSW_TABLE_E_SIZE);
     assert_int_equal(fsw_table_decode(image, len, NULL).code, FSW_TABLE_E_SIZE);
