@@ -54,8 +54,13 @@ endif()
 
 # Layers point down: a file including a header of a layer above it fails the build.
 add_custom_target(check_layers ALL
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/layering/check_layers.py ${CMAKE_SOURCE_DIR}
-  COMMENT "Checking that every #include points down the layers (tests/layering)")
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/static/check_layers.py ${CMAKE_SOURCE_DIR}
+  COMMENT "Checking that every #include points down the layers (tests/static)")
+# The Power-of-Ten rules a script can see in the FSW partition (docs/style.md): no goto or
+# recursion, functions of at most 60 lines, no mutable file-scope variables.
+add_custom_target(check_fsw_rules ALL
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/static/check_fsw_rules.py ${CMAKE_SOURCE_DIR}
+  COMMENT "Checking the FSW partition against the mechanical Power-of-Ten rules (tests/static)")
 
 add_subdirectory(fsw/lib)
 add_subdirectory(idl)

@@ -2,7 +2,9 @@
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(vcan)
-add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/layering/check_layers.py
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/static/check_layers.py
+  ${CMAKE_SOURCE_DIR})
+add_test(NAME fsw_rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/static/check_fsw_rules.py
   ${CMAKE_SOURCE_DIR})
 # The committed ICD tables are those the descriptions generate (refresh: --target docs).
 add_test(NAME docs_generated_current

@@ -450,6 +450,63 @@ static void terminal(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
     out->throttle = out->engine_on != 0u ? c->eng_mult : 0.0;
 }
 
+/* Segment switches of report §5.2.2: 1 -> 2 at seg1_accel_g sensed, 2 -> 3 below
+ * seg3_velocity_mps, 3 -> 4 (terminal) at dalt_m. */
+static void advance_segment(npc_state_t *st, const nav_state_t *nav)
+{
+    const npc_config_t *c = &st->cfg;
+    if (st->segment == 1u && nav->sensed_accel_mps2 >= c->seg1_accel_g * c->ggo_mps2) {
+        st->segment = 2u;
+    }
+    if (st->segment == 2u && nav->velocity_mps < c->seg3_velocity_mps) {
+        st->segment = 3u;
+    }
+    if (st->segment == 3u && nav->geodetic.alt_m <= c->dalt_m) {
+        st->segment = 4u;
+    }
+}
+
+/* Segments 2 and 3: correct the bank magnitude on the prediction (rate-limited), decide a
+ * reversal from the flipped prediction, keep the prediction for the terminal segment.
+ * Returns the signed bank command (rad). */
+static double steer(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
+{
+    const npc_config_t *c = &st->cfg;
+    npc_traj_t x = npc_traj_from_nav(nav);
+    x.bank_rad = st->bc.bank_rad;
+    x.bank_rate_radps = st->bc.bank_rate_radps;
+    bool seg2 = st->segment == 2u;
+    npc_profile_t p = {st->bank_mag_rad, seg2 ? c->bank_nominal_rad : st->bank_mag_rad, st->sign,
+                       st->k_rho, st->k_ld};
+    uint32_t evals = 0u;
+    npc_prediction_t pr = correct(st, &x, &p, seg2, &evals);
+    double want = seg2 ? p.bank_hi_rad : p.bank_lo_rad;
+    if (c->gvrc1_bank_rate_radps > 0.0) {
+        double lim = c->gvrc1_bank_rate_radps * st->period_s;
+        want = clampd(want, st->bank_mag_rad - lim, st->bank_mag_rad + lim);
+    }
+    st->bank_mag_rad = want;
+    npc_profile_t flip = p;
+    flip.sign = -p.sign;
+    npc_prediction_t pf = npc_predict(st, &x, &flip);
+    double t_rev = npc_reversal_time(pr.crossrange_m, pf.crossrange_m, pr.time_s);
+    if (npc_reversal_due(pr.crossrange_m, pf.crossrange_m, out->trange_m, c->delzt_rad)) {
+        st->sign = -st->sign;
+        st->reversals++;
+        st->last_reversal_s = st->time_s;
+    }
+    out->reversal_time_s = t_rev;
+    evals++;
+    st->n_hist = pr.n_hist;
+    memcpy(st->hist_energy_jpkg, pr.hist_energy_jpkg, sizeof st->hist_energy_jpkg);
+    memcpy(st->hist_dist_m, pr.hist_dist_m, sizeof st->hist_dist_m);
+    st->hist_drange0_m = out->drange_m;
+    out->pred_miss_m = pr.miss_m;
+    out->pred_crange_m = pr.crossrange_m;
+    out->iterations = evals;
+    return st->sign * st->bank_mag_rad;
+}
+
 void npc_step(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
 {
     const npc_config_t *c = &st->cfg;
@@ -462,50 +519,10 @@ void npc_step(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
     vec3_t v_air = frames_relative_velocity(nav->pos_pci_m, nav->vel_pci_mps, c->gomega_radps);
     (void)npc_estimate(st, nav->geodetic.alt_m, v_air, nav->sensed_accel_pci_mps2, nav->mass_kg);
     fill_ranges(st, nav, out);
-    if (st->segment == 1u && nav->sensed_accel_mps2 >= c->seg1_accel_g * c->ggo_mps2) {
-        st->segment = 2u;
-    }
-    if (st->segment == 2u && nav->velocity_mps < c->seg3_velocity_mps) {
-        st->segment = 3u;
-    }
-    if (st->segment == 3u && nav->geodetic.alt_m <= c->dalt_m) {
-        st->segment = 4u;
-    }
+    advance_segment(st, nav);
     double cmd = 0.0;
     if (st->segment == 2u || st->segment == 3u) {
-        npc_traj_t x = npc_traj_from_nav(nav);
-        x.bank_rad = st->bc.bank_rad;
-        x.bank_rate_radps = st->bc.bank_rate_radps;
-        bool seg2 = st->segment == 2u;
-        npc_profile_t p = {st->bank_mag_rad, seg2 ? c->bank_nominal_rad : st->bank_mag_rad,
-                           st->sign, st->k_rho, st->k_ld};
-        uint32_t evals = 0u;
-        npc_prediction_t pr = correct(st, &x, &p, seg2, &evals);
-        double want = seg2 ? p.bank_hi_rad : p.bank_lo_rad;
-        if (c->gvrc1_bank_rate_radps > 0.0) {
-            double lim = c->gvrc1_bank_rate_radps * st->period_s;
-            want = clampd(want, st->bank_mag_rad - lim, st->bank_mag_rad + lim);
-        }
-        st->bank_mag_rad = want;
-        npc_profile_t flip = p;
-        flip.sign = -p.sign;
-        npc_prediction_t pf = npc_predict(st, &x, &flip);
-        double t_rev = npc_reversal_time(pr.crossrange_m, pf.crossrange_m, pr.time_s);
-        if (npc_reversal_due(pr.crossrange_m, pf.crossrange_m, out->trange_m, c->delzt_rad)) {
-            st->sign = -st->sign;
-            st->reversals++;
-            st->last_reversal_s = st->time_s;
-        }
-        out->reversal_time_s = t_rev;
-        evals++;
-        st->n_hist = pr.n_hist;
-        memcpy(st->hist_energy_jpkg, pr.hist_energy_jpkg, sizeof st->hist_energy_jpkg);
-        memcpy(st->hist_dist_m, pr.hist_dist_m, sizeof st->hist_dist_m);
-        st->hist_drange0_m = out->drange_m;
-        out->pred_miss_m = pr.miss_m;
-        out->pred_crange_m = pr.crossrange_m;
-        out->iterations = evals;
-        cmd = st->sign * st->bank_mag_rad;
+        cmd = steer(st, nav, out);
     }
     out->alpha_cmd_rad = c->alpha_nom_rad;
     out->bank_cmd_rad = cmd;
