@@ -56,7 +56,10 @@ typedef struct {
     unsigned next_read; /* round-robin start, so no topic can starve another */
 } dds_end_t;
 
-/* Domains this process created, shared by its endpoints (a test may open both ends). */
+/* Domains this process created, shared by its endpoints (a test may open both ends). The one
+ * mutable static of the bus: a DDS domain is a process-wide resource (Cyclone allows one
+ * dds_create_domain per id), so the registry is process-wide too, guarded by domain_lock;
+ * each endpoint holds a use count, so runs on several threads stay independent. */
 typedef struct {
     uint32_t domain_id;
     dds_entity_t domain;

@@ -22,6 +22,8 @@
 #include "run_common.h"
 #include "run_realtime.h"
 
+/* Set by SIGINT/SIGTERM: the only state a signal handler may touch (C11 7.14.1.1), so it is
+ * a static; the run reads it through the pointer in its options. */
 static volatile sig_atomic_t interrupted;
 
 static void on_signal(int sig)
