@@ -290,21 +290,21 @@ static void load_module(const scn_map_t *slot_map, const edl_module_info_t *m, u
 
 /* ---- a slot ---- */
 
-/* Modes of the other slots, for a helpful "not here" message. */
-static void other_modes(uint8_t slot, const char **later, size_t cap, char *note, size_t len)
+/* Modes of the other slots, for a helpful "not valid here" message. */
+static void other_modes(uint8_t slot, const char **elsewhere, size_t cap, char *note, size_t len)
 {
     size_t n = 0u, used = 0u;
     note[0] = '\0';
     for (size_t i = 1u; i < EDL_N_MODULES && n + 1u < cap; i++) {
         const edl_module_info_t *m = &EDL_MODULES[i];
         if (m->slot != slot) {
-            later[n++] = m->mode;
+            elsewhere[n++] = m->mode;
             int w = snprintf(note + used, len - used, "%s%s is fsw.%s", used == 0u ? "" : ", ",
                              m->mode, EDL_SLOT_INFO[m->slot].map_key);
             used = w > 0 && (size_t)w < len - used ? used + (size_t)w : used;
         }
     }
-    later[n] = NULL;
+    elsewhere[n] = NULL;
 }
 
 static bool key_has(const key_list_t *k, const char *key)
@@ -382,12 +382,12 @@ static void load_slot(const scn_map_t *fsw, uint8_t slot, scenario_t *out)
     if (scn_get_map(fsw, si->map_key, si->required != 0, allowed.list, &map) != SCN_OK) {
         return;
     }
-    const char *later[KEYS_MAX];
+    const char *elsewhere[KEYS_MAX];
     char others[256], note[400];
-    other_modes(slot, later, KEYS_MAX, others, sizeof others);
+    other_modes(slot, elsewhere, KEYS_MAX, others, sizeof others);
     available_note(names, others, note, sizeof note);
     int mode = 0;
-    if (scn_get_enum(&map, "mode", true, names, later, note, &mode) != SCN_OK) {
+    if (scn_get_enum(&map, "mode", true, names, elsewhere, note, &mode) != SCN_OK) {
         return;
     }
     const edl_module_info_t *chosen = mode > 0 ? slot_module(slot, (size_t)mode - 1u) : NULL;

@@ -405,8 +405,8 @@ scn_status_t scn_get_text(const scn_map_t *m, const char *key, bool required, ch
 }
 
 scn_status_t scn_get_enum(const scn_map_t *m, const char *key, bool required,
-                          const char *const *names, const char *const *later,
-                          const char *later_note, int *out)
+                          const char *const *names, const char *const *elsewhere,
+                          const char *elsewhere_note, int *out)
 {
     yaml_node_t *node = NULL;
     char path[SCN_KEYPATH_MAX];
@@ -421,9 +421,9 @@ scn_status_t scn_get_enum(const scn_map_t *m, const char *key, bool required,
             return SCN_OK;
         }
     }
-    if (s != NULL && in_list(later, s)) {
-        scn_error(m->ctx, node, path, "%s '%s' is not available yet%s%s", key, s,
-                  later_note ? " " : "", later_note ? later_note : "");
+    if (s != NULL && in_list(elsewhere, s)) {
+        scn_error(m->ctx, node, path, "%s '%s' is not valid here%s%s", key, s,
+                  elsewhere_note ? " " : "", elsewhere_note ? elsewhere_note : "");
         return SCN_BAD;
     }
     char choices[256];

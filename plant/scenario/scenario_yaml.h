@@ -79,11 +79,12 @@ scn_status_t scn_get_number(const scn_map_t *m, const char *key, bool required, 
 scn_status_t scn_get_bool(const scn_map_t *m, const char *key, bool required, bool *out);
 scn_status_t scn_get_uint32(const scn_map_t *m, const char *key, bool required, uint32_t *out);
 scn_status_t scn_get_text(const scn_map_t *m, const char *key, bool required, char *dst, size_t n);
-/* names: the accepted values, in enum order; later: values that name a model which does not
- * exist yet (reported as "not available yet" followed by later_note); both NULL-terminated. */
+/* names: the accepted values, in enum order; elsewhere: values that belong to another key
+ * (reported as "not valid here" followed by elsewhere_note, which says where they go); both
+ * NULL-terminated, elsewhere may be NULL. */
 scn_status_t scn_get_enum(const scn_map_t *m, const char *key, bool required,
-                          const char *const *names, const char *const *later,
-                          const char *later_note, int *out);
+                          const char *const *names, const char *const *elsewhere,
+                          const char *elsewhere_note, int *out);
 
 /* A file name: relative names are taken from the directory of source_path (the scenario
  * file); the file must open for reading. out receives the resolved path. */
