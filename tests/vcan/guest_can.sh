@@ -45,6 +45,17 @@ complete_csv() { # case file
   awk -F, 'NR==1{n=NF} NF!=n{bad=1} END{exit bad}' "$2"; check "$1: $(basename "$2") rows" $? "ragged"
 }
 hex() { head -c "$1" /dev/urandom | od -An -tx1 | tr -d ' \n'; }
+can_receivers() { # CAN receive filters registered on vcan0 (af_can's /proc/net/can lists)
+  cat /proc/net/can/rcvlist_* 2>/dev/null | grep " vcan0 " | grep -vc "no entry"
+}
+wait_listening() { # baseline: wait (at most 30 s) until a new socket has filters on vcan0, so
+  # injected frames cannot arrive before the process under test reads (the emulated VM can
+  # take seconds to start a process)
+  k=0
+  while [ "$(can_receivers)" -le "$1" ]; do
+    k=$((k + 1)); [ $k -ge 300 ] && return 1; sleep 0.1
+  done
+}
 zeros() { printf "%0$(($1 * 2))d" 0; }
 
 section references
@@ -76,16 +87,18 @@ bad_commands() { # a whole Commands transfer (0x100..0x101: 64 + 48 bytes), wron
   c=$(hex 1)
   cansend vcan0 "100##1${c}$(hex 63)"; cansend vcan0 "101##1${c}$(hex 45)$(zeros 2)"
 }
-"$bin/edl-fsw" --transport can --can-if vcan0 --startup-timeout 3 >"$work/idle.fsw" 2>&1 &
+base=$(can_receivers)
+"$bin/edl-fsw" --transport can --can-if vcan0 --startup-timeout 5 >"$work/idle.fsw" 2>&1 &
 fsw=$!
-sleep 0.5
+wait_listening "$base"; check "injection: the idle FSW listens" $? "no receive filters on vcan0"
 bad_sensors; bad_sensors; bad_sensors
 wait $fsw
 grep -q "rejected 3 CRC" "$work/idle.fsw"; check "injection: an idle FSW rejects 3 bad-CRC transfers" $? "$(cat "$work/idle.fsw")"
 
+base=$(can_receivers)
 "$bin/edl-plant" "$mer" --transport can --can-if vcan0 --reply-timeout 0.2 --out "$work/inj" --quiet >"$work/inj.plant" 2>&1 &
 plant=$!
-sleep 0.5
+wait_listening "$base"; check "injection: the plant listens" $? "no receive filters on vcan0"
 bad_commands; bad_commands; bad_commands
 "$bin/edl-fsw" --transport can --can-if vcan0 >"$work/inj.fsw" 2>&1 &
 fsw=$!
