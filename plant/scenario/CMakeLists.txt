@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # edl_scenario: the scenario YAML loader (docs/design.md §8, libyaml document API) and the plant set-up
 # that turns a loaded scenario into the plant's models and the FSW table image.
-add_library(edl_scenario STATIC scenario_load.c scenario_yaml.c scenario_atmos.c scenario_aero.c
+add_library(edl_scenario STATIC scenario_load.c scenario_source.c scenario_yaml.c scenario_atmos.c scenario_aero.c
   scenario_propulsion.c scenario_fsw.c scenario_modules.c scenario_npc_tables.c scenario_table.c
   plant_setup.c)
 target_include_directories(edl_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,18 +8,16 @@
  */
 #include "scenario.h"
 #include "scenario_aero.h"
+#include "scenario_source.h"
 #include "scenario_yaml.h"
-#include "crc32.h"
 
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define SCN_FILE_MAX_BYTES (1024L * 1024L)
-#define SCN_PI             3.14159265358979323846
-#define SCN_DEG_TO_RAD     (SCN_PI / 180.0)
-#define SCN_NS_PER_S       1e9
+#define SCN_PI         3.14159265358979323846
+#define SCN_DEG_TO_RAD (SCN_PI / 180.0)
+#define SCN_NS_PER_S   1e9
 
 static const scn_range_t POSITIVE = {0.0, INFINITY, true, false};
 static const scn_range_t LATITUDE_DEG = {-90.0, 90.0, false, false};
@@ -384,32 +382,6 @@ static void load_root(scn_ctx_t *c, yaml_node_t *root_node, scenario_t *out)
     scn_fsw_finish(&root, out);
 }
 
-/* Reads the whole file into a NUL-terminated heap buffer; NULL (and a message) on failure. */
-static unsigned char *read_file(const char *path, size_t *len, scenario_errors_t *errs)
-{
-    FILE *f = fopen(path, "rb");
-    if (f == NULL) {
-        (void)snprintf(errs->text, sizeof errs->text, "%s: cannot open: %s\n", path,
-                       strerror(errno));
-        return NULL;
-    }
-    unsigned char *buf = malloc((size_t)SCN_FILE_MAX_BYTES + 1);
-    size_t n = buf ? fread(buf, 1, (size_t)SCN_FILE_MAX_BYTES + 1, f) : 0;
-    const char *problem = buf == NULL              ? "out of memory"
-                          : ferror(f)              ? "read error"
-                          : n > SCN_FILE_MAX_BYTES ? "file is larger than 1 MiB"
-                                                   : NULL;
-    (void)fclose(f);
-    if (problem != NULL) {
-        (void)snprintf(errs->text, sizeof errs->text, "%s: cannot read: %s\n", path, problem);
-        free(buf);
-        return NULL;
-    }
-    buf[n] = '\0';
-    *len = n;
-    return buf;
-}
-
 /* libyaml's reader reports a byte offset instead of a mark; count lines up to it. */
 static yaml_mark_t mark_of_offset(const unsigned char *buf, size_t len, size_t offset)
 {
@@ -471,44 +443,67 @@ static bool parse_document(scn_ctx_t *c, const unsigned char *buf, size_t len, y
     return ok;
 }
 
-int scenario_load(const char *path, scenario_t *out, scenario_errors_t *errs)
+/* Applies the overrides to doc; false (with the errors reported) if one cannot be. */
+static bool apply_overrides(scn_ctx_t *c, yaml_document_t *doc, const scenario_override_t *ov,
+                            size_t n)
+{
+    bool ok = true;
+    for (size_t i = 0u; i < n; i++) {
+        char why[SCN_MSG_MAX];
+        if (scenario_apply_override(doc, &ov[i], why, sizeof why) != 0) {
+            scn_error_line(c, 1, 1, "", "override %s", why);
+            ok = false;
+        }
+    }
+    return ok;
+}
+
+int scenario_load_source(const scenario_source_t *src, const scenario_override_t *ov, size_t n,
+                         scenario_t *out, scenario_errors_t *errs)
 {
     scenario_errors_t local = {{0}, 0};
     scenario_errors_t *e = errs ? errs : &local;
     e->text[0] = '\0';
-    e->n_errors = 1; /* until the file is read and parsed */
-    if (path == NULL || out == NULL) {
-        (void)snprintf(e->text, sizeof e->text, "scenario_load: no path or output given\n");
-        return -1;
-    }
-    size_t len = 0;
-    unsigned char *buf = read_file(path, &len, e);
-    if (buf == NULL) {
-        return -1;
-    }
-    scn_ctx_t c = {path, NULL, calloc(SCN_DIAGS_MAX, sizeof(scn_diag_t)), 0, 0};
-    if (c.diags == NULL) {
-        (void)snprintf(e->text, sizeof e->text, "%s: cannot read: out of memory\n", path);
-        free(buf);
-        return -1;
-    }
     e->n_errors = 0;
-    set_defaults(out);
-    out->digest_crc32 = crc32_compute(buf, len);
-    if (strlen(path) >= sizeof out->source_path) {
-        scn_error_line(&c, 1, 1, "", "file path is longer than %d characters",
-                       SCENARIO_PATH_MAX - 1);
-    } else {
-        memcpy(out->source_path, path, strlen(path) + 1);
+    scn_ctx_t c = {src->path, NULL, calloc(SCN_DIAGS_MAX, sizeof(scn_diag_t)), 0, 0};
+    if (c.diags == NULL) {
+        (void)snprintf(e->text, sizeof e->text, "%s: cannot read: out of memory\n", src->path);
+        e->n_errors = 1;
+        return -1;
     }
+    set_defaults(out);
+    out->digest_crc32 = src->digest_crc32;
+    memcpy(out->source_path, src->path, strlen(src->path) + 1);
     yaml_document_t doc;
-    if (parse_document(&c, buf, len, &doc)) {
+    if (parse_document(&c, src->text, src->len, &doc)) {
         c.doc = &doc;
-        load_root(&c, yaml_document_get_root_node(&doc), out);
+        if (apply_overrides(&c, &doc, ov, n)) {
+            load_root(&c, yaml_document_get_root_node(&doc), out);
+        }
         yaml_document_delete(&doc);
     }
     scn_flush(&c, e);
     free(c.diags);
-    free(buf);
     return e->n_errors == 0 ? 0 : -1;
+}
+
+int scenario_load(const char *path, scenario_t *out, scenario_errors_t *errs)
+{
+    scenario_errors_t local = {{0}, 0};
+    scenario_errors_t *e = errs ? errs : &local;
+    if (path == NULL || out == NULL) {
+        (void)snprintf(e->text, sizeof e->text, "scenario_load: no path or output given\n");
+        e->n_errors = 1;
+        return -1;
+    }
+    scenario_source_t src;
+    char why[sizeof e->text - 2u];
+    if (scenario_source_read(path, &src, why, sizeof why) != 0) {
+        (void)snprintf(e->text, sizeof e->text, "%s\n", why);
+        e->n_errors = 1;
+        return -1;
+    }
+    int rc = scenario_load_source(&src, NULL, 0u, out, e);
+    scenario_source_free(&src);
+    return rc;
 }

@@ -16,6 +16,7 @@
 #include <yaml.h>
 
 #include "scenario.h"
+#include "scenario_source.h"
 
 #define SCN_KEYPATH_MAX 128
 #define SCN_MSG_MAX     384
@@ -105,5 +106,11 @@ void scn_fsw_finish(const scn_map_t *root, scenario_t *out);
 
 /* The 1-based location of a node. */
 scenario_loc_t scn_loc(const yaml_node_t *node);
+
+/* Scenario sources (scenario_source.c): the node a dotted key path names (0: none; *parent:
+ * the last node reached before it), and one override applied to a document. */
+int scenario_path_node(yaml_document_t *doc, const char *path, int *parent);
+int scenario_apply_override(yaml_document_t *doc, const scenario_override_t *ov, char *err,
+                            size_t err_len);
 
 #endif
