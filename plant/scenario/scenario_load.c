@@ -382,67 +382,6 @@ static void load_root(scn_ctx_t *c, yaml_node_t *root_node, scenario_t *out)
     scn_fsw_finish(&root, out);
 }
 
-/* libyaml's reader reports a byte offset instead of a mark; count lines up to it. */
-static yaml_mark_t mark_of_offset(const unsigned char *buf, size_t len, size_t offset)
-{
-    yaml_mark_t m = {0, 0, 0};
-    for (size_t i = 0; i < offset && i < len; i++) {
-        if (buf[i] == '\n') {
-            m.line++;
-            m.column = 0;
-        } else {
-            m.column++;
-        }
-    }
-    return m;
-}
-
-static void yaml_problem(scn_ctx_t *c, const yaml_parser_t *p, const unsigned char *buf, size_t len)
-{
-    yaml_mark_t m = p->problem_mark;
-    if (p->error == YAML_READER_ERROR) {
-        m = mark_of_offset(buf, len, p->problem_offset);
-    }
-    const char *problem = p->problem ? p->problem : "out of memory";
-    if (p->context != NULL) {
-        scn_error_line(c, (unsigned long)m.line + 1, (unsigned long)m.column + 1, "yaml",
-                       "%s (%s at line %lu, column %lu)", problem, p->context,
-                       (unsigned long)p->context_mark.line + 1,
-                       (unsigned long)p->context_mark.column + 1);
-    } else {
-        scn_error_line(c, (unsigned long)m.line + 1, (unsigned long)m.column + 1, "yaml", "%s",
-                       problem);
-    }
-}
-
-/* Loads the first document and checks that no second one follows. */
-static bool parse_document(scn_ctx_t *c, const unsigned char *buf, size_t len, yaml_document_t *doc)
-{
-    yaml_parser_t parser;
-    if (!yaml_parser_initialize(&parser)) {
-        scn_error_line(c, 1, 1, "yaml", "cannot initialise the parser");
-        return false;
-    }
-    yaml_parser_set_input_string(&parser, buf, len);
-    bool ok = yaml_parser_load(&parser, doc) != 0;
-    if (!ok) {
-        yaml_problem(c, &parser, buf, len);
-    } else {
-        yaml_document_t extra;
-        if (!yaml_parser_load(&parser, &extra)) {
-            yaml_problem(c, &parser, buf, len);
-        } else {
-            yaml_node_t *extra_root = yaml_document_get_root_node(&extra);
-            if (extra_root != NULL) {
-                scn_error(c, extra_root, "", "only one YAML document per file");
-            }
-            yaml_document_delete(&extra);
-        }
-    }
-    yaml_parser_delete(&parser);
-    return ok;
-}
-
 /* Applies the overrides to doc; false (with the errors reported) if one cannot be. */
 static bool apply_overrides(scn_ctx_t *c, yaml_document_t *doc, const scenario_override_t *ov,
                             size_t n)
@@ -475,7 +414,7 @@ int scenario_load_source(const scenario_source_t *src, const scenario_override_t
     out->digest_crc32 = src->digest_crc32;
     memcpy(out->source_path, src->path, strlen(src->path) + 1);
     yaml_document_t doc;
-    if (parse_document(&c, src->text, src->len, &doc)) {
+    if (scn_parse_document(&c, src->text, src->len, &doc)) {
         c.doc = &doc;
         if (apply_overrides(&c, &doc, ov, n)) {
             load_root(&c, yaml_document_get_root_node(&doc), out);

@@ -125,7 +125,7 @@ void scn_fmt_number(char *dst, size_t n, double v)
     dst[j] = '\0';
 }
 
-static const char *scalar_text(const yaml_node_t *node)
+const char *scn_scalar_text(const yaml_node_t *node)
 {
     if (node == NULL || node->type != YAML_SCALAR_NODE) {
         return NULL;
@@ -166,7 +166,7 @@ static void check_key(scn_ctx_t *c, const scn_map_t *m, const yaml_node_pair_t *
                       const char *const *allowed)
 {
     const yaml_node_t *key = yaml_document_get_node(c->doc, pair->key);
-    const char *name = scalar_text(key);
+    const char *name = scn_scalar_text(key);
     if (name == NULL) {
         scn_error(c, key, m->path, "keys must be plain text");
         return;
@@ -180,7 +180,7 @@ static void check_key(scn_ctx_t *c, const scn_map_t *m, const yaml_node_pair_t *
         return;
     }
     for (const yaml_node_pair_t *p = m->node->data.mapping.pairs.start; p < pair; p++) {
-        const char *earlier = scalar_text(yaml_document_get_node(c->doc, p->key));
+        const char *earlier = scn_scalar_text(yaml_document_get_node(c->doc, p->key));
         if (earlier != NULL && strcmp(earlier, name) == 0) {
             scn_error(c, key, path, "duplicate key (first given at line %lu)",
                       (unsigned long)yaml_document_get_node(c->doc, p->key)->start_mark.line + 1);
@@ -214,7 +214,7 @@ static const yaml_node_pair_t *find_pair(const scn_map_t *m, const char *key)
     }
     for (const yaml_node_pair_t *p = m->node->data.mapping.pairs.start;
          p < m->node->data.mapping.pairs.top; p++) {
-        const char *name = scalar_text(yaml_document_get_node(m->ctx->doc, p->key));
+        const char *name = scn_scalar_text(yaml_document_get_node(m->ctx->doc, p->key));
         if (name != NULL && strcmp(name, key) == 0) {
             return p;
         }
@@ -288,7 +288,7 @@ scn_status_t scn_get_map(const scn_map_t *parent, const char *key, bool required
 }
 
 /* Decimal numbers only: strtod would also take inf, nan and hexadecimal. */
-static bool parse_number(const char *s, double *out)
+bool scn_parse_number(const char *s, double *out)
 {
     if (s[0] == '\0' || strspn(s, "0123456789+-.eE") != strlen(s)) {
         return false;
@@ -333,7 +333,7 @@ scn_status_t scn_get_number(const scn_map_t *m, const char *key, bool required, 
         return st;
     }
     double v = 0.0;
-    if (!is_plain(node) || !parse_number(scalar_text(node), &v)) {
+    if (!is_plain(node) || !scn_parse_number(scn_scalar_text(node), &v)) {
         scn_error(m->ctx, node, path, "expected a number");
         return SCN_BAD;
     }
@@ -355,7 +355,7 @@ scn_status_t scn_get_bool(const scn_map_t *m, const char *key, bool required, bo
     if (st != SCN_OK) {
         return st;
     }
-    const char *s = scalar_text(node);
+    const char *s = scn_scalar_text(node);
     if (is_plain(node) && (in_list(yes, s) || in_list(no, s))) {
         *out = in_list(yes, s);
         return SCN_OK;
@@ -372,7 +372,7 @@ scn_status_t scn_get_uint32(const scn_map_t *m, const char *key, bool required, 
     if (st != SCN_OK) {
         return st;
     }
-    const char *s = is_plain(node) ? scalar_text(node) : "";
+    const char *s = is_plain(node) ? scn_scalar_text(node) : "";
     size_t len = strlen(s);
     if (len == 0 || len > 10 || strspn(s, "0123456789") != len ||
         strtoull(s, NULL, 10) > UINT32_MAX) {
@@ -391,7 +391,7 @@ scn_status_t scn_get_text(const scn_map_t *m, const char *key, bool required, ch
     if (st != SCN_OK) {
         return st;
     }
-    const char *s = scalar_text(node);
+    const char *s = scn_scalar_text(node);
     if (s == NULL || s[0] == '\0') {
         scn_error(m->ctx, node, path, "expected a non-empty text value");
         return SCN_BAD;
@@ -414,7 +414,7 @@ scn_status_t scn_get_enum(const scn_map_t *m, const char *key, bool required,
     if (st != SCN_OK) {
         return st;
     }
-    const char *s = scalar_text(node);
+    const char *s = scn_scalar_text(node);
     for (int i = 0; s != NULL && names[i] != NULL; i++) {
         if (strcmp(names[i], s) == 0) {
             *out = i;
@@ -460,4 +460,64 @@ scn_status_t scn_get_file(const scn_map_t *m, const char *key, bool required,
     (void)fclose(f);
     memcpy(out, resolved, (size_t)n + 1);
     return SCN_OK;
+}
+
+/* libyaml's reader reports a byte offset instead of a mark; count lines up to it. */
+static yaml_mark_t mark_of_offset(const unsigned char *buf, size_t len, size_t offset)
+{
+    yaml_mark_t m = {0, 0, 0};
+    for (size_t i = 0; i < offset && i < len; i++) {
+        if (buf[i] == '\n') {
+            m.line++;
+            m.column = 0;
+        } else {
+            m.column++;
+        }
+    }
+    return m;
+}
+
+static void yaml_problem(scn_ctx_t *c, const yaml_parser_t *p, const unsigned char *buf, size_t len)
+{
+    yaml_mark_t m = p->problem_mark;
+    if (p->error == YAML_READER_ERROR) {
+        m = mark_of_offset(buf, len, p->problem_offset);
+    }
+    const char *problem = p->problem ? p->problem : "out of memory";
+    if (p->context != NULL) {
+        scn_error_line(c, (unsigned long)m.line + 1, (unsigned long)m.column + 1, "yaml",
+                       "%s (%s at line %lu, column %lu)", problem, p->context,
+                       (unsigned long)p->context_mark.line + 1,
+                       (unsigned long)p->context_mark.column + 1);
+    } else {
+        scn_error_line(c, (unsigned long)m.line + 1, (unsigned long)m.column + 1, "yaml", "%s",
+                       problem);
+    }
+}
+
+bool scn_parse_document(scn_ctx_t *c, const unsigned char *buf, size_t len, yaml_document_t *doc)
+{
+    yaml_parser_t parser;
+    if (!yaml_parser_initialize(&parser)) {
+        scn_error_line(c, 1, 1, "yaml", "cannot initialise the parser");
+        return false;
+    }
+    yaml_parser_set_input_string(&parser, buf, len);
+    bool ok = yaml_parser_load(&parser, doc) != 0;
+    if (!ok) {
+        yaml_problem(c, &parser, buf, len);
+    } else {
+        yaml_document_t extra;
+        if (!yaml_parser_load(&parser, &extra)) {
+            yaml_problem(c, &parser, buf, len);
+        } else {
+            yaml_node_t *extra_root = yaml_document_get_root_node(&extra);
+            if (extra_root != NULL) {
+                scn_error(c, extra_root, "", "only one YAML document per file");
+            }
+            yaml_document_delete(&extra);
+        }
+    }
+    yaml_parser_delete(&parser);
+    return ok;
 }

@@ -1,10 +1,11 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * Private helpers of scenario_load(): typed, range-checked reads of libyaml document nodes
- * (yaml_parser_load) with every problem collected as a diagnostic that carries the node's
- * 1-based line and column and the dotted key path ("vehicle.aero.cd"). Diagnostics are
- * sorted into file order before they are written out, so the first line printed is the
- * first problem in the file. Not part of the public scenario API.
+ * Helpers of scenario_load() and of the Monte Carlo dispersion files (plant/mc): typed,
+ * range-checked reads of libyaml document nodes (yaml_parser_load) with every problem
+ * collected as a diagnostic that carries the node's 1-based line and column and the dotted
+ * key path ("vehicle.aero.cd"). Diagnostics are sorted into file order before they are
+ * written out, so the first line printed is the first problem in the file. Not part of the
+ * public scenario API.
  */
 #ifndef EDL_SCENARIO_YAML_H
 #define EDL_SCENARIO_YAML_H
@@ -59,6 +60,14 @@ void scn_error(scn_ctx_t *c, const yaml_node_t *node, const char *path, const ch
 void scn_flush(scn_ctx_t *c, scenario_errors_t *errs);
 /* "must be in [lo, hi]" (or "must be >= lo" for an open top) at node. */
 void scn_range_error(scn_ctx_t *c, const yaml_node_t *node, const char *path, scn_range_t r);
+
+/* Parses the first YAML document of buf into doc and checks that no second one follows;
+ * false with the problem reported at its line. */
+bool scn_parse_document(scn_ctx_t *c, const unsigned char *buf, size_t len, yaml_document_t *doc);
+/* A scalar node's text, or NULL for another node. */
+const char *scn_scalar_text(const yaml_node_t *node);
+/* A finite number in plain decimal or exponent notation (the whole text). */
+bool scn_parse_number(const char *s, double *out);
 
 void scn_join(char *dst, size_t n, const char *parent, const char *key);
 const char *scn_shown(const char *path);
