@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # Plant: the models (planet constants, gravity, atmospheres, aerodynamics, trim, dynamics), then
-# the host side above them: scenario/ (scenario -> models and FSW table) and run/ (flying a run,
-# writing its outputs).
+# the host side above them: scenario/ (scenario -> models and FSW table), run/ (flying a run,
+# writing its outputs) and mc/ (Monte Carlo campaigns of runs).
 add_subdirectory(planet)
 add_subdirectory(gravity)
 add_subdirectory(atmos)
@@ -10,3 +10,4 @@ add_subdirectory(trim)
 add_subdirectory(dynamics)
 add_subdirectory(scenario)
 add_subdirectory(run)
+add_subdirectory(mc)

@@ -152,3 +152,9 @@ double geodesy_geocentric_lat_rad(vec3_t r)
     }
     return atan2(r.z, p);
 }
+
+double geodesy_surface_geodetic_lat_rad(const ellipsoid_t *e, double lat_c)
+{
+    double k = (e->eq_radius_m * e->eq_radius_m) / (e->polar_radius_m * e->polar_radius_m);
+    return atan2(k * sin(lat_c), cos(lat_c));
+}

@@ -46,4 +46,8 @@ int geodesy_from_pcpf(const ellipsoid_t *e, vec3_t r_pcpf_m, geodetic_t *out);
 /* Geocentric latitude atan2(z, sqrt(x^2 + y^2)) [rad]; 0 for the zero vector. */
 double geodesy_geocentric_lat_rad(vec3_t r);
 
+/* Geodetic latitude of the surface point (altitude 0) at geocentric latitude lat_c [rad]:
+ * tan(lat) = (a^2 / b^2) tan(lat_c). */
+double geodesy_surface_geodetic_lat_rad(const ellipsoid_t *e, double lat_c);
+
 #endif /* EDL_GEODESY_H */

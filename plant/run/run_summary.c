@@ -219,15 +219,21 @@ static void add_gnc(cJSON *root, const run_summary_t *s)
     }
 }
 
-/* Miss of the final point from the theoretical-guidance target, on the oblate planet, split
- * about the track from the initial point to the target (fsw/lib/range). */
-static void add_target(cJSON *root, const run_summary_t *s)
+/* Miss of the final point from the guidance target (theoretical: geodetic; NPC: geocentric
+ * latitude), on the oblate planet, split about the track from the initial point to the target
+ * (fsw/lib/range). */
+static void add_target(cJSON *root, const run_summary_t *s, uint16_t guidance)
 {
     const scenario_t *scn = s->scenario;
     const double deg = 3.14159265358979323846 / 180.0;
     geodetic_t start = {scn->initial.latitude_rad, scn->initial.longitude_rad, 0.0};
     const theoretical_config_t *th = &scn->fsw.table.guidance.theoretical;
+    const npc_config_t *npc = &scn->fsw.table.guidance.npc;
     geodetic_t target = {th->target_lat_rad, th->target_lon_rad, 0.0};
+    if (guidance == EDL_MODULE_NPC) {
+        target = (geodetic_t){geodesy_surface_geodetic_lat_rad(&s->ellipsoid, npc->target_lat_rad),
+                              npc->target_lon_rad, 0.0};
+    }
     geodetic_t end = {s->final.v[TRAJ_LATITUDE_DEG] * deg, s->final.v[TRAJ_LONGITUDE_DEG] * deg,
                       0.0};
     range_split_t r = range_split(&s->ellipsoid, &start, &target, &end);
@@ -235,6 +241,8 @@ static void add_target(cJSON *root, const run_summary_t *s)
     cJSON_AddNumberToObject(t, "miss_distance_m", r.total_range_m);
     cJSON_AddNumberToObject(t, "downrange_error_m", -r.downrange_m);  /* + long (overflown) */
     cJSON_AddNumberToObject(t, "crossrange_error_m", r.crossrange_m); /* + right of track */
+    cJSON_AddNumberToObject(t, "latitude_deg", target.lat_rad / deg);
+    cJSON_AddNumberToObject(t, "longitude_deg", target.lon_rad / deg);
 }
 
 static void add_run(cJSON *root, const run_summary_t *s)
@@ -253,7 +261,7 @@ static void add_run(cJSON *root, const run_summary_t *s)
     cJSON_AddNumberToObject(r, "wall_time_s", s->wall_time_s);
 }
 
-static cJSON *build(const run_summary_t *s)
+cJSON *run_summary_json(const run_summary_t *s)
 {
     cJSON *root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "scenario", s->scenario->name);
@@ -274,8 +282,8 @@ static cJSON *build(const run_summary_t *s)
     if (guidance == EDL_MODULE_HYPAS) {
         add_aerocapture(root, s);
     }
-    if (s->have_final && guidance == EDL_MODULE_THEORETICAL) {
-        add_target(root, s);
+    if (s->have_final && (guidance == EDL_MODULE_THEORETICAL || guidance == EDL_MODULE_NPC)) {
+        add_target(root, s, guidance);
     }
     if (s->have_can) {
         add_can(root, s);
@@ -289,7 +297,7 @@ int run_summary_write(const char *dir, const run_summary_t *s, char *err, size_t
     char path[640], tmp[660];
     snprintf(path, sizeof path, "%s/summary.json", dir);
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    cJSON *root = build(s);
+    cJSON *root = run_summary_json(s);
     char *text = cJSON_Print(root);
     cJSON_Delete(root);
     if (text == NULL) {

@@ -9,6 +9,8 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include <cjson/cJSON.h>
+
 #include "bus.h"
 #include "edl_msg.h"
 #include "geodesy.h"
@@ -64,6 +66,9 @@ typedef struct {
     uint64_t plant_steps;
     double wall_time_s;
 } run_summary_t;
+
+/* The summary as a cJSON tree (the caller deletes it), NULL when out of memory. */
+cJSON *run_summary_json(const run_summary_t *s);
 
 /* Writes dir/summary.json; 0 ok, -1 with a message. */
 int run_summary_write(const char *dir, const run_summary_t *s, char *err, size_t err_len);

@@ -16,6 +16,7 @@ The layers (docs/design.md §1), each with what it may include besides itself:
   fsw_app         fsw/app                              fsw, bus_*, rt_*, idl_*, lib
   plant_scenario  plant/scenario                       fsw, plant_models, idl_*, lib
   plant_run       plant/run                            plant_scenario, fsw_app and all below
+  plant_mc        plant/mc (Monte Carlo campaigns)     plant_run and all below
   tools           tools/                               everything
 tests/ may include anything. A header is found by its file name among the repository's and the
 generated ones; a name that is not unique is itself an error. Usage: check_layers.py SOURCE_DIR
@@ -49,7 +50,8 @@ BELOW = {
     "plant_scenario": {"fsw", "plant_models", "idl_core", "idl_host", "lib"},
 }
 BELOW["plant_run"] = BELOW["fsw_app"] | BELOW["plant_scenario"] | {"fsw_app", "plant_scenario"}
-BELOW["tools"] = set(BELOW) | {"plant_run"}
+BELOW["plant_mc"] = BELOW["plant_run"] | {"plant_run"}
+BELOW["tools"] = set(BELOW) | {"plant_run", "plant_mc"}
 
 
 def layer_of(path):
@@ -72,6 +74,8 @@ def layer_of(path):
         return "plant_scenario"
     if path.startswith("plant/run/"):
         return "plant_run"
+    if path.startswith("plant/mc/"):
+        return "plant_mc"
     if path.startswith("tools/"):
         return "tools"
     return None  # tests and anything else: unrestricted

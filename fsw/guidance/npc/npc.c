@@ -178,8 +178,8 @@ static void rk4(const npc_config_t *c, npc_traj_t *x, double bank, double k_rho,
 /* Geodetic latitude of a surface point with the given geocentric latitude. */
 static double geodetic_from_geocentric(const npc_config_t *c, double lat_c)
 {
-    double k = (c->gre_m * c->gre_m) / (c->grp_m * c->grp_m);
-    return atan2(k * sin(lat_c), cos(lat_c));
+    const ellipsoid_t e = {c->gre_m, c->grp_m};
+    return geodesy_surface_geodetic_lat_rad(&e, lat_c);
 }
 
 static bool end_reached(const npc_config_t *c, const npc_traj_t *x)

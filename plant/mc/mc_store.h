@@ -1,0 +1,48 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * A campaign directory (docs/monte-carlo.md): manifest.json (what campaign this is: its
+ * config hash, scenario, dispersions, seed, trial range and columns), trials.csv and
+ * traj.bin, appended one trial at a time in index order, each trial with one write per
+ * file (its trajectory first, then its row). After a kill, at most a partial tail is left:
+ * opening for a resume cuts both files back to the trials they both hold whole, so nothing
+ * is lost twice or kept twice. A directory holding another campaign is refused.
+ */
+#ifndef EDL_MC_STORE_H
+#define EDL_MC_STORE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "mc_record.h"
+
+typedef struct {
+    char dir[512];
+    char config_hash[9]; /* 8 hex digits */
+    const char *scenario_path, *dispersions_path;
+    uint32_t seed, trials;
+    uint32_t first, end; /* trial range of this directory */
+    const char *header;  /* the trials.csv header line */
+} mc_store_info_t;
+
+typedef struct {
+    mc_store_info_t info;
+    int csv_fd, traj_fd;
+    uint32_t done; /* trials held: first .. first + done - 1 */
+} mc_store_t;
+
+/* Opens (creating) dir for the campaign: a new directory, or with resume one holding this
+ * campaign (same config hash and header), cut back to its whole trials. 0, or -1 with a
+ * message. */
+int mc_store_open(mc_store_t *s, const mc_store_info_t *info, bool resume, char *err, size_t len);
+
+/* Appends one record (its index must be first + done). 0, or -1 with a message. */
+int mc_store_append(mc_store_t *s, const mc_record_t *rec, char *err, size_t len);
+
+void mc_store_close(mc_store_t *s);
+
+/* The CRC-32 (8 hex digits) that names a campaign: of the version, the scenario's and the
+ * dispersion file's bytes and the seed (not the trial count, so a campaign can grow). */
+void mc_config_hash(uint32_t scenario_crc, uint32_t dispersions_crc, uint32_t seed, char out[9]);
+
+#endif
