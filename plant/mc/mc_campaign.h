@@ -36,6 +36,7 @@ typedef struct {
     mc_spec_t spec;
     mc_columns_t cols;
     char name[SCENARIO_NAME_MAX]; /* the scenario's name */
+    char opt_out_dir[600];        /* storage for opt.out_dir when the caller builds it */
     uint32_t trials, seed, first, end;
     char config_hash[9];
     char header[MC_ROW_MAX];

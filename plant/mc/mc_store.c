@@ -37,9 +37,8 @@ static void path_of(const mc_store_t *s, const char *name, char *out, size_t n)
 
 /* ---- the manifest ---- */
 
-static int write_manifest(const mc_store_t *s, char *err, size_t len)
+int mc_manifest_write(const mc_store_info_t *in, char *err, size_t len)
 {
-    const mc_store_info_t *in = &s->info;
     cJSON *m = cJSON_CreateObject();
     cJSON_AddNumberToObject(m, "format", MANIFEST_FORMAT);
     cJSON_AddStringToObject(m, "config_hash", in->config_hash);
@@ -54,7 +53,7 @@ static int write_manifest(const mc_store_t *s, char *err, size_t len)
     char *text = cJSON_Print(m);
     cJSON_Delete(m);
     char path[640], tmp[660];
-    path_of(s, "manifest.json", path, sizeof path);
+    snprintf(path, sizeof path, "%s/manifest.json", in->dir);
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     FILE *f = text != NULL ? fopen(tmp, "w") : NULL;
     bool ok = f != NULL && fputs(text, f) >= 0 && fputc('\n', f) != EOF;
@@ -67,31 +66,45 @@ static int write_manifest(const mc_store_t *s, char *err, size_t len)
     return 0;
 }
 
-/* The manifest of dir: its config hash and header, or -1 when it has none. */
-static int read_manifest(const mc_store_t *s, char hash[9], char *header, size_t n, uint32_t *first)
+static bool text_item(const cJSON *m, const char *key, char *dst, size_t n)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(m, key);
+    return cJSON_IsString(v) && snprintf(dst, n, "%s", v->valuestring) < (int)n;
+}
+
+static bool u32_item(const cJSON *m, const char *key, uint32_t *dst)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(m, key);
+    bool ok = cJSON_IsNumber(v) && v->valuedouble >= 0.0 && v->valuedouble <= 4294967295.0;
+    *dst = ok ? (uint32_t)v->valuedouble : 0u;
+    return ok;
+}
+
+int mc_manifest_read(const char *dir, mc_manifest_t *out)
 {
     char path[640];
-    path_of(s, "manifest.json", path, sizeof path);
+    snprintf(path, sizeof path, "%s/manifest.json", dir);
     FILE *f = fopen(path, "rb");
     if (f == NULL) {
         return -1;
     }
-    char buf[65536];
-    size_t got = fread(buf, 1, sizeof buf - 1u, f);
+    char *buf = malloc(2u * MC_ROW_MAX + 8192u);
+    size_t got = buf != NULL ? fread(buf, 1, 2u * MC_ROW_MAX + 8191u, f) : 0u;
     fclose(f);
+    if (buf == NULL) {
+        return -1;
+    }
     buf[got] = '\0';
     cJSON *m = cJSON_Parse(buf);
-    const cJSON *h = cJSON_GetObjectItemCaseSensitive(m, "config_hash");
-    const cJSON *hd = cJSON_GetObjectItemCaseSensitive(m, "header");
-    const cJSON *fi = cJSON_GetObjectItemCaseSensitive(m, "first");
-    int rc = cJSON_IsString(h) && cJSON_IsString(hd) && cJSON_IsNumber(fi) ? 0 : -1;
-    if (rc == 0) {
-        snprintf(hash, 9, "%s", h->valuestring);
-        snprintf(header, n, "%s", hd->valuestring);
-        *first = (uint32_t)fi->valuedouble;
-    }
+    free(buf);
+    bool ok = text_item(m, "config_hash", out->config_hash, sizeof out->config_hash) &&
+              text_item(m, "scenario", out->scenario, sizeof out->scenario) &&
+              text_item(m, "dispersions", out->dispersions, sizeof out->dispersions) &&
+              text_item(m, "header", out->header, sizeof out->header) &&
+              u32_item(m, "seed", &out->seed) && u32_item(m, "trials", &out->trials) &&
+              u32_item(m, "first", &out->first) && u32_item(m, "end", &out->end);
     cJSON_Delete(m);
-    return rc;
+    return ok ? 0 : -1;
 }
 
 /* ---- the directory ---- */
@@ -218,40 +231,39 @@ static int open_files(mc_store_t *s, bool fresh, char *err, size_t len)
 /* An existing campaign in the directory: the same one (resume), or a refusal. */
 static int check_existing(const mc_store_t *s, bool resume, bool *fresh, char *err, size_t len)
 {
-    char hash[9], header[MC_ROW_MAX];
-    uint32_t first = 0u;
-    bool has_manifest = read_manifest(s, hash, header, sizeof header, &first) == 0;
-    *fresh = !has_manifest;
-    if (!has_manifest) {
-        if (!dir_empty(s->info.dir)) {
-            snprintf(err, len,
-                     "%s: not empty and holds no campaign (no manifest.json): use "
-                     "another --out",
-                     s->info.dir);
-            return -1;
-        }
-        return 0;
+    mc_manifest_t *m = malloc(sizeof *m);
+    if (m == NULL) {
+        snprintf(err, len, "out of memory");
+        return -1;
     }
-    if (strcmp(hash, s->info.config_hash) != 0) {
+    bool has_manifest = mc_manifest_read(s->info.dir, m) == 0;
+    int rc = 0;
+    *fresh = !has_manifest;
+    if (!has_manifest && !dir_empty(s->info.dir)) {
+        snprintf(err, len,
+                 "%s: not empty and holds no campaign (no manifest.json): use another --out",
+                 s->info.dir);
+        rc = -1;
+    } else if (has_manifest && strcmp(m->config_hash, s->info.config_hash) != 0) {
         snprintf(err, len,
                  "%s: holds another campaign (config hash %s, this one %s): use "
                  "another --out or remove it",
-                 s->info.dir, hash, s->info.config_hash);
-        return -1;
-    }
-    if (!resume) {
+                 s->info.dir, m->config_hash, s->info.config_hash);
+        rc = -1;
+    } else if (has_manifest && !resume) {
         snprintf(err, len, "%s: already holds this campaign: --resume to go on with it",
                  s->info.dir);
-        return -1;
-    }
-    if (strcmp(header, s->info.header) != 0 || first != s->info.first) {
+        rc = -1;
+    } else if (has_manifest &&
+               (strcmp(m->header, s->info.header) != 0 || m->first != s->info.first)) {
         snprintf(err, len,
                  "%s: its columns or trial range differ from this build's (%s): "
                  "start a new campaign",
-                 s->info.dir, first != s->info.first ? "first trial" : "trials.csv header");
-        return -1;
+                 s->info.dir, m->first != s->info.first ? "first trial" : "trials.csv header");
+        rc = -1;
     }
-    return 0;
+    free(m);
+    return rc;
 }
 
 int mc_store_open(mc_store_t *s, const mc_store_info_t *info, bool resume, char *err, size_t len)
@@ -263,7 +275,7 @@ int mc_store_open(mc_store_t *s, const mc_store_info_t *info, bool resume, char 
     if (make_dirs(info->dir, err, len) != 0 || check_existing(s, resume, &fresh, err, len) != 0) {
         return -1;
     }
-    if (open_files(s, fresh, err, len) != 0 || write_manifest(s, err, len) != 0) {
+    if (open_files(s, fresh, err, len) != 0 || mc_manifest_write(&s->info, err, len) != 0) {
         mc_store_close(s);
         return -1;
     }

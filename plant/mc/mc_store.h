@@ -15,6 +15,7 @@
 #include <stdint.h>
 
 #include "mc_record.h"
+#include "scenario.h"
 
 typedef struct {
     char dir[512];
@@ -30,6 +31,20 @@ typedef struct {
     int csv_fd, traj_fd;
     uint32_t done; /* trials held: first .. first + done - 1 */
 } mc_store_t;
+
+/* What a campaign directory's manifest.json says. */
+typedef struct {
+    char config_hash[9];
+    char scenario[SCENARIO_PATH_MAX], dispersions[SCENARIO_PATH_MAX];
+    uint32_t seed, trials, first, end;
+    char header[MC_ROW_MAX];
+} mc_manifest_t;
+
+/* Reads dir/manifest.json; 0, or -1 when there is none or it is not a campaign's. */
+int mc_manifest_read(const char *dir, mc_manifest_t *m);
+
+/* Writes dir/manifest.json for info (atomically); 0, or -1 with a message. */
+int mc_manifest_write(const mc_store_info_t *info, char *err, size_t len);
 
 /* Opens (creating) dir for the campaign: a new directory, or with resume one holding this
  * campaign (same config hash and header), cut back to its whole trials. 0, or -1 with a

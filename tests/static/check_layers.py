@@ -84,8 +84,9 @@ def layer_of(path):
 def main():
     src = sys.argv[1] if len(sys.argv) > 1 else "."
     try:
-        listed = subprocess.run(["git", "-C", src, "ls-files", "*.c", "*.h"],
-                                capture_output=True, text=True)
+        # tracked files and new ones not yet added (but not ignored ones such as build trees)
+        listed = subprocess.run(["git", "-C", src, "ls-files", "--cached", "--others",
+                                 "--exclude-standard", "*.c", "*.h"], capture_output=True, text=True)
         files = listed.stdout.split() if listed.returncode == 0 else []
     except OSError:
         files = []

@@ -15,7 +15,9 @@
 #include <unistd.h>
 
 #include "inproc_run.h"
+#include "edl_mc_slurm.h"
 #include "mc_campaign.h"
+#include "mc_merge.h"
 #include "mc_runner.h"
 #include "run_common.h"
 
@@ -36,6 +38,9 @@ static void usage(FILE *f)
     fputs("usage: edl mc SCENARIO --dispersions FILE [--trials N] [--seed S] [--jobs J]\n"
           "              [--out DIR] [--resume] [--trial-range A:B] [--quiet]\n"
           "       edl mc SCENARIO --dispersions FILE --trial K [--seed S] [--out DIR]\n"
+          "       edl mc SCENARIO --dispersions FILE --trials N --emit-slurm [--shards K]\n"
+          "              [--jobs J] [--out DIR]\n"
+          "       edl mc --merge DIR\n"
           "  --dispersions FILE  which scenario keys vary and how (docs/monte-carlo.md)\n"
           "  --trials N          trials (or trials: in FILE)\n"
           "  --seed S            campaign seed, 0..4294967295 (or seed: in FILE; default 1)\n"
@@ -45,6 +50,9 @@ static void usage(FILE *f)
           "  --resume            go on with the campaign DIR holds (after an interruption)\n"
           "  --trial-range A:B   fly trials A..B-1 only (a shard)\n"
           "  --trial K           fly trial K alone with full outputs (trajectory.csv, ...)\n"
+          "  --emit-slurm        write DIR/slurm/{trials,merge}.sbatch and submit.sh: a Slurm\n"
+          "                      array of K shards (--shards, default 4), then the merge\n"
+          "  --merge DIR         combine the shard folders below DIR into DIR's campaign\n"
           "Exit status: 0 success, 1 failed or interrupted, 2 bad input\n",
           f);
 }
@@ -54,6 +62,9 @@ typedef struct {
     bool have_trial;
     uint32_t trial;
     bool quiet;
+    bool emit_slurm;
+    uint32_t shards;
+    const char *merge_dir;
 } cli_t;
 
 static bool parse_u32(const char *s, uint32_t *out)
@@ -92,9 +103,12 @@ static int parse(int argc, char **argv, cli_t *cli)
                                          {"trial", required_argument, NULL, 'k'},
                                          {"quiet", no_argument, NULL, 'q'},
                                          {"help", no_argument, NULL, 'h'},
+                                         {"emit-slurm", no_argument, NULL, 'E'},
+                                         {"shards", required_argument, NULL, 'S'},
+                                         {"merge", required_argument, NULL, 'M'},
                                          {NULL, 0, NULL, 0}};
     optind = 1;
-    for (int c; (c = getopt_long(argc, argv, "d:n:s:j:o:rR:k:qh", opts, NULL)) != -1;) {
+    for (int c; (c = getopt_long(argc, argv, "d:n:s:j:o:rR:k:qhES:M:", opts, NULL)) != -1;) {
         bool ok = true;
         mc_options_t *m = &cli->mc;
         switch (c) {
@@ -125,6 +139,15 @@ static int parse(int argc, char **argv, cli_t *cli)
         case 'q':
             cli->quiet = true;
             break;
+        case 'E':
+            cli->emit_slurm = true;
+            break;
+        case 'S':
+            ok = parse_u32(optarg, &cli->shards) && cli->shards >= 1u && cli->shards <= 4096u;
+            break;
+        case 'M':
+            cli->merge_dir = optarg;
+            break;
         case 'h':
             usage(stdout);
             exit(0);
@@ -142,7 +165,10 @@ static int parse(int argc, char **argv, cli_t *cli)
             return EXIT_BAD_INPUT;
         }
     }
-    if (argc - optind != 1 || cli->mc.dispersions == NULL) {
+    if (cli->merge_dir != NULL && argc == optind) {
+        return 0;
+    }
+    if (argc - optind != 1 || cli->mc.dispersions == NULL || cli->merge_dir != NULL) {
         usage(stderr);
         return EXIT_BAD_INPUT;
     }
@@ -184,6 +210,71 @@ static int fly_one(mc_campaign_t *c, uint32_t k, const char *out_dir, bool quiet
     return rc;
 }
 
+/* --merge DIR: the shards combined, then the statistics of the campaign their manifest names
+ * (its scenario and dispersion file must be unchanged: the config hash says so). */
+static mc_status_t merge(cli_t *cli, mc_campaign_t *c, char *err, size_t len)
+{
+    mc_manifest_t *m = malloc(sizeof *m);
+    if (m == NULL || mc_merge(cli->merge_dir, m, err, len) != 0) {
+        free(m);
+        return m == NULL ? MC_FAILED : MC_BAD_INPUT;
+    }
+    cli->mc.scenario = m->scenario;
+    cli->mc.dispersions = m->dispersions;
+    cli->mc.have_trials = cli->mc.have_seed = true;
+    cli->mc.trials = m->trials;
+    cli->mc.seed = m->seed;
+    mc_status_t st = mc_campaign_prepare(c, &cli->mc, err, len);
+    if (st == MC_OK && strcmp(c->config_hash, m->config_hash) != 0) {
+        snprintf(err, len,
+                 "%s: %s or %s changed since the shards were flown (config hash %s, now "
+                 "%s)",
+                 cli->merge_dir, m->scenario, m->dispersions, m->config_hash, c->config_hash);
+        st = MC_BAD_INPUT;
+    }
+    if (st == MC_OK && mc_campaign_stats(c, cli->merge_dir, err, len) != 0) {
+        st = MC_FAILED;
+    }
+    if (st == MC_OK) {
+        printf("edl mc: %u trials merged in %s (trials.csv, campaign.json)\n", m->trials,
+               cli->merge_dir);
+    }
+    free(m);
+    return st;
+}
+
+/* The campaign prepared in c: trial K alone, the Slurm scripts, or the campaign. */
+static mc_status_t dispatch(const cli_t *cli, mc_campaign_t *c, char *err, size_t len, int *rc)
+{
+    char *out_dir = c->opt_out_dir;
+    if (cli->mc.out_dir != NULL) {
+        snprintf(out_dir, sizeof c->opt_out_dir, "%s", cli->mc.out_dir);
+    } else if (cli->have_trial) {
+        snprintf(out_dir, sizeof c->opt_out_dir, "out/mc_%s_trial%u", c->name, cli->trial);
+    } else {
+        snprintf(out_dir, sizeof c->opt_out_dir, "out/mc_%s", c->name);
+    }
+    c->opt.out_dir = out_dir;
+    if (cli->have_trial) {
+        *rc = fly_one(c, cli->trial, out_dir, cli->quiet);
+        return MC_OK;
+    }
+    if (cli->emit_slurm) {
+        if (edl_mc_emit_slurm(c, out_dir, cli->shards > 0u ? cli->shards : 4u, cli->mc.jobs, err,
+                              len) != 0) {
+            return MC_FAILED;
+        }
+        printf("edl mc: Slurm scripts in %s/slurm; submit with %s/slurm/submit.sh\n", out_dir,
+               out_dir);
+        return MC_OK;
+    }
+    mc_status_t st = mc_campaign_run(c, err, len);
+    if (st == MC_OK) {
+        printf("edl mc: %u trials in %s (trials.csv, campaign.json)\n", c->end - c->first, out_dir);
+    }
+    return st;
+}
+
 int edl_mc_main(int argc, char **argv, const char *data_dir)
 {
     cli_t cli;
@@ -210,26 +301,11 @@ int edl_mc_main(int argc, char **argv, const char *data_dir)
         free(c);
         return EXIT_RUN_FAILED;
     }
-    mc_status_t st = mc_campaign_prepare(c, &cli.mc, err, ERR_MAX);
-    char out_dir[600];
-    if (st == MC_OK) {
-        if (cli.mc.out_dir != NULL) {
-            snprintf(out_dir, sizeof out_dir, "%s", cli.mc.out_dir);
-        } else if (cli.have_trial) {
-            snprintf(out_dir, sizeof out_dir, "out/mc_%s_trial%u", c->name, cli.trial);
-        } else {
-            snprintf(out_dir, sizeof out_dir, "out/mc_%s", c->name);
-        }
-        c->opt.out_dir = out_dir;
-        if (cli.have_trial) {
-            rc = fly_one(c, cli.trial, out_dir, cli.quiet);
-        } else {
-            st = mc_campaign_run(c, err, ERR_MAX);
-            if (st == MC_OK) {
-                printf("edl mc: %u trials in %s (trials.csv, campaign.json)\n", c->end - c->first,
-                       out_dir);
-            }
-        }
+    mc_status_t st = MC_OK;
+    if (cli.merge_dir != NULL) {
+        st = merge(&cli, c, err, ERR_MAX);
+    } else if ((st = mc_campaign_prepare(c, &cli.mc, err, ERR_MAX)) == MC_OK) {
+        st = dispatch(&cli, c, err, ERR_MAX, &rc);
     }
     if (st != MC_OK) {
         fprintf(stderr, "%s%s", err, err[0] != '\0' && err[strlen(err) - 1u] == '\n' ? "" : "\n");
