@@ -109,6 +109,7 @@ int mc_manifest_read(const char *dir, mc_manifest_t *out)
 
 /* ---- the directory ---- */
 
+/* Nothing in dir but our own lock file. */
 static bool dir_empty(const char *dir)
 {
     DIR *d = opendir(dir);
@@ -117,7 +118,8 @@ static bool dir_empty(const char *dir)
     }
     bool empty = true;
     for (struct dirent *e = readdir(d); e != NULL && empty; e = readdir(d)) {
-        empty = strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0;
+        empty = strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0 ||
+                strcmp(e->d_name, "lock") == 0;
     }
     closedir(d);
     return empty;
@@ -266,13 +268,35 @@ static int check_existing(const mc_store_t *s, bool resume, bool *fresh, char *e
     return rc;
 }
 
+/* Takes the directory's lock (fcntl write lock on DIR/lock). */
+static int lock_dir(mc_store_t *s, char *err, size_t len)
+{
+    char path[640];
+    path_of(s, "lock", path, sizeof path);
+    s->lock_fd = open(path, O_RDWR | O_CREAT, 0666);
+    struct flock fl = {.l_type = F_WRLCK, .l_whence = SEEK_SET, .l_start = 0, .l_len = 0};
+    if (s->lock_fd < 0) {
+        snprintf(err, len, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    if (fcntl(s->lock_fd, F_SETLK, &fl) != 0) {
+        struct flock who = fl;
+        int pid = fcntl(s->lock_fd, F_GETLK, &who) == 0 ? (int)who.l_pid : 0;
+        snprintf(err, len, "%s: in use by another edl mc (pid %d)", s->info.dir, pid);
+        return -1;
+    }
+    return 0;
+}
+
 int mc_store_open(mc_store_t *s, const mc_store_info_t *info, bool resume, char *err, size_t len)
 {
     memset(s, 0, sizeof *s);
     s->info = *info;
-    s->csv_fd = s->traj_fd = -1;
+    s->lock_fd = s->csv_fd = s->traj_fd = -1;
     bool fresh = true;
-    if (make_dirs(info->dir, err, len) != 0 || check_existing(s, resume, &fresh, err, len) != 0) {
+    if (make_dirs(info->dir, err, len) != 0 || lock_dir(s, err, len) != 0 ||
+        check_existing(s, resume, &fresh, err, len) != 0) {
+        mc_store_close(s);
         return -1;
     }
     if (open_files(s, fresh, err, len) != 0 || mc_manifest_write(&s->info, err, len) != 0) {
@@ -307,5 +331,8 @@ void mc_store_close(mc_store_t *s)
     if (s->traj_fd >= 0) {
         close(s->traj_fd);
     }
-    s->csv_fd = s->traj_fd = -1;
+    if (s->lock_fd >= 0) {
+        close(s->lock_fd); /* releases the lock */
+    }
+    s->lock_fd = s->csv_fd = s->traj_fd = -1;
 }

@@ -5,7 +5,9 @@
  * traj.bin, appended one trial at a time in index order, each trial with one write per
  * file (its trajectory first, then its row). After a kill, at most a partial tail is left:
  * opening for a resume cuts both files back to the trials they both hold whole, so nothing
- * is lost twice or kept twice. A directory holding another campaign is refused.
+ * is lost or kept twice. A directory holding another campaign is refused, and so is one that
+ * another process has open (a lock on DIR/lock, released by the kernel however that process
+ * ends).
  */
 #ifndef EDL_MC_STORE_H
 #define EDL_MC_STORE_H
@@ -28,6 +30,7 @@ typedef struct {
 
 typedef struct {
     mc_store_info_t info;
+    int lock_fd; /* DIR/lock, write-locked while the campaign is open (one process at a time) */
     int csv_fd, traj_fd;
     uint32_t done; /* trials held: first .. first + done - 1 */
 } mc_store_t;

@@ -67,3 +67,11 @@ if(EDL_WITH_DDS)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_demo_mode.sh ${CMAKE_SOURCE_DIR} 43)
   set_tests_properties(integration_demo_mode PROPERTIES LABELS demo TIMEOUT 900)
 endif()
+# Monte Carlo campaigns: the same trials.csv / traj.bin / campaign.json with 1 and 2 jobs,
+# after kill -9 and --resume, as merged shards and over MPI; --trial K; bad input.
+add_test(NAME integration_mc
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_mc.sh $<TARGET_FILE:edl>
+    "$<$<TARGET_EXISTS:edl-mc>:$<TARGET_FILE:edl-mc>>" ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(integration_mc PROPERTIES LABELS mc
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
