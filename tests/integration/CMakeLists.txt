@@ -75,3 +75,9 @@ add_test(NAME integration_mc
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_mc PROPERTIES LABELS mc
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+# The same campaign as a real Slurm job array (a single-node cluster of local daemons).
+add_test(NAME integration_mc_slurm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_mc_slurm.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(integration_mc_slurm PROPERTIES LABELS "mc;slurm" RUN_SERIAL TRUE
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
