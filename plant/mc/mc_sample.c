@@ -2,8 +2,8 @@
  *
  * Trial draws (see mc_sample.h). Normal: x = sigma z, redrawn while |z| > truncate; uniform:
  * lo + (hi - lo) u; about the nominal the key gets nominal + x (relative: nominal (1 + x));
- * choice: the first value whose cumulative weight exceeds u; correlated: x = L z with L the
- * block's Cholesky factor and z from one stream.
+ * choice: the first value whose cumulative weight exceeds u; list: value (k / every) mod n;
+ * correlated: x = L z with L the block's Cholesky factor and z from one stream.
  */
 #include "mc_sample.h"
 
@@ -31,14 +31,14 @@ static int draw_normal(const mc_dispersion_t *d, mc_stream_t *st, double *x)
     return -1;
 }
 
-static const char *pick(const mc_dispersion_t *d, double u)
+static size_t pick(const mc_dispersion_t *d, double u)
 {
     for (size_t i = 0u; i + 1u < d->n_choices; i++) {
         if (u < d->cum_weight[i]) {
-            return d->choices[i];
+            return i;
         }
     }
-    return d->choices[d->n_choices - 1u];
+    return d->n_choices - 1u;
 }
 
 /* Every row of correlated block g at once (its keys are consecutive in disp[]). */
@@ -59,7 +59,8 @@ static void draw_group(const mc_spec_t *s, const mc_group_t *g, uint32_t seed, u
     }
 }
 
-static int draw_one(const mc_dispersion_t *d, uint32_t seed, uint32_t trial, double *v, char *text)
+static int draw_one(const mc_dispersion_t *d, uint32_t seed, uint32_t trial, double *v, char *text,
+                    bool *yaml)
 {
     mc_stream_t st = mc_stream(seed, trial, d->path);
     double x = 0.0;
@@ -74,11 +75,14 @@ static int draw_one(const mc_dispersion_t *d, uint32_t seed, uint32_t trial, dou
         x = d->lo + (d->hi - d->lo) * mc_uniform(&st);
         *v = d->about_nominal ? about(d, x) : x;
         break;
-    case MC_CHOICE: {
-        const char *c = pick(d, mc_uniform(&st));
-        memcpy(text, c, strlen(c) + 1u);
+    case MC_CHOICE:
+    case MC_LIST: {
+        size_t k =
+            d->kind == MC_LIST ? (trial / d->every) % d->n_choices : pick(d, mc_uniform(&st));
+        memcpy(text, d->choices[k], strlen(d->choices[k]) + 1u);
+        *yaml = d->choice_is_yaml[k];
         double n = NAN;
-        *v = scn_parse_number(c, &n) ? n : NAN;
+        *v = scn_parse_number(text, &n) ? n : NAN;
         return 0;
     }
     case MC_PER_TRIAL:
@@ -99,14 +103,16 @@ int mc_sample(const mc_spec_t *s, uint32_t seed, uint32_t trial, mc_draw_t *out)
     }
     for (size_t i = 0u; i < s->n; i++) {
         const mc_dispersion_t *d = &s->disp[i];
+        bool yaml = false;
         out->text[i][0] = '\0';
-        if (d->kind != MC_CORRELATED && draw_one(d, seed, trial, &out->value[i], out->text[i])) {
+        if (d->kind != MC_CORRELATED &&
+            draw_one(d, seed, trial, &out->value[i], out->text[i], &yaml) != 0) {
             return -1;
         }
-        if (d->kind != MC_CHOICE) {
+        if (d->kind != MC_CHOICE && d->kind != MC_LIST) {
             snprintf(out->text[i], MC_TEXT_MAX, "%.17g", out->value[i]);
         }
-        out->override[i] = (scenario_override_t){d->path, out->text[i], d->add_missing};
+        out->override[i] = (scenario_override_t){d->path, out->text[i], d->add_missing, yaml};
     }
     return 0;
 }

@@ -97,7 +97,52 @@ static void load_uniform(const scn_map_t *m, mc_dispersion_t *d)
     }
 }
 
-/* The values of a choice (a list of scalars), with optional weights. */
+/* Appends s to out (n bytes, *used so far); false when it does not fit. */
+static bool append(char *out, size_t n, size_t *used, const char *s)
+{
+    size_t k = strlen(s);
+    if (*used + k + 1u > n) {
+        return false;
+    }
+    memcpy(out + *used, s, k + 1u);
+    *used += k;
+    return true;
+}
+
+/* A value as YAML flow text: scalars plain, or double-quoted when they hold YAML's own
+ * punctuation; mappings {k: v, ...}; lists [a, ...]. */
+static bool flow_text(yaml_document_t *doc, const yaml_node_t *n, char *out, size_t cap,
+                      size_t *used, int depth)
+{
+    if (n == NULL || depth > 8) {
+        return false;
+    }
+    if (n->type == YAML_SCALAR_NODE) {
+        const char *t = (const char *)n->data.scalar.value;
+        bool quote = t[0] == '\0' || strpbrk(t, ":{}[],#&*!|>'\"%@`") != NULL;
+        return (!quote || append(out, cap, used, "\"")) && strchr(t, '"') == NULL &&
+               append(out, cap, used, t) && (!quote || append(out, cap, used, "\""));
+    }
+    bool map = n->type == YAML_MAPPING_NODE, ok = append(out, cap, used, map ? "{" : "[");
+    if (map) {
+        for (yaml_node_pair_t *p = n->data.mapping.pairs.start; ok && p < n->data.mapping.pairs.top;
+             p++) {
+            ok = (p == n->data.mapping.pairs.start || append(out, cap, used, ", ")) &&
+                 flow_text(doc, yaml_document_get_node(doc, p->key), out, cap, used, depth + 1) &&
+                 append(out, cap, used, ": ") &&
+                 flow_text(doc, yaml_document_get_node(doc, p->value), out, cap, used, depth + 1);
+        }
+    } else {
+        for (yaml_node_item_t *i = n->data.sequence.items.start;
+             ok && i < n->data.sequence.items.top; i++) {
+            ok = (i == n->data.sequence.items.start || append(out, cap, used, ", ")) &&
+                 flow_text(doc, yaml_document_get_node(doc, *i), out, cap, used, depth + 1);
+        }
+    }
+    return ok && append(out, cap, used, map ? "}" : "]");
+}
+
+/* The values of a choice or list: scalars, or mappings and lists that replace a whole key. */
 static void load_choice_values(scn_ctx_t *c, const yaml_node_t *list, const char *path,
                                mc_dispersion_t *d)
 {
@@ -107,15 +152,15 @@ static void load_choice_values(scn_ctx_t *c, const yaml_node_t *list, const char
     }
     for (yaml_node_item_t *i = list->data.sequence.items.start; i < list->data.sequence.items.top;
          i++) {
-        const char *t = scn_scalar_text(yaml_document_get_node(c->doc, *i));
-        if (t == NULL || t[0] == '\0' || strlen(t) >= MC_TEXT_MAX ||
-            d->n_choices >= MC_CHOICES_MAX) {
-            scn_error(c, yaml_document_get_node(c->doc, *i), path,
-                      "expected at most %d values of at most %d characters", MC_CHOICES_MAX,
-                      MC_TEXT_MAX - 1);
+        const yaml_node_t *v = yaml_document_get_node(c->doc, *i);
+        size_t used = 0u;
+        if (d->n_choices >= MC_CHOICES_MAX ||
+            !flow_text(c->doc, v, d->choices[d->n_choices], MC_TEXT_MAX, &used, 0) || used == 0u) {
+            scn_error(c, v, path, "expected at most %d values of at most %d characters",
+                      MC_CHOICES_MAX, MC_TEXT_MAX - 1);
             return;
         }
-        memcpy(d->choices[d->n_choices++], t, strlen(t) + 1u);
+        d->choice_is_yaml[d->n_choices++] = v->type != YAML_SCALAR_NODE;
     }
     if (d->n_choices == 0u) {
         scn_error(c, list, path, "expected at least one value");
@@ -186,6 +231,31 @@ static void load_choice(const scn_map_t *m, mc_dispersion_t *d)
     }
 }
 
+static void load_list(const scn_map_t *m, mc_dispersion_t *d)
+{
+    static const char *const keys[] = {"values", "every", NULL};
+    yaml_node_t *v = scn_map_value(m, "list");
+    char path[SCN_KEYPATH_MAX];
+    scn_join(path, sizeof path, m->path, "list");
+    d->kind = MC_LIST;
+    d->add_missing = true;
+    d->every = 1u;
+    if (v != NULL && v->type == YAML_MAPPING_NODE) {
+        scn_map_t lm;
+        if (!scn_map_open(m->ctx, v, path, keys, &lm)) {
+            return;
+        }
+        char vp[SCN_KEYPATH_MAX];
+        scn_join(vp, sizeof vp, path, "values");
+        load_choice_values(m->ctx, scn_map_value(&lm, "values"), vp, d);
+        if (scn_get_uint32(&lm, "every", false, &d->every) == SCN_OK && d->every == 0u) {
+            scn_error(m->ctx, scn_map_value(&lm, "every"), lm.path, "every must be at least 1");
+        }
+    } else {
+        load_choice_values(m->ctx, v, path, d);
+    }
+}
+
 static void load_one(scn_ctx_t *c, mc_spec_t *s, const yaml_node_pair_t *p, const char *parent)
 {
     const yaml_node_t *k = yaml_document_get_node(c->doc, p->key);
@@ -203,13 +273,13 @@ static void load_one(scn_ctx_t *c, mc_spec_t *s, const yaml_node_pair_t *p, cons
         d->add_missing = true;
         return;
     }
-    static const char *const dists[] = {"normal", "uniform", "choice", NULL};
+    static const char *const dists[] = {"normal", "uniform", "choice", "list", NULL};
     scn_map_t m;
     if (v == NULL || v->type != YAML_MAPPING_NODE ||
         v->data.mapping.pairs.top - v->data.mapping.pairs.start != 1) {
         scn_error(c, v, path,
                   "expected per_trial or one of {normal: ...}, {uniform: ...}, "
-                  "{choice: [...]}");
+                  "{choice: [...]}, {list: [...]}");
         return;
     }
     if (!scn_map_open(c, v, path, dists, &m)) {
@@ -221,6 +291,8 @@ static void load_one(scn_ctx_t *c, mc_spec_t *s, const yaml_node_pair_t *p, cons
         load_uniform(&m, d);
     } else if (scn_map_value(&m, "choice") != NULL) {
         load_choice(&m, d);
+    } else if (scn_map_value(&m, "list") != NULL) {
+        load_list(&m, d);
     }
 }
 
@@ -505,6 +577,16 @@ static void load_root(scn_ctx_t *c, yaml_node_t *root_node, mc_spec_t *s)
     }
 }
 
+/* A choice or list with a mapping or list among its values. */
+static bool takes_yaml(const mc_dispersion_t *d)
+{
+    bool any = false;
+    for (size_t i = 0u; i < d->n_choices; i++) {
+        any = any || d->choice_is_yaml[i];
+    }
+    return any;
+}
+
 /* Each key against the scenario: present (or addable where allowed), and a number where the
  * draw is added to its nominal. */
 static void check_keys(scn_ctx_t *c, const scenario_source_t *src, mc_spec_t *s)
@@ -517,7 +599,9 @@ static void check_keys(scn_ctx_t *c, const scenario_source_t *src, mc_spec_t *s)
             return; /* the scenario itself does not parse: its own load says why */
         }
         bool absent_ok = kind == SCN_PATH_ADDABLE && (d->add_missing || !d->about_nominal);
-        if (kind == SCN_PATH_NOT_VALUE || (kind != SCN_PATH_SCALAR && !absent_ok)) {
+        bool whole_ok = kind == SCN_PATH_NOT_VALUE && takes_yaml(d); /* a mapping replaced */
+        if ((kind == SCN_PATH_NOT_VALUE && !whole_ok) ||
+            (kind != SCN_PATH_SCALAR && !absent_ok && !whole_ok)) {
             scn_error_line(c, d->at.line, d->at.col, d->path,
                            kind == SCN_PATH_NOT_VALUE ? "is a mapping or list in %s, not a value"
                                                       : "not in %s (give its nominal value there)",
@@ -525,6 +609,13 @@ static void check_keys(scn_ctx_t *c, const scenario_source_t *src, mc_spec_t *s)
             continue;
         }
         d->add_missing = kind == SCN_PATH_ADDABLE;
+        for (size_t k = 0u; k < d->n_choices && kind == SCN_PATH_NOT_VALUE; k++) {
+            if (!d->choice_is_yaml[k]) {
+                scn_error_line(c, d->at.line, d->at.col, d->path,
+                               "is a mapping or list in %s: its value '%s' is not one", src->path,
+                               d->choices[k]);
+            }
+        }
         if (d->about_nominal && !scn_parse_number(text, &d->nominal)) {
             scn_error_line(c, d->at.line, d->at.col, d->path,
                            "its nominal '%s' in %s is not a number", text, src->path);

@@ -8,6 +8,7 @@
  *     vehicle.aero.cd: {normal: {sigma: 0.03, relative: true}}  # nominal x (1 + x)
  *     vehicle.mass_kg: {uniform: {delta: 10}}                   # nominal + U(-10, 10)
  *     atmosphere.perturbation.seed: per_trial
+ *     initial.azimuth_deg: {list: [94, 95, 96]}                  # trial k: value k mod 3
  *   correlated:
  *     - keys: [initial.altitude_m, initial.fpa_deg]
  *       covariance: [[100, 0.1], [0.1, 0.0004]]                 # or sigma: + correlation:
@@ -26,17 +27,18 @@
 #include "scenario_source.h"
 
 #define MC_DISPERSIONS_MAX 64 /* keys that vary, correlated ones included */
-#define MC_CHOICES_MAX     16
+#define MC_CHOICES_MAX     32
 #define MC_GROUPS_MAX      4 /* correlated blocks */
 #define MC_GROUP_KEYS_MAX  8 /* keys in one block */
 #define MC_CRITERIA_MAX    16
 #define MC_PATH_MAX        128
-#define MC_TEXT_MAX        64
+#define MC_TEXT_MAX        96
 
 typedef enum {
     MC_NORMAL = 0, /* sigma, optionally truncated at +-truncate sigma */
     MC_UNIFORM,    /* [lo, hi]: about the nominal (delta) or absolute (min, max) */
     MC_CHOICE,     /* one of the values, by weight */
+    MC_LIST,       /* the values in turn: trial k takes value (k / every) mod n (grids, sweeps) */
     MC_PER_TRIAL,  /* a seed drawn per trial, in [1, 2^31 - 1] */
     MC_CORRELATED  /* a row of a correlated block */
 } mc_kind_t;
@@ -49,12 +51,14 @@ typedef struct {
     double sigma, truncate_sigmas; /* normal (truncate 0: none) */
     double lo, hi;                 /* uniform */
     size_t n_choices;
-    char choices[MC_CHOICES_MAX][MC_TEXT_MAX];
-    double cum_weight[MC_CHOICES_MAX]; /* choice: cumulative weights, the last 1 */
-    size_t group, row;                 /* correlated: the block and the key's row in it */
-    double nominal;                    /* the scenario's value (about_nominal) */
-    bool add_missing;                  /* the key may be absent from the scenario */
-    scenario_loc_t at;                 /* in the dispersion file */
+    char choices[MC_CHOICES_MAX][MC_TEXT_MAX]; /* choice, list: YAML text of each value */
+    bool choice_is_yaml[MC_CHOICES_MAX];       /* ... a mapping or list (replaces a whole key) */
+    double cum_weight[MC_CHOICES_MAX];         /* choice: cumulative weights, the last 1 */
+    uint32_t every;                            /* list: trials per value */
+    size_t group, row;                         /* correlated: the block and the key's row in it */
+    double nominal;                            /* the scenario's value (about_nominal) */
+    bool add_missing;                          /* the key may be absent from the scenario */
+    scenario_loc_t at;                         /* in the dispersion file */
 } mc_dispersion_t;
 
 typedef struct {

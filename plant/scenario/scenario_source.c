@@ -186,9 +186,101 @@ static int add_pair(yaml_document_t *doc, int map, const char *key, const char *
     return 0;
 }
 
+/* Copies node id of src into dst (recursively; a YAML value has a few levels), its nodes
+ * placed at `at`; the new node's id, or 0 when out of memory. */
+static int copy_node(yaml_document_t *dst, yaml_document_t *src, int id, yaml_mark_t at, int depth)
+{
+    yaml_node_t *n = yaml_document_get_node(src, id);
+    int out = 0;
+    if (n == NULL || depth > 16) {
+        return 0;
+    }
+    if (n->type == YAML_SCALAR_NODE) {
+        out = yaml_document_add_scalar(dst, NULL, n->data.scalar.value, (int)n->data.scalar.length,
+                                       n->data.scalar.style);
+    } else if (n->type == YAML_SEQUENCE_NODE) {
+        out = yaml_document_add_sequence(dst, NULL, YAML_FLOW_SEQUENCE_STYLE);
+        for (yaml_node_item_t *i = n->data.sequence.items.start;
+             out != 0 && i < n->data.sequence.items.top; i++) {
+            int item = copy_node(dst, src, *i, at, depth + 1);
+            out = item != 0 && yaml_document_append_sequence_item(dst, out, item) ? out : 0;
+        }
+    } else {
+        out = yaml_document_add_mapping(dst, NULL, YAML_FLOW_MAPPING_STYLE);
+        for (yaml_node_pair_t *p = n->data.mapping.pairs.start;
+             out != 0 && p < n->data.mapping.pairs.top; p++) {
+            int k = copy_node(dst, src, p->key, at, depth + 1);
+            int v = copy_node(dst, src, p->value, at, depth + 1);
+            out = k != 0 && v != 0 && yaml_document_append_mapping_pair(dst, out, k, v) ? out : 0;
+        }
+    }
+    if (out != 0) {
+        yaml_document_get_node(dst, out)->start_mark = at;
+    }
+    return out;
+}
+
+/* The pair of mapping map whose key is `key`, or NULL. */
+static yaml_node_pair_t *pair_of(yaml_document_t *doc, int map, const char *key)
+{
+    yaml_node_t *m = yaml_document_get_node(doc, map);
+    for (yaml_node_pair_t *p = m->data.mapping.pairs.start; p < m->data.mapping.pairs.top; p++) {
+        const yaml_node_t *k = yaml_document_get_node(doc, p->key);
+        if (k->type == YAML_SCALAR_NODE && strlen(key) == k->data.scalar.length &&
+            memcmp(k->data.scalar.value, key, k->data.scalar.length) == 0) {
+            return p;
+        }
+    }
+    return NULL;
+}
+
+/* A YAML value replacing (or, absent, added as) the key's value. */
+static int graft(yaml_document_t *doc, const scenario_override_t *ov, char *err, size_t err_len)
+{
+    int map = parent_map(doc, ov->path);
+    yaml_node_pair_t *pair = map != 0 ? pair_of(doc, map, last_key(ov->path)) : NULL;
+    if (map == 0 || (pair == NULL && !ov->add_missing)) {
+        snprintf(err, err_len, "%s: not in the scenario", ov->path);
+        return -1;
+    }
+    yaml_parser_t parser;
+    yaml_document_t value;
+    bool parsed = yaml_parser_initialize(&parser);
+    if (parsed) {
+        yaml_parser_set_input_string(&parser, (const unsigned char *)ov->text, strlen(ov->text));
+        parsed = yaml_parser_load(&parser, &value) && yaml_document_get_root_node(&value) != NULL;
+        yaml_parser_delete(&parser);
+    }
+    if (!parsed) {
+        snprintf(err, err_len, "%s: '%s' is not a YAML value", ov->path, ov->text);
+        return -1;
+    }
+    yaml_mark_t at = yaml_document_get_node(doc, pair != NULL ? pair->value : map)->start_mark;
+    int id = copy_node(doc, &value, 1, at, 0);
+    yaml_document_delete(&value);
+    if (id != 0 && pair != NULL) {
+        pair_of(doc, map, last_key(ov->path))->value = id; /* adding nodes may move the pairs */
+    } else if (id != 0) {
+        int k = yaml_document_add_scalar(doc, NULL, (yaml_char_t *)last_key(ov->path),
+                                         (int)strlen(last_key(ov->path)), YAML_PLAIN_SCALAR_STYLE);
+        id = k != 0 && yaml_document_append_mapping_pair(doc, map, k, id) ? id : 0;
+        if (id != 0) {
+            yaml_document_get_node(doc, k)->start_mark = at;
+        }
+    }
+    if (id == 0) {
+        snprintf(err, err_len, "%s: out of memory", ov->path);
+        return -1;
+    }
+    return 0;
+}
+
 int scenario_apply_override(yaml_document_t *doc, const scenario_override_t *ov, char *err,
                             size_t err_len)
 {
+    if (ov->yaml_value) {
+        return graft(doc, ov, err, err_len);
+    }
     int parent = 0;
     int at = scenario_path_node(doc, ov->path, &parent);
     yaml_node_t *node = yaml_document_get_node(doc, at);

@@ -24,8 +24,10 @@ typedef struct {
 
 typedef struct {
     const char *path; /* dotted key path */
-    const char *text; /* YAML scalar text of the value */
+    const char *text; /* YAML scalar text of the value (with yaml_value: any YAML value) */
     bool add_missing; /* the key may be absent: added to its mapping, which must exist */
+    bool yaml_value;  /* text is a YAML value (e.g. "{mode: perfect}") that replaces the
+                         key's value, whatever it was */
 } scenario_override_t;
 
 /* Reads path (at most 1 MiB). 0, or -1 with a message. */

@@ -170,11 +170,34 @@ static void test_reproducible(void **state)
     assert_true(other.value[0] != again.value[0]); /* another seed, other values */
 }
 
+/* Two lists make a grid: every pair of values once in 6 trials, in order. */
+static void test_grid(void **state)
+{
+    fixture_t *f = *state;
+    mc_spec_t grid;
+    load(f,
+         "dispersions:\n"
+         "  initial.fpa_deg: {list: [-11, -12, -13]}\n"
+         "  vehicle.mass_kg: {list: {values: [800, 900], every: 3}}\n"
+         "  fsw.controller: {list: [{mode: perfect}]}\n",
+         &grid);
+    static const double fpa[] = {-11, -12, -13, -11, -12, -13};
+    static const double mass[] = {800, 800, 800, 900, 900, 900};
+    for (uint32_t k = 0u; k < 6u; k++) {
+        assert_int_equal(mc_sample(&grid, 1u, k, &f->draw), 0);
+        assert_true(f->draw.value[0] == fpa[k] && f->draw.value[1] == mass[k]);
+        assert_false(f->draw.override[0].yaml_value);
+        assert_true(f->draw.override[2].yaml_value); /* replaces the scenario's controller map */
+        assert_string_equal(f->draw.override[2].text, "{mode: perfect}");
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_distributions, setup, teardown),
         cmocka_unit_test_setup_teardown(test_reproducible, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_grid, setup, teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

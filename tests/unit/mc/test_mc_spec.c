@@ -106,6 +106,29 @@ static void test_good_file(void **state)
     assert_true(s->have_trials && s->trials == 50u && s->seed == 9u);
 }
 
+/* list and choice values may be mappings (they replace a whole key), kept as flow YAML. */
+static void test_lists_and_yaml_values(void **state)
+{
+    fixture_t *f = *state;
+    assert_int_equal(load(f, "dispersions:\n"
+                             "  fsw.controller: {choice: [{mode: perfect}, {mode: bank_pc, "
+                             "max_rate_dps: 20}]}\n"
+                             "  initial.azimuth_deg: {list: {values: [94, 95.5], every: 3}}\n"
+                             "  vehicle.mass_kg: {list: [\"800\", 'x: y']}\n"),
+                     0);
+    const mc_dispersion_t *d = f->spec.disp;
+    assert_int_equal(d[0].kind, MC_CHOICE);
+    assert_string_equal(d[0].choices[0], "{mode: perfect}");
+    assert_string_equal(d[0].choices[1], "{mode: bank_pc, max_rate_dps: 20}");
+    assert_true(d[0].choice_is_yaml[0] && d[0].choice_is_yaml[1]);
+    assert_int_equal(d[1].kind, MC_LIST);
+    assert_int_equal(d[1].every, 3u);
+    assert_string_equal(d[1].choices[1], "95.5");
+    assert_false(d[1].choice_is_yaml[1]);
+    assert_string_equal(d[2].choices[0], "800");
+    assert_string_equal(d[2].choices[1], "\"x: y\""); /* YAML punctuation: quoted again */
+}
+
 static void test_criteria(void **state)
 {
     fixture_t *f = *state;
@@ -142,7 +165,7 @@ static void test_bad_files(void **state)
          "d.yaml:2:44: dispersions.vehicle.mass_kg.uniform: max must be greater than min"},
         {"dispersions:\n  vehicle.mass_kg: {lognormal: {sigma: 1}}\n",
          "d.yaml:2:21: dispersions.vehicle.mass_kg.lognormal: unknown key (allowed: normal, "
-         "uniform, choice)"},
+         "uniform, choice, list)"},
         {"dispersions:\n  vehicle.mass_kg: per_trial\n  vehicle.mass_kg: per_trial\n",
          "d.yaml:3:3: dispersions.vehicle.mass_kg: vehicle.mass_kg is dispersed twice (first at "
          "line 2)"},
@@ -172,6 +195,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_good_file, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_lists_and_yaml_values, setup, teardown),
         cmocka_unit_test_setup_teardown(test_criteria, setup, teardown),
         cmocka_unit_test_setup_teardown(test_bad_files, setup, teardown),
     };

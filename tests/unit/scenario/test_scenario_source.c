@@ -64,10 +64,10 @@ static void test_no_override_is_the_file(void **state)
 static void test_values_replaced(void **state)
 {
     fixture_t *f = *state;
-    scenario_override_t ov[] = {{"initial.fpa_deg", "-12.25", false},
-                                {"vehicle.aero.cd", "1.7", false},
-                                {"events[1].mach_below", "4.5", false},
-                                {"vehicle.mass_kg", "830.5", false}};
+    scenario_override_t ov[] = {{"initial.fpa_deg", "-12.25", false, false},
+                                {"vehicle.aero.cd", "1.7", false, false},
+                                {"events[1].mach_below", "4.5", false, false},
+                                {"vehicle.mass_kg", "830.5", false, false}};
     assert_int_equal(load(f, ov, 4u), 0);
     assert_true(fabs(f->scn.initial.fpa_rad - -12.25 * D2R) < 1e-15);
     assert_true(f->scn.vehicle.cd == 1.7);
@@ -102,14 +102,14 @@ static void test_lookup(void **state)
 static void test_missing_key(void **state)
 {
     fixture_t *f = *state;
-    scenario_override_t strict = {"atmosphere.density_scale", "1.1", false};
+    scenario_override_t strict = {"atmosphere.density_scale", "1.1", false, false};
     assert_int_equal(load(f, &strict, 1u), -1);
     assert_non_null(strstr(f->errs.text, "atmosphere.density_scale: not in the scenario"));
     /* added where the mapping exists: then the loader judges the key like a written one */
-    scenario_override_t added = {"atmosphere.no_such_key", "1", true};
+    scenario_override_t added = {"atmosphere.no_such_key", "1", true, false};
     assert_int_equal(load(f, &added, 1u), -1);
     assert_non_null(strstr(f->errs.text, "atmosphere.no_such_key: unknown key"));
-    scenario_override_t nowhere = {"nosuch.key", "1", true};
+    scenario_override_t nowhere = {"nosuch.key", "1", true, false};
     assert_int_equal(load(f, &nowhere, 1u), -1);
     assert_non_null(strstr(f->errs.text, "nosuch.key: not in the scenario"));
 }
@@ -118,15 +118,49 @@ static void test_missing_key(void **state)
 static void test_bad_value_at_nominal_line(void **state)
 {
     fixture_t *f = *state;
-    scenario_override_t ov = {"initial.latitude_deg", "95", false};
+    scenario_override_t ov = {"initial.latitude_deg", "95", false, false};
     assert_int_equal(load(f, &ov, 1u), -1);
     if (strstr(f->errs.text, "mer_ballistic.yaml:26:17: initial.latitude_deg: must be in") ==
         NULL) {
         fail_msg("%s", f->errs.text);
     }
-    scenario_override_t map = {"vehicle.aero", "1", false};
+    scenario_override_t map = {"vehicle.aero", "1", false, false};
     assert_int_equal(load(f, &map, 1u), -1);
     assert_non_null(strstr(f->errs.text, "vehicle.aero: is a mapping in the scenario"));
+}
+
+/* A YAML value in place of a whole mapping: a HYPAS aerocapture flown at constant bank with
+ * the perfect controller (the corridor probes of edl corridor). */
+static void test_mapping_replaced(void **state)
+{
+    (void)state;
+    scenario_source_t src;
+    scenario_t scn;
+    scenario_errors_t errs;
+    char err[256];
+    assert_int_equal(scenario_source_read(EDL_SOURCE_DIR "/scenarios/venus_aerocapture.yaml", &src,
+                                          err, sizeof err),
+                     0);
+    scenario_override_t ov[] = {
+        {"fsw.guidance", "{mode: constant_bank, bank_deg: 180}", false, true},
+        {"fsw.controller", "{mode: perfect}", true, true},
+        {"initial.fpa_deg", "-6.5", false, false}};
+    if (scenario_load_source(&src, ov, 3u, &scn, &errs) != 0) {
+        fail_msg("%s", errs.text);
+    }
+    assert_int_equal(scn.fsw.table.module[EDL_SLOT_GUIDANCE], EDL_MODULE_CONSTANT_BANK);
+    assert_true(fabs(scn.fsw.table.guidance.constant_bank.bank_rad - 3.14159265358979323846) <
+                1e-15);
+    assert_int_equal(scn.fsw.table.module[EDL_SLOT_CONTROL], 0);
+    assert_true(fabs(scn.initial.fpa_rad - -6.5 * D2R) < 1e-15);
+    scenario_override_t bad = {"fsw.guidance", "{mode: [", false, true};
+    assert_int_equal(scenario_load_source(&src, &bad, 1u, &scn, &errs), -1);
+    assert_non_null(strstr(errs.text, "fsw.guidance: '{mode: [' is not a YAML value"));
+    scenario_override_t wrong = {"fsw.guidance", "{mode: constant_bank, bank_deg: 400}", false,
+                                 true};
+    assert_int_equal(scenario_load_source(&src, &wrong, 1u, &scn, &errs), -1);
+    assert_non_null(strstr(errs.text, "fsw.guidance.bank_deg: must be in"));
+    scenario_source_free(&src);
 }
 
 int main(void)
@@ -137,6 +171,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_lookup, setup, teardown),
         cmocka_unit_test_setup_teardown(test_missing_key, setup, teardown),
         cmocka_unit_test_setup_teardown(test_bad_value_at_nominal_line, setup, teardown),
+        cmocka_unit_test(test_mapping_replaced),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
