@@ -1,34 +1,33 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: Apache-2.0
-"""Aerocapture corridor and robustness sweep for a HYPAS scenario (issue 9).
+"""Aerocapture corridor and robustness sweep for a HYPAS scenario, on `edl corridor` and `edl mc`.
 
-Flies copies of a scenario with `edl run --transport inproc` and prints one table row per case:
-outcome (captured / escape / impact / in_atmosphere), exit apoapsis altitude and its error
-against the scenario's target, plane error and the correction dV of summary.json, then a
-summary (fraction captured, fraction within the dV budget, apoapsis error spread).
+Prints one table row per guided case: outcome (captured / escape / impact / in_atmosphere),
+exit apoapsis altitude and its error against the scenario's target, plane error and the
+correction dV of the case's summary, then a summary (fraction captured, fraction within the dV
+budget, apoapsis error spread). Every case flies in process: the cases of one atmosphere are
+one `edl mc` campaign whose dispersion file lists the entry angles and L/D offsets as a grid.
 
-  --corridor     first computes, for each atmosphere mode, the theoretical entry corridor
-                 of the same vehicle in that atmosphere: the steepest flight-path angle at
-                 which full lift up (constant bank 0) still leaves the atmosphere with an
-                 apoapsis at or above the target, and the shallowest at which full lift
-                 down (bank 180) still captures with an apoapsis at or below it (bisection
-                 to --tol-deg); the guided cases of that mode are then spread over its
-                 corridor (--points, ends included) instead of --fpa-deg.
+  --corridor     first finds, for each atmosphere mode, the entry corridor of the same vehicle
+                 in that atmosphere with `edl corridor` (steepest angle at which full lift up
+                 still reaches the target apoapsis, shallowest at which full lift down still
+                 captures to it, bisected to --tol-deg); the guided cases of that mode are then
+                 spread over its corridor (--points, ends included) instead of --fpa-deg.
   --fpa-deg      entry flight-path angles (comma list; default: the scenario's)
   --atmos        atmosphere perturbation modes (mean, low1, high1, low3, high3, perturbed...)
   --ld-offsets   L/D offsets added to the plant's C_L/C_D (guidance keeps its own L/D)
   --seeds        perturbation seeds (matter for the perturbed modes)
   --apo-tol-pct  the summary also counts the captured cases within this apoapsis error (5 %)
-Exit status: 0, or 1 when a run fails to produce a summary. Needs PyYAML.
+Exit status: 0, or 1 when a case fails to produce a result. Needs PyYAML (to read the
+scenario's nominal aerodynamics).
 """
 import argparse
-import copy
+import csv
 import json
 import os
 import subprocess
 import sys
 import tempfile
-from concurrent.futures import ThreadPoolExecutor
 
 import yaml
 
@@ -37,74 +36,58 @@ def floats(text):
     return [float(x) for x in text.split(",") if x.strip() != ""]
 
 
-def run_case(edl, base, workdir, name, fpa, mode, ld_off, seed, bank=None):
-    scn = copy.deepcopy(base)
-    scn["scenario"] = name
-    scn["initial"]["fpa_deg"] = fpa
-    atm = scn["atmosphere"]
-    if mode != "mean":
-        atm["perturbation"] = {"mode": mode, "seed": seed}
-    aero = scn["vehicle"]["aero"]
-    aero["cl"] = aero["cd"] * (aero["cl"] / aero["cd"] + ld_off)
-    if bank is not None:  # corridor bound: open loop at constant bank, perfect controller
-        scn["fsw"]["guidance"] = {"mode": "constant_bank", "bank_deg": bank}
-        scn["fsw"]["controller"] = {"mode": "perfect"}
-    path = os.path.join(workdir, name + ".yaml")
-    with open(path, "w") as f:
-        yaml.safe_dump(scn, f, sort_keys=False)
-    out = os.path.join(workdir, name)
-    subprocess.run([edl, "run", path, "--transport", "inproc", "--out", out, "--quiet"],
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+def perturbation(mode, seed):
+    return None if mode == "mean" else "{mode: %s, seed: %d}" % (mode, seed)
+
+
+def corridor(edl, scenario, work, mode, seed, tol):
+    """(steep, shallow) entry angles of the corridor in this atmosphere, None where not found."""
+    out = os.path.join(work, "corridor_%s_%d.json" % (mode, seed))
+    cmd = [edl, "corridor", scenario, "--tol-deg", str(tol), "--json", out]
+    if perturbation(mode, seed) is not None:
+        cmd += ["--set", "atmosphere.perturbation=" + perturbation(mode, seed)]
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, check=False)
     try:
-        with open(os.path.join(out, "summary.json")) as f:
-            return json.load(f)
+        with open(out) as f:
+            c = json.load(f)
     except (OSError, ValueError):
-        return None
+        return None, None
+    bound = lambda b: c[b]["fpa_deg"] if c[b]["found"] else None
+    return bound("steep"), bound("shallow")
 
 
-def outcome(summary):
-    if summary is None:
+def campaign(edl, scenario, work, name, fpas, mode, seed, cls, jobs):
+    """The guided cases fpas x cls in one atmosphere: trials.csv rows in (cl, fpa) order."""
+    lines = ["dispersions:",
+             "  initial.fpa_deg: {list: [%s]}" % ", ".join("%.17g" % f for f in fpas),
+             "  vehicle.aero.cl: {list: {values: [%s], every: %d}}" % (
+                 ", ".join("%.17g" % c for c in cls), len(fpas))]
+    if perturbation(mode, seed) is not None:
+        lines.append("  atmosphere.perturbation: {list: [%s]}" % perturbation(mode, seed))
+    disp = os.path.join(work, name + ".yaml")
+    with open(disp, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    out = os.path.join(work, name)
+    subprocess.run([edl, "mc", scenario, "--dispersions", disp, "--trials",
+                    str(len(fpas) * len(cls)), "--jobs", str(jobs), "--out", out, "--quiet"],
+                   stdout=subprocess.DEVNULL, check=False)
+    try:
+        with open(os.path.join(out, "trials.csv")) as f:
+            return list(csv.DictReader(f))
+    except OSError:
+        return []
+
+
+def value(row, key):
+    text = (row or {}).get(key, "")
+    return float(text) if text not in ("", None) else None
+
+
+def outcome(row):
+    if row is None or row.get("status") != "completed":
         return "failed", None
-    orbit = summary.get("orbit")
-    if orbit is not None:
-        apo = orbit.get("apoapsis_alt_m")
-        return ("captured", apo) if apo is not None else ("escape", None)
-    if summary.get("stop_reason") == "altitude_m":
-        return "impact", None
-    return "in_atmosphere", None
-
-
-def bisect(ok, good, bad, tol):
-    """Last angle for which ok() holds between good (holds) and bad (does not)."""
-    while abs(good - bad) > tol:
-        mid = 0.5 * (good + bad)
-        if ok(mid):
-            good = mid
-        else:
-            bad = mid
-    return good
-
-
-def corridor(edl, base, workdir, target_apo, tol, fpa0, mode, seed):
-    count = [0]
-
-    def flown(fpa, bank):
-        count[0] += 1
-        name = "corr_%s_%d_%d" % (mode, seed, count[0])
-        s = run_case(edl, base, workdir, name, fpa, mode, 0.0, seed, bank)
-        return outcome(s)
-
-    def lift_up_ok(fpa):  # exits with enough energy
-        kind, apo = flown(fpa, 0.0)
-        return kind == "escape" or (kind == "captured" and apo >= target_apo)
-
-    def lift_down_ok(fpa):  # still captured to at most the target apoapsis
-        kind, apo = flown(fpa, 180.0)
-        return kind in ("impact", "in_atmosphere") or (kind == "captured" and apo <= target_apo)
-
-    steep = bisect(lift_up_ok, fpa0 + 3.0, fpa0 - 10.0, tol) if lift_up_ok(fpa0 + 3.0) else None
-    shallow = bisect(lift_down_ok, fpa0 - 3.0, fpa0 + 5.0, tol) if lift_down_ok(fpa0 - 3.0) else None
-    return steep, shallow
+    kind = row.get("aerocapture.outcome") or "in_atmosphere"
+    return kind, value(row, "orbit.apoapsis_alt_m") if kind == "captured" else None
 
 
 def fmt_deg(x):
@@ -128,49 +111,47 @@ def main():
     a = p.parse_args()
     with open(a.scenario) as f:
         base = yaml.safe_load(f)
-    hp = base["fsw"]["guidance"].get("hypas")
-    if hp is None:
+    if base["fsw"]["guidance"].get("hypas") is None:
         sys.exit("%s: fsw.guidance.mode is not hypas" % a.scenario)
-    target = hp["target"]["apoapsis_alt_m"]
+    aero = base["vehicle"]["aero"]
+    cls = [aero["cd"] * (aero["cl"] / aero["cd"] + off) for off in a.ld_offsets]
     fpa0 = float(base["initial"]["fpa_deg"])
+    modes, seeds = a.atmos.split(","), [int(x) for x in a.seeds.split(",")]
+    rows = []
     with tempfile.TemporaryDirectory(prefix="hypas_sweep_") as work:
-        modes, seeds = a.atmos.split(","), [int(x) for x in a.seeds.split(",")]
-        fpas = {(m, sd): a.fpa_deg or [fpa0] for m in modes for sd in seeds}
-        if a.corridor:
-            def one(key):
-                return key, corridor(a.edl, base, work, target, a.tol_deg, fpa0, *key)
-            with ThreadPoolExecutor(max_workers=a.jobs) as pool:
-                bounds = list(pool.map(one, list(fpas)))
-            n = max(a.points, 2)
-            for (m, sd), (steep, shallow) in bounds:
-                print("corridor (full lift up / full lift down), atmosphere %s seed %d: steep %s "
-                      "deg, shallow %s deg" % (m, sd, fmt_deg(steep), fmt_deg(shallow)))
-                if steep is None or shallow is None or steep > shallow:
-                    sys.exit("no entry corridor found around %.2f deg" % fpa0)
-                fpas[(m, sd)] = [steep + (shallow - steep) * i / (n - 1) for i in range(n)]
-        cases = [(f, m, l, sd) for (m, sd) in fpas for f in fpas[(m, sd)] for l in a.ld_offsets]
-        cases.sort(key=lambda c: (modes.index(c[1]), c[3], c[2], c[0]))
-        with ThreadPoolExecutor(max_workers=a.jobs) as pool:
-            sums = list(pool.map(lambda c: run_case(a.edl, base, work, "case%d" % c[0], *c[1]),
-                                 enumerate(cases)))
+        for m in modes:
+            for sd in seeds:
+                fpas = a.fpa_deg or [fpa0]
+                if a.corridor:
+                    steep, shallow = corridor(a.edl, a.scenario, work, m, sd, a.tol_deg)
+                    print("corridor (full lift up / full lift down), atmosphere %s seed %d: steep "
+                          "%s deg, shallow %s deg" % (m, sd, fmt_deg(steep), fmt_deg(shallow)))
+                    if steep is None or shallow is None or steep > shallow:
+                        sys.exit("no entry corridor found around %.2f deg" % fpa0)
+                    n = max(a.points, 2)
+                    fpas = [steep + (shallow - steep) * i / (n - 1) for i in range(n)]
+                got = campaign(a.edl, a.scenario, work, "cases_%s_%d" % (m, sd), fpas, m, sd,
+                               cls, a.jobs)
+                for k, (off, f) in enumerate((o, f) for o in a.ld_offsets for f in fpas):
+                    rows.append((f, m, off, sd, got[k] if k < len(got) else None))
     print("%9s %-10s %7s %5s %-13s %12s %9s %9s %9s" % ("fpa_deg", "atmos", "ld_off", "seed",
           "outcome", "apoapsis_km", "error_%", "plane_deg", "dv_mps"))
     counts, within, near, errors, failed = {}, 0, 0, [], False
-    for (f, m, l, s), sm in zip(cases, sums):
-        kind, apo = outcome(sm)
+    for f, m, off, sd, row in rows:
+        kind, apo = outcome(row)
         failed |= kind == "failed"
         counts[kind] = counts.get(kind, 0) + 1
-        ac = (sm or {}).get("aerocapture", {})
-        err, dv, plane = ac.get("apoapsis_error_pct"), ac.get("dv_total_mps"), ac.get("plane_error_deg")
+        err, dv = value(row, "aerocapture.apoapsis_error_pct"), value(row, "aerocapture.dv_total_mps")
+        plane = value(row, "aerocapture.plane_error_deg")
         if dv is not None and dv <= a.dv_budget_mps:
             within += 1
-        if err is not None:
+        if err is not None and kind == "captured":
             errors.append(err)
             near += abs(err) <= a.apo_tol_pct
         fmt = lambda v, spec: spec % v if v is not None else "-"
-        print("%9.3f %-10s %7.3f %5d %-13s %12s %9s %9s %9s" % (f, m, l, s, kind,
+        print("%9.3f %-10s %7.3f %5d %-13s %12s %9s %9s %9s" % (f, m, off, sd, kind,
               fmt(apo and apo / 1e3, "%.1f"), fmt(err, "%.2f"), fmt(plane, "%.3f"), fmt(dv, "%.1f")))
-    n = len(cases)
+    n = len(rows)
     print("cases %d: %s" % (n, ", ".join("%s %d" % kv for kv in sorted(counts.items()))))
     print("captured %.2f %%, within %.0f m/s dV %.2f %%" % (100.0 * counts.get("captured", 0) / n,
           a.dv_budget_mps, 100.0 * within / n))

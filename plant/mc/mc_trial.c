@@ -113,28 +113,41 @@ static void set_error(mc_result_t *out, const char *reason, const char *text)
     first_line(out->message, sizeof out->message, text);
 }
 
+const plant_setup_t *mc_worker_setup(mc_worker_t *w, const scenario_source_t *src,
+                                     const scenario_override_t *ov, size_t n, const char *data_dir,
+                                     const char **reason, char *why, size_t len)
+{
+    if (scenario_load_source(src, ov, n, &w->scn, &w->errs) != 0) {
+        *reason = "scenario";
+        first_line(why, len, w->errs.text);
+        return NULL;
+    }
+    if (plant_setup(&w->ps, &w->scn, data_dir, w->err, sizeof w->err) != 0) {
+        *reason = "setup";
+        first_line(why, len, w->err);
+        return NULL;
+    }
+    return &w->ps;
+}
+
 const plant_setup_t *mc_trial_load(mc_worker_t *w, const mc_context_t *ctx, uint32_t index,
                                    bool nominal, mc_result_t *out)
 {
     memset(out, 0, sizeof *out);
     out->index = index;
-    size_t n = 0u;
-    if (!nominal) {
-        if (mc_sample(ctx->spec, ctx->seed, index, &out->draw) != 0) {
-            set_error(out, "sampling", "a truncated normal found no value in 1000 draws");
-            return NULL;
-        }
-        n = ctx->spec->n;
-    }
-    if (scenario_load_source(ctx->src, out->draw.override, n, &w->scn, &w->errs) != 0) {
-        set_error(out, "scenario", w->errs.text);
+    if (!nominal && mc_sample(ctx->spec, ctx->seed, index, &out->draw) != 0) {
+        set_error(out, "sampling", "a truncated normal found no value in 1000 draws");
         return NULL;
     }
-    if (plant_setup(&w->ps, &w->scn, ctx->data_dir, w->err, sizeof w->err) != 0) {
-        set_error(out, "setup", w->err);
-        return NULL;
+    const char *reason = NULL;
+    char why[sizeof out->message];
+    const plant_setup_t *ps =
+        mc_worker_setup(w, ctx->src, out->draw.override, nominal ? 0u : ctx->spec->n, ctx->data_dir,
+                        &reason, why, sizeof why);
+    if (ps == NULL) {
+        set_error(out, reason, why);
     }
-    return &w->ps;
+    return ps;
 }
 
 int mc_trial_fly(mc_worker_t *w, const mc_context_t *ctx, uint32_t index, bool nominal,

@@ -56,6 +56,12 @@ typedef struct mc_worker mc_worker_t;
 mc_worker_t *mc_worker_new(void);
 void mc_worker_free(mc_worker_t *w);
 
+/* Loads src with the overrides and sets it up: the set-up (owned by w, valid until its next
+ * use), or NULL with the reason ("scenario" or "setup") and the first error line. */
+const plant_setup_t *mc_worker_setup(mc_worker_t *w, const scenario_source_t *src,
+                                     const scenario_override_t *ov, size_t n, const char *data_dir,
+                                     const char **reason, char *why, size_t len);
+
 /* Draws trial index (nominal: none), loads and sets it up: the set-up (owned by w, valid until
  * its next trial), or NULL with status error, its stop reason and message in out. */
 const plant_setup_t *mc_trial_load(mc_worker_t *w, const mc_context_t *ctx, uint32_t index,

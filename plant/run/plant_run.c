@@ -76,6 +76,19 @@ static void make_sensors(const run_t *r, const dyn_aux_t *aux, fsw_sensors_t *s)
     s->status_flags = FSW_SENSORS_NAV_PERFECT;
 }
 
+/* stop.no_exit: the vehicle, coasting, can no longer climb back to the exit altitude. Its
+ * two-body orbit (energy e = v^2/2 - mu/r) reaches at most r_a = a (1 + ecc) < 2a = -mu/e;
+ * drag only lowers e, so once 2a lies below the exit radius (polar radius + exit altitude,
+ * less 1 % for the zonal terms the two-body energy leaves out) it cannot leave. */
+static bool cannot_exit(const run_t *r, const dyn_aux_t *aux)
+{
+    const planet_t *p = &r->ps->planet;
+    double v = vec3_norm(r->state.v_mps), rad = vec3_norm(r->state.r_m);
+    double energy = 0.5 * v * v - p->gm_m3s2 / rad;
+    double exit_radius = 0.99 * (p->polar_radius_m + r->ps->scenario.stop.exit_altitude_m);
+    return aux->thrust_n == 0.0 && energy < 0.0 && -p->gm_m3s2 / energy < exit_radius;
+}
+
 /* The scenario stop condition met at this state, or NULL. */
 static const char *stop_condition(run_t *r, const dyn_aux_t *aux)
 {
@@ -96,6 +109,9 @@ static const char *stop_condition(run_t *r, const dyn_aux_t *aux)
     }
     if (r->exit_armed && alt >= s->stop.exit_altitude_m && aux->relative.fpa_rad > 0.0) {
         return "exit_altitude_m";
+    }
+    if (r->exit_armed && s->stop.no_exit && cannot_exit(r, aux)) {
+        return "no_exit";
     }
     if ((double)r->t_ns * 1e-9 >= s->stop.time_s) {
         return "time_s";

@@ -70,6 +70,14 @@ static void add_orbit(cJSON *root, const run_summary_t *s)
     cJSON_AddNumberToObject(j, "specific_energy_jkg", o->specific_energy_jkg);
 }
 
+const char *run_summary_capture_outcome(const run_summary_t *s)
+{
+    if (s->have_orbit) {
+        return isfinite(s->orbit.apoapsis_radius_m) ? "captured" : "escape";
+    }
+    return strcmp(s->stop_reason, "altitude_m") == 0 ? "impact" : "in_atmosphere";
+}
+
 /* HYPAS: outcome against the target orbit (captured, escape, impact or neither) and the
  * corrections to reach it. */
 static void add_aerocapture(cJSON *root, const run_summary_t *s)
@@ -79,13 +87,7 @@ static void add_aerocapture(cJSON *root, const run_summary_t *s)
     double target_inc_rad = s->scenario->fsw.table.guidance.hypas.target_inc_rad;
     const double rad_to_deg = 180.0 / 3.14159265358979323846;
     cJSON *j = cJSON_AddObjectToObject(root, "aerocapture");
-    const char *outcome = "in_atmosphere";
-    if (s->have_orbit) {
-        outcome = isfinite(s->orbit.apoapsis_radius_m) ? "captured" : "escape";
-    } else if (strcmp(s->stop_reason, "altitude_m") == 0) {
-        outcome = "impact";
-    }
-    cJSON_AddStringToObject(j, "outcome", outcome);
+    cJSON_AddStringToObject(j, "outcome", run_summary_capture_outcome(s));
     cJSON_AddNumberToObject(j, "target_apoapsis_alt_m", target_apo_m);
     cJSON_AddNumberToObject(j, "target_periapsis_alt_m", g->extra[HYPAS_X_TARGET_PERI_ALT_M]);
     cJSON_AddNumberToObject(j, "target_inclination_deg", target_inc_rad * rad_to_deg);

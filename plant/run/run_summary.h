@@ -67,6 +67,10 @@ typedef struct {
     double wall_time_s;
 } run_summary_t;
 
+/* What became of an aerocapture: captured (an elliptic orbit after the exit), escape
+ * (hyperbolic), impact (stopped at the ground) or in_atmosphere (stopped before either). */
+const char *run_summary_capture_outcome(const run_summary_t *s);
+
 /* The summary as a cJSON tree (the caller deletes it), NULL when out of memory. */
 cJSON *run_summary_json(const run_summary_t *s);
 

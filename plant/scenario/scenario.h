@@ -171,6 +171,7 @@ typedef struct {
         double velocity_below_mps; /* planet-relative */
         bool has_exit_altitude;
         double exit_altitude_m; /* climbing through */
+        bool no_exit;           /* stop once the coasting vehicle cannot reach it again */
     } stop;
 
     struct {

@@ -211,8 +211,9 @@ static void load_plant(const scn_map_t *root, scenario_t *out)
 
 static void load_stop(const scn_map_t *root, scenario_t *out)
 {
-    static const char *const keys[] = {"altitude_m",         "time_s",          "mach_below",
-                                       "velocity_below_mps", "exit_altitude_m", NULL};
+    static const char *const keys[] = {
+        "altitude_m",      "time_s",  "mach_below", "velocity_below_mps",
+        "exit_altitude_m", "no_exit", NULL};
     static const scn_range_t time_s = {0.0, 1e7, true, false};
     static const scn_range_t mach = {0.0, 1e3, true, false};
     static const scn_range_t speed = {0.0, 1e5, true, false};
@@ -229,6 +230,10 @@ static void load_stop(const scn_map_t *root, scenario_t *out)
                                                   &out->stop.velocity_below_mps) == SCN_OK;
     out->stop.has_exit_altitude = scn_get_number(&s, "exit_altitude_m", false, ALTITUDE_M,
                                                  &out->stop.exit_altitude_m) == SCN_OK;
+    (void)scn_get_bool(&s, "no_exit", false, &out->stop.no_exit);
+    if (out->stop.no_exit && !out->stop.has_exit_altitude) {
+        scn_error(s.ctx, scn_map_key(&s, "no_exit"), "stop.no_exit", "needs stop.exit_altitude_m");
+    }
 }
 
 /* Samples are written every frames_per_sample FSW frames, so the rate must divide frame_hz. */

@@ -81,3 +81,9 @@ add_test(NAME integration_mc_slurm
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_mc_slurm PROPERTIES LABELS "mc;slurm" RUN_SERIAL TRUE
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
+# The aerocapture corridor in memory, each bound checked by flying edl run on both sides.
+add_test(NAME integration_corridor
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_corridor.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(integration_corridor PROPERTIES LABELS mc
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)

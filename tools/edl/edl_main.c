@@ -17,6 +17,7 @@
 #include "cli_bus.h"
 #include "edl_atmos.h"
 #include "edl_aero.h"
+#include "edl_corridor.h"
 #include "edl_mc.h"
 #include "inproc_run.h"
 #include "cli_rt.h"
@@ -40,6 +41,7 @@ static void usage(FILE *f)
           "       edl atmos BODY --alt-km FROM:TO:STEP [options] (edl atmos --help)\n"
           "       edl aero MODEL --mach M --alpha-deg A [...] | --info   (edl aero --help)\n"
           "       edl mc SCENARIO --dispersions FILE [--trials N] [...]  (edl mc --help)\n"
+          "       edl corridor SCENARIO [--target-apoapsis-m X] [...]  (edl corridor --help)\n"
           "       edl --help | --version\n\n"
           "  run       fly the scenario: plant and flight software in lockstep, outputs\n"
           "            trajectory.csv, fsw.csv, summary.json in DIR (default out/<scenario>)\n"
@@ -163,6 +165,9 @@ int main(int argc, char **argv)
     }
     if (argc >= 2 && strcmp(argv[1], "mc") == 0) {
         return edl_mc_main(argc - 1, argv + 1, run_data_dir());
+    }
+    if (argc >= 2 && strcmp(argv[1], "corridor") == 0) {
+        return edl_corridor_main(argc - 1, argv + 1, run_data_dir());
     }
     while ((c = getopt_long(argc, argv, "ho:qV", longopts, NULL)) != -1) {
         switch (c) {
