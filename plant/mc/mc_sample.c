@@ -98,6 +98,7 @@ int mc_sample(const mc_spec_t *s, uint32_t seed, uint32_t trial, mc_draw_t *out)
 {
     mc_stream_t base = mc_stream(seed, trial, "trial");
     out->trial_seed = 1u + mc_word(&base) % MC_SEED_MAX;
+    out->n_override = mc_set_overrides(s, out->override);
     for (size_t g = 0u; g < s->n_groups; g++) {
         draw_group(s, &s->group[g], seed, trial, out);
     }
@@ -112,7 +113,8 @@ int mc_sample(const mc_spec_t *s, uint32_t seed, uint32_t trial, mc_draw_t *out)
         if (d->kind != MC_CHOICE && d->kind != MC_LIST) {
             snprintf(out->text[i], MC_TEXT_MAX, "%.17g", out->value[i]);
         }
-        out->override[i] = (scenario_override_t){d->path, out->text[i], d->add_missing, yaml};
+        out->override[out->n_override++] =
+            (scenario_override_t){d->path, out->text[i], d->add_missing, yaml};
     }
     return 0;
 }

@@ -20,7 +20,9 @@
 typedef struct {
     double value[MC_DISPERSIONS_MAX]; /* NAN for a choice that is not a number */
     char text[MC_DISPERSIONS_MAX][MC_TEXT_MAX];
-    scenario_override_t override[MC_DISPERSIONS_MAX];
+    scenario_override_t override[MC_SETS_MAX + MC_DISPERSIONS_MAX]; /* the set: keys, then
+                                                                       the draws */
+    size_t n_override;
     uint32_t trial_seed; /* the trial's own seed (the trials.csv "seed" column) */
 } mc_draw_t;
 

@@ -549,12 +549,52 @@ bool mc_criterion_holds(const mc_criterion_t *c, double number, const char *text
     }
 }
 
+/* ---- set: values for the whole campaign ---- */
+
+static void load_sets(const scn_map_t *root, mc_spec_t *s)
+{
+    yaml_node_t *node = scn_map_value(root, "set");
+    if (node == NULL) {
+        return;
+    }
+    if (node->type != YAML_MAPPING_NODE) {
+        scn_error(root->ctx, node, "set", "expected a mapping of scenario keys and values");
+        return;
+    }
+    for (yaml_node_pair_t *p = node->data.mapping.pairs.start; p < node->data.mapping.pairs.top;
+         p++) {
+        const yaml_node_t *k = yaml_document_get_node(root->ctx->doc, p->key);
+        const yaml_node_t *v = yaml_document_get_node(root->ctx->doc, p->value);
+        const char *key = scn_scalar_text(k);
+        mc_set_t *e = &s->set[s->n_sets];
+        size_t used = 0u;
+        if (s->n_sets >= MC_SETS_MAX || key == NULL || strlen(key) >= MC_PATH_MAX ||
+            !flow_text(root->ctx->doc, v, e->text, MC_TEXT_MAX, &used, 0)) {
+            scn_error(root->ctx, k, "set", "at most %d keys, values of at most %d characters",
+                      MC_SETS_MAX, MC_TEXT_MAX - 1);
+            return;
+        }
+        memcpy(e->path, key, strlen(key) + 1u);
+        e->is_yaml = v->type != YAML_SCALAR_NODE;
+        e->at = scn_loc(k);
+        s->n_sets++;
+    }
+}
+
+size_t mc_set_overrides(const mc_spec_t *s, scenario_override_t *out)
+{
+    for (size_t i = 0u; i < s->n_sets; i++) {
+        out[i] = (scenario_override_t){s->set[i].path, s->set[i].text, true, s->set[i].is_yaml};
+    }
+    return s->n_sets;
+}
+
 /* ---- the file, and its keys against the scenario ---- */
 
 static void load_root(scn_ctx_t *c, yaml_node_t *root_node, mc_spec_t *s)
 {
-    static const char *const keys[] = {"dispersions", "correlated",  "success", "trials",
-                                       "seed",        "aerocapture", NULL};
+    static const char *const keys[] = {"set",    "dispersions", "correlated",  "success",
+                                       "trials", "seed",        "aerocapture", NULL};
     static const char *const aero_keys[] = {"dv_budget_mps", NULL};
     scn_map_t root;
     if (root_node == NULL || !scn_map_open(c, root_node, "", keys, &root)) {
@@ -563,6 +603,7 @@ static void load_root(scn_ctx_t *c, yaml_node_t *root_node, mc_spec_t *s)
         }
         return;
     }
+    load_sets(&root, s);
     load_dispersions(&root, s);
     load_groups(&root, s);
     load_success(&root, s);
@@ -591,11 +632,21 @@ static bool takes_yaml(const mc_dispersion_t *d)
  * draw is added to its nominal. */
 static void check_keys(scn_ctx_t *c, const scenario_source_t *src, mc_spec_t *s)
 {
+    scenario_override_t sets[MC_SETS_MAX];
+    size_t n_sets = mc_set_overrides(s, sets);
+    scn_path_kind_t kind;
+    char text[MC_TEXT_MAX];
+    for (size_t i = 0u; i < n_sets; i++) {
+        if (scenario_source_lookup(src, sets, i + 1u, sets[i].path, &kind, text, sizeof text) !=
+            0) {
+            scn_error_line(c, s->set[i].at.line, s->set[i].at.col, sets[i].path,
+                           "cannot be set in %s: its mapping is not there", src->path);
+            return;
+        }
+    }
     for (size_t i = 0u; i < s->n; i++) {
         mc_dispersion_t *d = &s->disp[i];
-        scn_path_kind_t kind;
-        char text[MC_TEXT_MAX];
-        if (scenario_source_lookup(src, d->path, &kind, text, sizeof text) != 0) {
+        if (scenario_source_lookup(src, sets, n_sets, d->path, &kind, text, sizeof text) != 0) {
             return; /* the scenario itself does not parse: its own load says why */
         }
         bool absent_ok = kind == SCN_PATH_ADDABLE && (d->add_missing || !d->about_nominal);

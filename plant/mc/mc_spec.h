@@ -1,8 +1,11 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * A Monte Carlo dispersion file (docs/monte-carlo.md): which scenario keys vary and how,
- * correlated blocks given by a covariance, the success criteria and the campaign defaults.
+ * A Monte Carlo dispersion file (docs/monte-carlo.md): values set for the whole campaign,
+ * which scenario keys vary and how, correlated blocks given by a covariance, the success
+ * criteria and the campaign defaults.
  *
+ *   set:                                                        # every trial and the nominal
+ *     atmosphere.perturbation: {mode: perturbed, seed: 1}
  *   dispersions:
  *     initial.fpa_deg: {normal: {sigma: 0.1}}                   # nominal + x
  *     vehicle.aero.cd: {normal: {sigma: 0.03, relative: true}}  # nominal x (1 + x)
@@ -33,6 +36,7 @@
 #define MC_CRITERIA_MAX    16
 #define MC_PATH_MAX        128
 #define MC_TEXT_MAX        96
+#define MC_SETS_MAX        16
 
 typedef enum {
     MC_NORMAL = 0, /* sigma, optionally truncated at +-truncate sigma */
@@ -67,6 +71,14 @@ typedef struct {
     double chol[MC_GROUP_KEYS_MAX][MC_GROUP_KEYS_MAX]; /* lower Cholesky factor of the covariance */
 } mc_group_t;
 
+/* A value set for the whole campaign (any YAML value; the key may be new to its mapping). */
+typedef struct {
+    char path[MC_PATH_MAX];
+    char text[MC_TEXT_MAX];
+    bool is_yaml; /* a mapping or list */
+    scenario_loc_t at;
+} mc_set_t;
+
 typedef enum { MC_LT = 0, MC_LE, MC_GT, MC_GE, MC_EQ, MC_NE } mc_op_t;
 
 typedef struct {
@@ -81,6 +93,8 @@ typedef struct {
 typedef struct {
     char path[SCENARIO_PATH_MAX]; /* the dispersion file */
     uint32_t digest_crc32;        /* of its bytes */
+    size_t n_sets;
+    mc_set_t set[MC_SETS_MAX];
     size_t n;
     mc_dispersion_t disp[MC_DISPERSIONS_MAX];
     size_t n_groups;
@@ -96,6 +110,9 @@ typedef struct {
  * number where the draw is added to it). 0, or -1 with every message in errs. */
 int mc_spec_load(const char *path, const scenario_source_t *src, mc_spec_t *out,
                  scenario_errors_t *errs);
+
+/* The overrides of the set: section, in file order, into out (MC_SETS_MAX); their count. */
+size_t mc_set_overrides(const mc_spec_t *s, scenario_override_t *out);
 
 /* Whether a criterion holds for a metric value (text NULL: a number). */
 bool mc_criterion_holds(const mc_criterion_t *c, double number, const char *text);

@@ -135,15 +135,16 @@ const plant_setup_t *mc_trial_load(mc_worker_t *w, const mc_context_t *ctx, uint
 {
     memset(out, 0, sizeof *out);
     out->index = index;
-    if (!nominal && mc_sample(ctx->spec, ctx->seed, index, &out->draw) != 0) {
+    if (nominal) {
+        out->draw.n_override = mc_set_overrides(ctx->spec, out->draw.override);
+    } else if (mc_sample(ctx->spec, ctx->seed, index, &out->draw) != 0) {
         set_error(out, "sampling", "a truncated normal found no value in 1000 draws");
         return NULL;
     }
     const char *reason = NULL;
     char why[sizeof out->message];
-    const plant_setup_t *ps =
-        mc_worker_setup(w, ctx->src, out->draw.override, nominal ? 0u : ctx->spec->n, ctx->data_dir,
-                        &reason, why, sizeof why);
+    const plant_setup_t *ps = mc_worker_setup(w, ctx->src, out->draw.override, out->draw.n_override,
+                                              ctx->data_dir, &reason, why, sizeof why);
     if (ps == NULL) {
         set_error(out, reason, why);
     }

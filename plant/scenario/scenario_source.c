@@ -308,8 +308,8 @@ int scenario_apply_override(yaml_document_t *doc, const scenario_override_t *ov,
     return 0;
 }
 
-int scenario_source_lookup(const scenario_source_t *src, const char *path, scn_path_kind_t *kind,
-                           char *text, size_t n)
+int scenario_source_lookup(const scenario_source_t *src, const scenario_override_t *ov, size_t n_ov,
+                           const char *path, scn_path_kind_t *kind, char *text, size_t n)
 {
     yaml_parser_t parser;
     yaml_document_t doc;
@@ -324,17 +324,22 @@ int scenario_source_lookup(const scenario_source_t *src, const char *path, scn_p
     if (!ok) {
         return -1;
     }
+    char why[256];
+    for (size_t i = 0u; ok && i < n_ov; i++) {
+        ok = scenario_apply_override(&doc, &ov[i], why, sizeof why) == 0;
+    }
     int parent = 0;
-    yaml_node_t *node = yaml_document_get_node(&doc, scenario_path_node(&doc, path, &parent));
+    yaml_node_t *node =
+        ok ? yaml_document_get_node(&doc, scenario_path_node(&doc, path, &parent)) : NULL;
     if (node != NULL && node->type == YAML_SCALAR_NODE) {
         *kind = SCN_PATH_SCALAR;
         snprintf(text, n, "%.*s", (int)node->data.scalar.length,
                  (const char *)node->data.scalar.value);
     } else if (node != NULL) {
         *kind = SCN_PATH_NOT_VALUE;
-    } else if (parent_map(&doc, path) != 0) {
+    } else if (ok && parent_map(&doc, path) != 0) {
         *kind = SCN_PATH_ADDABLE;
     }
     yaml_document_delete(&doc);
-    return 0;
+    return ok ? 0 : -1;
 }

@@ -41,10 +41,11 @@ typedef enum {
     SCN_PATH_NOT_VALUE /* a mapping or a list */
 } scn_path_kind_t;
 
-/* What path names in src; for a value, its text is copied into text (n bytes). 0, or -1
- * when src is not YAML (scenario_load_source says why). */
-int scenario_source_lookup(const scenario_source_t *src, const char *path, scn_path_kind_t *kind,
-                           char *text, size_t n);
+/* What path names in src with the n_ov overrides applied; for a value, its text is copied
+ * into text (n bytes). 0, or -1 when src is not YAML or an override does not apply
+ * (scenario_load_source says why). */
+int scenario_source_lookup(const scenario_source_t *src, const scenario_override_t *ov, size_t n_ov,
+                           const char *path, scn_path_kind_t *kind, char *text, size_t n);
 
 /* scenario_load() of src with the n overrides applied first. An override that cannot be
  * applied is an error like any other (reported in errs). */

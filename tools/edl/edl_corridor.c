@@ -136,7 +136,7 @@ static bool scenario_number(const scenario_source_t *src, const char *key, doubl
 {
     char text[64];
     scn_path_kind_t kind;
-    if (scenario_source_lookup(src, key, &kind, text, sizeof text) == 0 &&
+    if (scenario_source_lookup(src, NULL, 0u, key, &kind, text, sizeof text) == 0 &&
         kind == SCN_PATH_SCALAR && scn_parse_number(text, out)) {
         return true;
     }

@@ -129,6 +129,32 @@ static void test_lists_and_yaml_values(void **state)
     assert_string_equal(d[2].choices[1], "\"x: y\""); /* YAML punctuation: quoted again */
 }
 
+/* set: values for the whole campaign; keys below them can then be dispersed. */
+static void test_sets(void **state)
+{
+    fixture_t *f = *state;
+    assert_int_equal(load(f,
+                          "set:\n"
+                          "  atmosphere.perturbation: {mode: perturbed, seed: 1}\n"
+                          "  atmosphere.winds: perturbed\n"
+                          "dispersions:\n"
+                          "  atmosphere.perturbation.seed: per_trial\n"
+                          "  atmosphere.perturbation.rpscale: {uniform: {min: 0.5, max: 1.5}}\n"),
+                     0);
+    assert_int_equal(f->spec.n_sets, 2u);
+    assert_string_equal(f->spec.set[0].text, "{mode: perturbed, seed: 1}");
+    assert_true(f->spec.set[0].is_yaml && !f->spec.set[1].is_yaml);
+    assert_false(f->spec.disp[0].add_missing); /* the set: mapping holds it */
+    assert_true(f->spec.disp[1].add_missing);  /* new to that mapping */
+    scenario_override_t ov[MC_SETS_MAX];
+    assert_int_equal(mc_set_overrides(&f->spec, ov), 2u);
+    assert_true(ov[0].yaml_value && ov[0].add_missing);
+    assert_int_equal(load(f, "set:\n  vehicle.aero.nosuch.x: 1\n"
+                             "dispersions: {vehicle.mass_kg: per_trial}\n"),
+                     -1);
+    assert_non_null(strstr(first_error(f), "d.yaml:2:3: vehicle.aero.nosuch.x: cannot be set in"));
+}
+
 static void test_criteria(void **state)
 {
     fixture_t *f = *state;
@@ -180,7 +206,7 @@ static void test_bad_files(void **state)
          "text value only with == or !=)"},
         {"dispersions: {vehicle.mass_kg: per_trial}\ntrials: 0\n",
          "d.yaml:2:9: trials: must be at least 1"},
-        {"dispersion: {}\n", "d.yaml:1:1: dispersion: unknown key (allowed: dispersions, "
+        {"dispersion: {}\n", "d.yaml:1:1: dispersion: unknown key (allowed: set, dispersions, "
                              "correlated, success, trials, seed, aerocapture)"},
     };
     for (size_t i = 0u; i < sizeof cases / sizeof cases[0]; i++) {
@@ -196,6 +222,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_good_file, setup, teardown),
         cmocka_unit_test_setup_teardown(test_lists_and_yaml_values, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_sets, setup, teardown),
         cmocka_unit_test_setup_teardown(test_criteria, setup, teardown),
         cmocka_unit_test_setup_teardown(test_bad_files, setup, teardown),
     };

@@ -81,21 +81,25 @@ static void test_lookup(void **state)
     fixture_t *f = *state;
     char text[64];
     scn_path_kind_t kind;
-    assert_int_equal(scenario_source_lookup(&f->src, "initial.fpa_deg", &kind, text, sizeof text),
-                     0);
+    assert_int_equal(
+        scenario_source_lookup(&f->src, NULL, 0u, "initial.fpa_deg", &kind, text, sizeof text), 0);
     assert_int_equal(kind, SCN_PATH_SCALAR);
     assert_string_equal(text, "-11.49");
-    assert_int_equal(scenario_source_lookup(&f->src, "events[0].name", &kind, text, sizeof text),
-                     0);
+    assert_int_equal(
+        scenario_source_lookup(&f->src, NULL, 0u, "events[0].name", &kind, text, sizeof text), 0);
     assert_int_equal(kind, SCN_PATH_SCALAR);
     assert_string_equal(text, "peak_heating_region");
-    assert_int_equal(scenario_source_lookup(&f->src, "vehicle.aero", &kind, text, sizeof text), 0);
+    assert_int_equal(
+        scenario_source_lookup(&f->src, NULL, 0u, "vehicle.aero", &kind, text, sizeof text), 0);
     assert_int_equal(kind, SCN_PATH_NOT_VALUE);
-    assert_int_equal(scenario_source_lookup(&f->src, "initial.seed", &kind, text, sizeof text), 0);
+    assert_int_equal(
+        scenario_source_lookup(&f->src, NULL, 0u, "initial.seed", &kind, text, sizeof text), 0);
     assert_int_equal(kind, SCN_PATH_ADDABLE);
-    assert_int_equal(scenario_source_lookup(&f->src, "nosuch.key", &kind, text, sizeof text), 0);
+    assert_int_equal(
+        scenario_source_lookup(&f->src, NULL, 0u, "nosuch.key", &kind, text, sizeof text), 0);
     assert_int_equal(kind, SCN_PATH_NONE);
-    assert_int_equal(scenario_source_lookup(&f->src, "events[7].mach_below", &kind, text, 64), 0);
+    assert_int_equal(
+        scenario_source_lookup(&f->src, NULL, 0u, "events[7].mach_below", &kind, text, 64), 0);
     assert_int_equal(kind, SCN_PATH_NONE);
 }
 
