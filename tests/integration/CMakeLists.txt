@@ -87,3 +87,9 @@ add_test(NAME integration_corridor
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_corridor PROPERTIES LABELS mc
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
+# The shipped campaigns at 4 trials each (full size: scripts/mc-campaigns).
+add_test(NAME integration_mc_campaigns
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_mc_campaigns.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(integration_mc_campaigns PROPERTIES LABELS mc
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
