@@ -81,7 +81,7 @@ static int solve_parametric_lat(double a, double b, double p, double z, double *
  * evolute of the ellipse, i.e. whenever r below is positive (everywhere but a small region
  * around the centre, < e^2 a from it: 43 km for Earth). Returns GEODESY_ENOCONV where it
  * does not apply, so the caller falls back to the iteration. Sets lat_rad and alt_m. */
-static int closed_form(const ellipsoid_t *e, vec3_t r_m, geodetic_t *out)
+static int closed_form(const ellipsoid_t *e, vec3_t r_m, geodetic_t *out, bool want_lat)
 {
     double a = e->eq_radius_m;
     double e2 = 1.0 - (e->polar_radius_m / a) * (e->polar_radius_m / a);
@@ -101,7 +101,7 @@ static int closed_form(const ellipsoid_t *e, vec3_t r_m, geodetic_t *out)
     double k = sqrt(u + v + w * w) - w;
     double d = k * rho / (k + e2);
     double dz = sqrt(d * d + r_m.z * r_m.z);
-    out->lat_rad = 2.0 * atan2(r_m.z, d + dz);
+    out->lat_rad = want_lat ? 2.0 * atan2(r_m.z, d + dz) : 0.0;
     out->alt_m = (k + e2 - 1.0) / k * dz;
     return GEODESY_OK;
 }
@@ -119,7 +119,7 @@ int geodesy_from_pcpf(const ellipsoid_t *e, vec3_t r_pcpf_m, geodetic_t *out)
         return GEODESY_EINVAL;
     }
     out->lon_rad = atan2(r_pcpf_m.y, r_pcpf_m.x);
-    if (closed_form(e, r_pcpf_m, out) == GEODESY_OK) {
+    if (closed_form(e, r_pcpf_m, out, true) == GEODESY_OK) {
         return GEODESY_OK;
     }
     double a = e->eq_radius_m;
@@ -157,4 +157,17 @@ double geodesy_surface_geodetic_lat_rad(const ellipsoid_t *e, double lat_c)
 {
     double k = (e->eq_radius_m * e->eq_radius_m) / (e->polar_radius_m * e->polar_radius_m);
     return atan2(k * sin(lat_c), cos(lat_c));
+}
+
+int geodesy_altitude_m(const ellipsoid_t *e, vec3_t r_pcpf_m, double *alt_m)
+{
+    geodetic_t g = {0.0, 0.0, 0.0};
+    int rc = geodesy_ellipsoid_valid(e) && isfinite(r_pcpf_m.x + r_pcpf_m.y + r_pcpf_m.z)
+                 ? closed_form(e, r_pcpf_m, &g, false)
+                 : GEODESY_EINVAL;
+    if (rc == GEODESY_ENOCONV) { /* near the centre: the iteration, latitude and all */
+        rc = geodesy_from_pcpf(e, r_pcpf_m, &g);
+    }
+    *alt_m = g.alt_m;
+    return rc;
 }

@@ -43,6 +43,10 @@ vec3_t geodesy_to_pcpf(const ellipsoid_t *e, const geodetic_t *g);
  * (tested to 1e8 m). On failure *out is set to zeros. */
 int geodesy_from_pcpf(const ellipsoid_t *e, vec3_t r_pcpf_m, geodetic_t *out);
 
+/* The altitude of geodesy_from_pcpf alone, bit for bit, without the latitude and longitude
+ * (two atan2 fewer): for evaluations that need only the height. GEODESY_OK or an error. */
+int geodesy_altitude_m(const ellipsoid_t *e, vec3_t r_pcpf_m, double *alt_m);
+
 /* Geocentric latitude atan2(z, sqrt(x^2 + y^2)) [rad]; 0 for the zero vector. */
 double geodesy_geocentric_lat_rad(vec3_t r);
 

@@ -91,18 +91,22 @@ static void propulsion(const dyn_env_t *env, int64_t t_ns, const dyn_state_t *s,
     }
 }
 
-/* Derivatives at (t, s). The intermediate RK4 stages need only the forces (full = false);
- * flight angles, g-load and heat rate are derived for the states that are reported. */
-static int evaluate(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns,
-                    const dyn_state_t *s, const dyn_controls_t *u, dyn_deriv_t *d, dyn_aux_t *aux,
-                    bool full)
+/* What depends on (t, s) alone, not on the controls: position, atmosphere, air-relative
+ * velocity, gravity. The intermediate RK4 stages need less of it (full = false). */
+static int environment(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns,
+                       const dyn_state_t *s, dyn_aux_t *aux, bool full)
 {
     if (!isfinite(s->r_m.x + s->r_m.y + s->r_m.z + s->v_mps.x + s->v_mps.y + s->v_mps.z)) {
         return -1;
     }
     const double rot_rad = dyn_rotation_angle_rad(env, t_ns);
     aux->r_pcpf_m = frames_pci_to_pcpf(s->r_m, rot_rad);
-    if (geodesy_from_pcpf(&env->ellipsoid, aux->r_pcpf_m, &aux->geodetic) != 0) {
+    /* An intermediate stage of an atmosphere that does not vary with position needs only the
+     * height (the same bits as the full conversion); the reported states get all of it. */
+    bool height_only = !full && !env->atmos->needs_var;
+    aux->geodetic = (geodetic_t){0.0, 0.0, 0.0};
+    if ((height_only ? geodesy_altitude_m(&env->ellipsoid, aux->r_pcpf_m, &aux->geodetic.alt_m)
+                     : geodesy_from_pcpf(&env->ellipsoid, aux->r_pcpf_m, &aux->geodetic)) != 0) {
         return -1;
     }
     atmos_eval_perturbed(env->atmos, run != NULL ? run->atmos_pert : NULL, aux->geodetic.alt_m,
@@ -122,12 +126,40 @@ static int evaluate(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_
                                                   aux->atmos.wind_north_mps, rot_rad));
         aux->airspeed_mps = vec3_norm(aux->v_air_pci_mps);
     }
+    aux->gravity_mps2 = gravity_accel_pci(env->gravity, env->planet, s->r_m);
+    return 0;
+}
+
+/* The environment of known (a full evaluation at the same t and state) into aux. */
+static void copy_environment(const dyn_aux_t *known, dyn_aux_t *aux)
+{
+    aux->r_pcpf_m = known->r_pcpf_m;
+    aux->geodetic = known->geodetic;
+    aux->atmos = known->atmos;
+    aux->v_rel_pci_mps = known->v_rel_pci_mps;
+    aux->relative = known->relative;
+    aux->inertial_speed_mps = known->inertial_speed_mps;
+    aux->v_air_pci_mps = known->v_air_pci_mps;
+    aux->airspeed_mps = known->airspeed_mps;
+    aux->gravity_mps2 = known->gravity_mps2;
+}
+
+/* Derivatives at (t, s); with known, its environment stands in for computing it again.
+ * Flight angles, g-load and heat rate are derived for the states that are reported (full). */
+static int evaluate(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns,
+                    const dyn_state_t *s, const dyn_controls_t *u, dyn_deriv_t *d, dyn_aux_t *aux,
+                    bool full, const dyn_aux_t *known)
+{
+    if (known != NULL) {
+        copy_environment(known, aux);
+    } else if (environment(env, run, t_ns, s, aux, full) != 0) {
+        return -1;
+    }
     aerodynamics(env, run != NULL ? run->envelope : NULL, s, u, aux, full);
     propulsion(env, t_ns, s, u, d, aux);
     if (full) {
         aux->sensed_accel_g = vec3_norm(aux->sensed_accel_mps2) / DYN_G0_MPS2;
     }
-    aux->gravity_mps2 = gravity_accel_pci(env->gravity, env->planet, s->r_m);
     d->dr_mps = s->v_mps;
     d->dv_mps2 = vec3_add(aux->gravity_mps2, aux->sensed_accel_mps2);
     return 0;
@@ -136,7 +168,7 @@ static int evaluate(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_
 int dyn_eval(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns, const dyn_state_t *s,
              const dyn_controls_t *u, dyn_deriv_t *d, dyn_aux_t *aux)
 {
-    return evaluate(env, run, t_ns, s, u, d, aux, true);
+    return evaluate(env, run, t_ns, s, u, d, aux, true, NULL);
 }
 
 static dyn_state_t advance(const dyn_state_t *s, const dyn_deriv_t *d, double h_s)
@@ -150,23 +182,30 @@ static dyn_state_t advance(const dyn_state_t *s, const dyn_deriv_t *d, double h_
 int dyn_rk4_step(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns, int64_t dt_ns,
                  const dyn_controls_t *u, dyn_state_t *s, dyn_aux_t *aux_start)
 {
+    return dyn_rk4_step_from(env, run, t_ns, dt_ns, u, s, aux_start, NULL);
+}
+
+int dyn_rk4_step_from(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns, int64_t dt_ns,
+                      const dyn_controls_t *u, dyn_state_t *s, dyn_aux_t *aux_start,
+                      const dyn_aux_t *known_start)
+{
     double h = (double)dt_ns * 1.0e-9;
     int64_t t_mid = t_ns + dt_ns / 2; /* odd dt_ns: the rotation angle is off by omega * 0.5 ns */
     dyn_deriv_t k1, k2, k3, k4;
     dyn_aux_t scratch;
-    if (evaluate(env, run, t_ns, s, u, &k1, aux_start, true) != 0) {
+    if (evaluate(env, run, t_ns, s, u, &k1, aux_start, true, known_start) != 0) {
         return -1;
     }
     dyn_state_t s2 = advance(s, &k1, 0.5 * h);
-    if (evaluate(env, run, t_mid, &s2, u, &k2, &scratch, false) != 0) {
+    if (evaluate(env, run, t_mid, &s2, u, &k2, &scratch, false, NULL) != 0) {
         return -1;
     }
     dyn_state_t s3 = advance(s, &k2, 0.5 * h);
-    if (evaluate(env, run, t_mid, &s3, u, &k3, &scratch, false) != 0) {
+    if (evaluate(env, run, t_mid, &s3, u, &k3, &scratch, false, NULL) != 0) {
         return -1;
     }
     dyn_state_t s4 = advance(s, &k3, h);
-    if (evaluate(env, run, t_ns + dt_ns, &s4, u, &k4, &scratch, false) != 0) {
+    if (evaluate(env, run, t_ns + dt_ns, &s4, u, &k4, &scratch, false, NULL) != 0) {
         return -1;
     }
     dyn_deriv_t sum = {

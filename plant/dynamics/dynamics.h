@@ -103,6 +103,15 @@ int dyn_eval(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns, con
 int dyn_rk4_step(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns, int64_t dt_ns,
                  const dyn_controls_t *u, dyn_state_t *s, dyn_aux_t *aux_start);
 
+/* dyn_rk4_step with the first stage's environment (position, atmosphere, air-relative
+ * velocity, gravity: what does not depend on the controls) taken from known_start, a
+ * dyn_eval at the same t_ns and *s under the same perturbation state (NULL: computed). The
+ * result is bit for bit that of dyn_rk4_step; it saves a frame's second environment
+ * evaluation at one state (Sensors, then the first step after the commands). */
+int dyn_rk4_step_from(const dyn_env_t *env, const dyn_run_state_t *run, int64_t t_ns, int64_t dt_ns,
+                      const dyn_controls_t *u, dyn_state_t *s, dyn_aux_t *aux_start,
+                      const dyn_aux_t *known_start);
+
 /* Thrust the engines give for these controls (0 when off or without engines). */
 double dyn_thrust_n(const dyn_engines_t *e, const dyn_controls_t *u);
 

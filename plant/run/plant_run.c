@@ -277,8 +277,17 @@ static void account_propellant(run_t *r, const dyn_state_t *before, const dyn_au
     }
 }
 
-/* Integrates one base frame; returns 1 on a stop, -1 on a failure, 0 to go on. */
-static int integrate_frame(run_t *r, uint32_t frame)
+/* The state the frame's exchange evaluated, and what it derived there. */
+typedef struct {
+    int64_t t_ns;
+    dyn_state_t state;
+    dyn_aux_t aux;
+} frame_start_t;
+
+/* Integrates one base frame; returns 1 on a stop, -1 on a failure, 0 to go on. Its first
+ * step reuses the exchange's environment (start) while the state is still the one it
+ * evaluated. */
+static int integrate_frame(run_t *r, uint32_t frame, const frame_start_t *start)
 {
     const scenario_t *s = &r->ps->scenario;
     int64_t dt = s->plant.dt_ns;
@@ -287,7 +296,10 @@ static int integrate_frame(run_t *r, uint32_t frame)
     for (int64_t i = 0; i < steps; i++) {
         dyn_state_t before = r->state;
         dyn_aux_t aux;
-        if (dyn_rk4_step(&r->ps->env, &r->dyn, r->t_ns, dt, &r->controls, &r->state, &aux) != 0) {
+        bool same = i == 0 && r->t_ns == start->t_ns &&
+                    memcmp(&r->state, &start->state, sizeof r->state) == 0;
+        if (dyn_rk4_step_from(&r->ps->env, &r->dyn, r->t_ns, dt, &r->controls, &r->state, &aux,
+                              same ? &start->aux : NULL) != 0) {
             fail(r, "bad_state", "the vehicle state became non-finite or left the geodesy domain");
             return -1;
         }
@@ -357,12 +369,15 @@ static void fly_trim(run_t *r, const dyn_aux_t *aux, double alpha_cmd_rad)
     r->controls.beta_rad = r->trim_beta_rad;
 }
 
-/* One lockstep exchange at t_k; returns 0 or -1 (failure recorded). */
-static int exchange(run_t *r, uint32_t frame)
+/* One lockstep exchange at t_k; returns 0 or -1 (failure recorded). *start receives the
+ * state it evaluated. */
+static int exchange(run_t *r, uint32_t frame, frame_start_t *start)
 {
     dyn_deriv_t d;
-    dyn_aux_t aux;
-    if (dyn_eval(&r->ps->env, &r->dyn, r->t_ns, &r->state, &r->controls, &d, &aux) != 0) {
+    dyn_aux_t *aux_p = &start->aux;
+    start->t_ns = r->t_ns;
+    start->state = r->state;
+    if (dyn_eval(&r->ps->env, &r->dyn, r->t_ns, &r->state, &r->controls, &d, aux_p) != 0) {
         fail(r, "bad_state", "the vehicle state became non-finite or left the geodesy domain");
         return -1;
     }
@@ -370,7 +385,7 @@ static int exchange(run_t *r, uint32_t frame)
     fsw_commands_t cmd;
     fsw_telemetry_t tlm;
     bool have_tlm = false;
-    make_sensors(r, &aux, &sensors);
+    make_sensors(r, aux_p, &sensors);
     double sent_s = wall_now_s();
     lockstep_status_t ls =
         r->opt->realtime != NULL
@@ -381,11 +396,11 @@ static int exchange(run_t *r, uint32_t frame)
         return -1;
     }
     timing_hist_add(&r->summary.frame_round_trip, (uint64_t)((wall_now_s() - sent_s) * 1e9));
-    apply_commands(r, &cmd, &aux);
+    apply_commands(r, &cmd, aux_p);
     r->controls.beta_rad = 0.0;
     if (cmd.use_trim != 0u && r->ps->aero.kind == AERO_DATABASE &&
         r->ps->scenario.vehicle.aero_trim.mode != AERO_TRIM_OFF) {
-        fly_trim(r, &aux, cmd.alpha_rad);
+        fly_trim(r, aux_p, cmd.alpha_rad);
     }
     count_bank_reversal(r, cmd.bank_rad);
     const run_sink_t *sink = &r->opt->sink;
@@ -407,6 +422,7 @@ static void fly(run_t *r)
         lockstep_rt_init(r->opt->realtime, &r->lockstep, r->ps->scenario.fsw.frame_period_ns);
     }
     int rc = 0;
+    frame_start_t start;
     double loop_start_s = wall_now_s();
     for (uint32_t frame = 0u; rc == 0; frame++) {
         if (r->opt->interrupted != NULL && *r->opt->interrupted != 0) {
@@ -416,9 +432,9 @@ static void fly(run_t *r)
             fail(r, "interrupted", msg);
             break;
         }
-        rc = exchange(r, frame);
+        rc = exchange(r, frame, &start);
         if (rc == 0) {
-            rc = integrate_frame(r, frame);
+            rc = integrate_frame(r, frame, &start);
         }
     }
     (void)lockstep_plant_stop(&r->lockstep, rc > 0 ? BUS_STOP_COMPLETE : BUS_STOP_FAILED);

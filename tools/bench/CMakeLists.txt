@@ -14,3 +14,6 @@ target_link_libraries(edl-aero-bench PRIVATE edl_aero)
 # edl-bench-timing: the FSW base-frame loop on the rt/ executive against cyclictest (rt-tests).
 add_executable(edl-bench-timing timing_bench.c)
 target_link_libraries(edl-bench-timing PRIVATE edl_plant_run edl_rt)
+# edl-mc-bench: Monte Carlo trial cost on one core, runner scaling with 1 and 2 jobs, memory.
+add_executable(edl-mc-bench mc_bench.c)
+target_link_libraries(edl-mc-bench PRIVATE edl_mc)
