@@ -117,11 +117,38 @@ static void test_profile_east_and_north(void **state)
     free(f);
 }
 
+/* A step whose first stage reuses a dyn_eval of its start (dyn_rk4_step_from) is the plain
+ * step, bit for bit, with winds (a position-dependent atmosphere) and without, at a bank. */
+static void test_step_from_known_start(void **state)
+{
+    (void)state;
+    const atmos_config_t cfgs[2] = {{.kind = ATMOS_VENUS_MEAN, .winds = ATMOS_WINDS_MEAN},
+                                    {.kind = ATMOS_VENUS_MEAN}};
+    for (int i = 0; i < 2; i++) {
+        wind_fixture_t *f = fixture("venus", &cfgs[i]);
+        dyn_state_t s = at_rest(f, 10.0, 30.0, 80000.0);
+        s.v_mps = vec3_add(s.v_mps, vec3_make(-3000.0, 6000.0, -200.0));
+        const dyn_controls_t u = {.bank_rad = 0.7};
+        dyn_deriv_t d;
+        dyn_aux_t known, a1, a2;
+        assert_int_equal(dyn_eval(&f->env, NULL, 5000000, &s, &u, &d, &known), 0);
+        dyn_state_t plain = s, from = s;
+        assert_int_equal(dyn_rk4_step(&f->env, NULL, 5000000, 10000000, &u, &plain, &a1), 0);
+        assert_int_equal(
+            dyn_rk4_step_from(&f->env, NULL, 5000000, 10000000, &u, &from, &a2, &known), 0);
+        assert_memory_equal(&plain, &from, sizeof plain);
+        assert_memory_equal(&a1.sensed_accel_mps2, &a2.sensed_accel_mps2, sizeof(vec3_t));
+        assert_memory_equal(&a1.geodetic, &a2.geodetic, sizeof(geodetic_t));
+        free(f);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_venus_superrotation),
         cmocka_unit_test(test_profile_east_and_north),
+        cmocka_unit_test(test_step_from_known_start),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

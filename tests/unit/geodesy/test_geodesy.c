@@ -143,6 +143,36 @@ static void test_degenerate_positions(void **state)
     }
 }
 
+/* The height alone is the full conversion's, to the bit, on a grid of latitudes, longitudes
+ * and heights from the surface to 1e7 m, near the centre (the iteration's domain) too. */
+static void test_altitude_only_is_the_same(void **state)
+{
+    (void)state;
+    const ellipsoid_t *bodies[] = {&WGS84, &MARS};
+    for (int b = 0; b < 2; b++) {
+        for (int i = -9; i <= 9; i++) {
+            for (int k = 0; k < 12; k++) {
+                geodetic_t g = {i * 0.17, k * 0.5, pow(10.0, (double)k * 0.6) - 1.0};
+                vec3_t r = geodesy_to_pcpf(bodies[b], &g);
+                geodetic_t full;
+                double alt = -1.0;
+                assert_int_equal(geodesy_from_pcpf(bodies[b], r, &full), GEODESY_OK);
+                assert_int_equal(geodesy_altitude_m(bodies[b], r, &alt), GEODESY_OK);
+                assert_memory_equal(&alt, &full.alt_m, sizeof alt);
+            }
+        }
+        vec3_t centre = {1000.0, 2000.0, 500.0};
+        geodetic_t full;
+        double alt = 0.0;
+        assert_int_equal(geodesy_from_pcpf(bodies[b], centre, &full), GEODESY_OK);
+        assert_int_equal(geodesy_altitude_m(bodies[b], centre, &alt), GEODESY_OK);
+        assert_memory_equal(&alt, &full.alt_m, sizeof alt);
+    }
+    double alt = 0.0;
+    vec3_t bad = {NAN, 0.0, 0.0};
+    assert_int_equal(geodesy_altitude_m(&MARS, bad, &alt), GEODESY_EINVAL);
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -165,6 +195,7 @@ int main(void)
         cmocka_unit_test(test_known_point),
         cmocka_unit_test(test_geocentric_latitude),
         cmocka_unit_test(test_degenerate_positions),
+        cmocka_unit_test(test_altitude_only_is_the_same),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
