@@ -14,6 +14,7 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -86,16 +87,28 @@ def unit_of(name):
     return ""
 
 
+def quantity(name):
+    """The quantity a name states, without its group and unit: 'peak.heat_rate_wm2' ->
+    'heat rate'."""
+    base = name.rsplit(".", 1)[-1]
+    for suffix, _ in _UNITS:
+        if base.endswith(suffix) and len(base) > len(suffix):
+            base = base[:-len(suffix)]
+            break
+    return base.replace("_", " ")
+
+
 def scaled_unit(name, values):
-    """(scale, unit): the unit of name with an SI prefix (k, M) for large magnitudes."""
+    """(scale, unit): the unit of name with an SI prefix (k, M) for large magnitudes, unless
+    the values then spread over less than one unit (a histogram of 12 000 ± 1 m stays in m)."""
     unit = unit_of(name)
-    finite = np.asarray(values, dtype=float)
-    finite = finite[np.isfinite(finite)]
-    peak = float(np.max(np.abs(finite))) if finite.size else 0.0
-    if unit in _PREFIXABLE and peak >= 1e7:
-        return 1e-6, "M" + unit
-    if unit in _PREFIXABLE and peak >= 1e4:
-        return 1e-3, "k" + unit
+    v = finite(values)
+    if unit not in _PREFIXABLE or v.size == 0:
+        return 1.0, unit
+    peak, spread = float(np.max(np.abs(v))), float(np.ptp(v))
+    for scale, prefix, above in ((1e-6, "M", 1e7), (1e-3, "k", 1e4)):
+        if peak >= above and (spread * scale >= 1.0 or v.size == 1):
+            return scale, prefix + unit
     return 1.0, unit
 
 
@@ -116,14 +129,22 @@ def phase_spans(time_s, phase):
     return spans
 
 
-def shade_spans(ax, spans, names, colours):
-    """Shades each (t0, t1, code) span on a time axis, one legend entry per code."""
-    seen = set()
+def shade_spans(ax, spans, colours):
+    """Shades each (t0, t1, code) span on a time axis in the colour of its code."""
     for t0, t1, code in spans:
-        label = names.get(code, f"phase {code}") if code not in seen else None
-        ax.axvspan(t0, t1, color=colours.get(code, "#eeeeee"), alpha=0.6, lw=0, label=label,
-                   zorder=0)
-        seen.add(code)
+        ax.axvspan(t0, t1, color=colours.get(code, "#eeeeee"), alpha=0.6, lw=0, zorder=0)
+
+
+def phase_legend(fig, spans, names, colours):
+    """One legend for the whole figure below the panels, a patch per phase code shaded, and
+    the layout redone to leave room for it."""
+    codes = sorted({code for _, _, code in spans})
+    handles = [matplotlib.patches.Patch(color=colours.get(c, "#eeeeee"), alpha=0.6,
+                                        label=names.get(c, f"phase {c}")) for c in codes]
+    if handles:
+        fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8,
+                   frameon=False, title="phases shaded", title_fontsize=8)
+        fig.tight_layout(rect=(0, 0.35 / fig.get_figheight() + 0.02, 1, 1))
 
 
 def mark_events(ax, events):
@@ -185,8 +206,7 @@ def is_varying(values):
     v = finite(values)
     if v.size < 2:
         return False
-    span = float(np.max(v) - np.min(v))
-    return span > 1e-9 * max(1.0, float(np.max(np.abs(v))))
+    return float(np.ptp(v)) > 1e-9 * max(1.0, float(np.max(np.abs(v))))
 
 
 def fmt(x, digits=4):
