@@ -1,13 +1,15 @@
 # SPDX-License-Identifier: Apache-2.0
 """Self-contained HTML pages for the EDL-HIL reports (mc_report.py, run_report.py).
 
-One file with everything inline: the PNG figures as base64 data URIs, the CSS, and a small
-script that, once the page has loaded, counts the images the browser decoded and writes
-`<body data-images="decoded/total">` (tests/integration/test_reports.sh reads it from headless
-Chromium's DOM). The page writes no console message when every image decodes, one console
-error per image that does not. No network: no external script, style sheet or font.
+One file with everything inline: the PNG figures as base64 data URIs (each with the SHA-256
+of its bytes), the CSS, and a small script that, once the page has loaded, counts the images
+the browser decoded whose bytes match their SHA-256 and writes `<body data-images="good/total">`
+(tests/integration/test_reports.sh reads it from headless Chromium's DOM). The page writes no
+console message when every image is good, one console error per image that is not. No
+network: no external script, style sheet or font.
 """
 import base64
+import hashlib
 import html
 import os
 
@@ -25,15 +27,33 @@ figcaption { font-size: 0.85em; color: #555; max-width: 1100px; }
 p.note { color: #555; font-size: 0.9em; }
 """
 
-# Counts decoded images on load; reports each one that did not decode as a console error.
+# Once loaded: an image counts when the browser decoded it (naturalWidth > 0) and, where the
+# page can hash (crypto.subtle: file:// and https), its bytes have the SHA-256 the report
+# wrote (a PNG damaged after its header still decodes, partly). Each image that does not
+# count is a console error; data-images is written when every check has settled.
 _IMAGE_CHECK = """
+function reportImageOk(img, index) {
+  var fail = function (why) {
+    console.error("report: image " + index + " (" + img.alt + ") " + why);
+    return false;
+  };
+  if (!img.complete || img.naturalWidth === 0) { return Promise.resolve(fail("not decoded")); }
+  if (!window.crypto || !crypto.subtle) { return Promise.resolve(true); }
+  return fetch(img.src).then(function (r) { return r.arrayBuffer(); })
+    .then(function (bytes) { return crypto.subtle.digest("SHA-256", bytes); })
+    .then(function (digest) {
+      var hex = Array.from(new Uint8Array(digest)).map(function (b) {
+        return b.toString(16).padStart(2, "0"); }).join("");
+      return hex === img.dataset.sha256 || fail("bytes differ from the report's SHA-256");
+    }, function (e) { return fail("not hashed: " + e); });
+}
 window.addEventListener("load", function () {
-  var imgs = document.images, decoded = 0;
-  for (var i = 0; i < imgs.length; i++) {
-    if (imgs[i].complete && imgs[i].naturalWidth > 0) { decoded++; }
-    else { console.error("report: image " + (i + 1) + " (" + imgs[i].alt + ") not decoded"); }
-  }
-  document.body.dataset.images = decoded + "/" + imgs.length;
+  var imgs = Array.from(document.images);
+  Promise.all(imgs.map(function (img, i) { return reportImageOk(img, i + 1); }))
+    .then(function (oks) {
+      document.body.dataset.verified = window.crypto && crypto.subtle ? "sha256" : "decode";
+      document.body.dataset.images = oks.filter(Boolean).length + "/" + imgs.length;
+    });
 });
 """
 
@@ -46,9 +66,11 @@ def esc(text):
 def figure(png_path, caption):
     """A <figure> with the PNG embedded as a data URI and its caption."""
     with open(png_path, "rb") as f:
-        data = base64.b64encode(f.read()).decode("ascii")
+        png = f.read()
+    data = base64.b64encode(png).decode("ascii")
     name = os.path.basename(png_path)
-    return (f'<figure><img src="data:image/png;base64,{data}" alt="{esc(name)}">'
+    return (f'<figure><img src="data:image/png;base64,{data}" alt="{esc(name)}" '
+            f'data-sha256="{hashlib.sha256(png).hexdigest()}">'
             f"<figcaption>{esc(caption)}</figcaption></figure>")
 
 
