@@ -67,3 +67,10 @@ if(EDL_WITH_DDS)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_demo_mode.sh ${CMAKE_SOURCE_DIR} 43)
   set_tests_properties(integration_demo_mode PROPERTIES LABELS demo TIMEOUT 900)
 endif()
+# The HTML reports of tools/plot (mc_report.py, run_report.py) on small campaigns and two runs,
+# each page loaded in headless Chromium (images decoded, console silent); label report.
+add_test(NAME integration_reports
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_reports.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(integration_reports PROPERTIES
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" LABELS report TIMEOUT 600)
