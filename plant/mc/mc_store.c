@@ -37,9 +37,8 @@ static void path_of(const mc_store_t *s, const char *name, char *out, size_t n)
 
 /* ---- the manifest ---- */
 
-static int write_manifest(const mc_store_t *s, char *err, size_t len)
+int mc_manifest_write(const mc_store_info_t *in, char *err, size_t len)
 {
-    const mc_store_info_t *in = &s->info;
     cJSON *m = cJSON_CreateObject();
     cJSON_AddNumberToObject(m, "format", MANIFEST_FORMAT);
     cJSON_AddStringToObject(m, "config_hash", in->config_hash);
@@ -54,7 +53,7 @@ static int write_manifest(const mc_store_t *s, char *err, size_t len)
     char *text = cJSON_Print(m);
     cJSON_Delete(m);
     char path[640], tmp[660];
-    path_of(s, "manifest.json", path, sizeof path);
+    snprintf(path, sizeof path, "%s/manifest.json", in->dir);
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     FILE *f = text != NULL ? fopen(tmp, "w") : NULL;
     bool ok = f != NULL && fputs(text, f) >= 0 && fputc('\n', f) != EOF;
@@ -67,35 +66,50 @@ static int write_manifest(const mc_store_t *s, char *err, size_t len)
     return 0;
 }
 
-/* The manifest of dir: its config hash and header, or -1 when it has none. */
-static int read_manifest(const mc_store_t *s, char hash[9], char *header, size_t n, uint32_t *first)
+static bool text_item(const cJSON *m, const char *key, char *dst, size_t n)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(m, key);
+    return cJSON_IsString(v) && snprintf(dst, n, "%s", v->valuestring) < (int)n;
+}
+
+static bool u32_item(const cJSON *m, const char *key, uint32_t *dst)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(m, key);
+    bool ok = cJSON_IsNumber(v) && v->valuedouble >= 0.0 && v->valuedouble <= 4294967295.0;
+    *dst = ok ? (uint32_t)v->valuedouble : 0u;
+    return ok;
+}
+
+int mc_manifest_read(const char *dir, mc_manifest_t *out)
 {
     char path[640];
-    path_of(s, "manifest.json", path, sizeof path);
+    snprintf(path, sizeof path, "%s/manifest.json", dir);
     FILE *f = fopen(path, "rb");
     if (f == NULL) {
         return -1;
     }
-    char buf[65536];
-    size_t got = fread(buf, 1, sizeof buf - 1u, f);
+    char *buf = malloc(2u * MC_ROW_MAX + 8192u);
+    size_t got = buf != NULL ? fread(buf, 1, 2u * MC_ROW_MAX + 8191u, f) : 0u;
     fclose(f);
+    if (buf == NULL) {
+        return -1;
+    }
     buf[got] = '\0';
     cJSON *m = cJSON_Parse(buf);
-    const cJSON *h = cJSON_GetObjectItemCaseSensitive(m, "config_hash");
-    const cJSON *hd = cJSON_GetObjectItemCaseSensitive(m, "header");
-    const cJSON *fi = cJSON_GetObjectItemCaseSensitive(m, "first");
-    int rc = cJSON_IsString(h) && cJSON_IsString(hd) && cJSON_IsNumber(fi) ? 0 : -1;
-    if (rc == 0) {
-        snprintf(hash, 9, "%s", h->valuestring);
-        snprintf(header, n, "%s", hd->valuestring);
-        *first = (uint32_t)fi->valuedouble;
-    }
+    free(buf);
+    bool ok = text_item(m, "config_hash", out->config_hash, sizeof out->config_hash) &&
+              text_item(m, "scenario", out->scenario, sizeof out->scenario) &&
+              text_item(m, "dispersions", out->dispersions, sizeof out->dispersions) &&
+              text_item(m, "header", out->header, sizeof out->header) &&
+              u32_item(m, "seed", &out->seed) && u32_item(m, "trials", &out->trials) &&
+              u32_item(m, "first", &out->first) && u32_item(m, "end", &out->end);
     cJSON_Delete(m);
-    return rc;
+    return ok ? 0 : -1;
 }
 
 /* ---- the directory ---- */
 
+/* Nothing in dir but our own lock file. */
 static bool dir_empty(const char *dir)
 {
     DIR *d = opendir(dir);
@@ -104,7 +118,8 @@ static bool dir_empty(const char *dir)
     }
     bool empty = true;
     for (struct dirent *e = readdir(d); e != NULL && empty; e = readdir(d)) {
-        empty = strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0;
+        empty = strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0 ||
+                strcmp(e->d_name, "lock") == 0;
     }
     closedir(d);
     return empty;
@@ -218,37 +233,56 @@ static int open_files(mc_store_t *s, bool fresh, char *err, size_t len)
 /* An existing campaign in the directory: the same one (resume), or a refusal. */
 static int check_existing(const mc_store_t *s, bool resume, bool *fresh, char *err, size_t len)
 {
-    char hash[9], header[MC_ROW_MAX];
-    uint32_t first = 0u;
-    bool has_manifest = read_manifest(s, hash, header, sizeof header, &first) == 0;
-    *fresh = !has_manifest;
-    if (!has_manifest) {
-        if (!dir_empty(s->info.dir)) {
-            snprintf(err, len,
-                     "%s: not empty and holds no campaign (no manifest.json): use "
-                     "another --out",
-                     s->info.dir);
-            return -1;
-        }
-        return 0;
+    mc_manifest_t *m = malloc(sizeof *m);
+    if (m == NULL) {
+        snprintf(err, len, "out of memory");
+        return -1;
     }
-    if (strcmp(hash, s->info.config_hash) != 0) {
+    bool has_manifest = mc_manifest_read(s->info.dir, m) == 0;
+    int rc = 0;
+    *fresh = !has_manifest;
+    if (!has_manifest && !dir_empty(s->info.dir)) {
+        snprintf(err, len,
+                 "%s: not empty and holds no campaign (no manifest.json): use another --out",
+                 s->info.dir);
+        rc = -1;
+    } else if (has_manifest && strcmp(m->config_hash, s->info.config_hash) != 0) {
         snprintf(err, len,
                  "%s: holds another campaign (config hash %s, this one %s): use "
                  "another --out or remove it",
-                 s->info.dir, hash, s->info.config_hash);
-        return -1;
-    }
-    if (!resume) {
+                 s->info.dir, m->config_hash, s->info.config_hash);
+        rc = -1;
+    } else if (has_manifest && !resume) {
         snprintf(err, len, "%s: already holds this campaign: --resume to go on with it",
                  s->info.dir);
-        return -1;
-    }
-    if (strcmp(header, s->info.header) != 0 || first != s->info.first) {
+        rc = -1;
+    } else if (has_manifest &&
+               (strcmp(m->header, s->info.header) != 0 || m->first != s->info.first)) {
         snprintf(err, len,
                  "%s: its columns or trial range differ from this build's (%s): "
                  "start a new campaign",
-                 s->info.dir, first != s->info.first ? "first trial" : "trials.csv header");
+                 s->info.dir, m->first != s->info.first ? "first trial" : "trials.csv header");
+        rc = -1;
+    }
+    free(m);
+    return rc;
+}
+
+/* Takes the directory's lock (fcntl write lock on DIR/lock). */
+static int lock_dir(mc_store_t *s, char *err, size_t len)
+{
+    char path[640];
+    path_of(s, "lock", path, sizeof path);
+    s->lock_fd = open(path, O_RDWR | O_CREAT, 0666);
+    struct flock fl = {.l_type = F_WRLCK, .l_whence = SEEK_SET, .l_start = 0, .l_len = 0};
+    if (s->lock_fd < 0) {
+        snprintf(err, len, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    if (fcntl(s->lock_fd, F_SETLK, &fl) != 0) {
+        struct flock who = fl;
+        int pid = fcntl(s->lock_fd, F_GETLK, &who) == 0 ? (int)who.l_pid : 0;
+        snprintf(err, len, "%s: in use by another edl mc (pid %d)", s->info.dir, pid);
         return -1;
     }
     return 0;
@@ -258,12 +292,14 @@ int mc_store_open(mc_store_t *s, const mc_store_info_t *info, bool resume, char 
 {
     memset(s, 0, sizeof *s);
     s->info = *info;
-    s->csv_fd = s->traj_fd = -1;
+    s->lock_fd = s->csv_fd = s->traj_fd = -1;
     bool fresh = true;
-    if (make_dirs(info->dir, err, len) != 0 || check_existing(s, resume, &fresh, err, len) != 0) {
+    if (make_dirs(info->dir, err, len) != 0 || lock_dir(s, err, len) != 0 ||
+        check_existing(s, resume, &fresh, err, len) != 0) {
+        mc_store_close(s);
         return -1;
     }
-    if (open_files(s, fresh, err, len) != 0 || write_manifest(s, err, len) != 0) {
+    if (open_files(s, fresh, err, len) != 0 || mc_manifest_write(&s->info, err, len) != 0) {
         mc_store_close(s);
         return -1;
     }
@@ -295,5 +331,8 @@ void mc_store_close(mc_store_t *s)
     if (s->traj_fd >= 0) {
         close(s->traj_fd);
     }
-    s->csv_fd = s->traj_fd = -1;
+    if (s->lock_fd >= 0) {
+        close(s->lock_fd); /* releases the lock */
+    }
+    s->lock_fd = s->csv_fd = s->traj_fd = -1;
 }
