@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# The HTML reports (docs/reports.md) end to end: flies two small campaigns (8 MER-like
-# ballistic trials; 6 NPC landing trials, for the footprint) and one whose dispersed mass
-# makes some trials `error`, and two runs (mars_human_entry_to_touchdown: phases, reversals,
-# a gravity-turn burn; msl_npc_precision_landing: NPC), makes their reports with
+# The HTML reports (docs/reports.md) end to end: flies three small campaigns (8 MER-like
+# ballistic trials; 6 NPC landing trials, for the footprint; 6 Mars aerocapture trials) and one
+# whose dispersed mass makes some trials `error`, and three runs
+# (mars_human_entry_to_touchdown: phases, reversals, a gravity-turn burn;
+# msl_npc_precision_landing: NPC; mars_aerocapture: HYPAS), makes their reports with
 # tools/plot/mc_report.py and run_report.py, and opens each report.html in headless Chromium:
 # the page loads, writes no console message (it writes one per bad image, Chromium prints
 # them as CONSOLE lines), and every <img> decodes with bytes matching its SHA-256
@@ -50,17 +51,21 @@ fly mc_mer "$edl" mc "$src/scenarios/mer_ballistic.yaml" \
   --dispersions "$fixtures/report_mer_dispersions.yaml" --trials 8 --jobs 2 --out "$work/mc_mer" --quiet
 fly mc_msl "$edl" mc "$src/scenarios/msl_npc_precision_landing.yaml" \
   --dispersions "$fixtures/report_msl_dispersions.yaml" --trials 6 --jobs 2 --out "$work/mc_msl" --quiet
+fly mc_ac "$edl" mc "$src/scenarios/mars_aerocapture.yaml" \
+  --dispersions "$fixtures/report_aerocapture_dispersions.yaml" --trials 6 --jobs 2 --out "$work/mc_ac" --quiet
 fly mc_err "$edl" mc "$src/scenarios/mer_ballistic.yaml" \
   --dispersions "$fixtures/report_error_dispersions.yaml" --trials 4 --jobs 2 --out "$work/mc_err" --quiet
 fly run_human "$edl" run "$src/scenarios/mars_human_entry_to_touchdown.yaml" --transport inproc \
   --out "$work/run_human" --quiet
 fly run_npc "$edl" run "$src/scenarios/msl_npc_precision_landing.yaml" --transport inproc \
   --out "$work/run_npc" --quiet
+fly run_ac "$edl" run "$src/scenarios/mars_aerocapture.yaml" --transport inproc \
+  --out "$work/run_ac" --quiet
 
-for d in mc_mer mc_msl mc_err; do
+for d in mc_mer mc_msl mc_ac mc_err; do
   fly "mc_report $d" "$py" "$plot/mc_report.py" "$work/$d"
 done
-for d in run_human run_npc; do
+for d in run_human run_npc run_ac; do
   fly "run_report $d" "$py" "$plot/run_report.py" "$work/$d"
 done
 
@@ -85,7 +90,7 @@ has_figures() {
   expect "$(basename "$(dirname "$html")"): figures" "missing:$missing" [ -z "$missing" ]
 }
 n_img() { grep -o '<img ' "$1" | wc -l; }
-for d in mc_mer mc_msl mc_err run_human run_npc; do
+for d in mc_mer mc_msl mc_ac mc_err run_human run_npc run_ac; do
   html="$work/$d/report.html"
   [ -f "$html" ] || { check "$d: report.html" 1 "not written"; continue; }
   page_check "$html"
@@ -100,13 +105,22 @@ has_figures "$work/mc_mer/report.html" hist_peak_sensed_accel_g.png hist_peak_he
 has_figures "$work/mc_msl/report.html" footprint.png hist_target_miss_distance_m.png \
   envelope_alt_vel.png envelope_g_load.png
 has_figures "$work/run_human/report.html" trajectory.png bank.png engines.png guidance_theoretical.png
+has_figures "$work/mc_ac/report.html" aerocapture.png hist_aerocapture_dv_total_mps.png \
+  envelope_alt_vel.png envelope_g_load.png
 has_figures "$work/run_npc/report.html" trajectory.png bank.png guidance_npc.png
+has_figures "$work/run_ac/report.html" trajectory.png bank.png guidance_hypas.png
 n=$(n_img "$work/run_human/report.html")
 expect "run_human: 4 figures" "$n" [ "$n" -eq 4 ]
 n=$(n_img "$work/run_npc/report.html")
 expect "run_npc: 3 figures (no engines, no other mode)" "$n" [ "$n" -eq 3 ]
+n=$(n_img "$work/run_ac/report.html")
+expect "run_ac: 3 figures (no engines, no other mode)" "$n" [ "$n" -eq 3 ]
 refute "mc_mer: no footprint (no target columns)" "footprint drawn" \
   grep -q 'alt="footprint.png"' "$work/mc_mer/report.html"
+# the HYPAS apoapsis panel: the Keplerian apoapsis of the last state is summary.json's
+diff_m=$(grep -o 'orbit.apoapsis_alt_m by [-0-9.e+]* m' "$work/run_ac/report.html" | awk '{print $3}')
+expect "run_ac: osculating apoapsis at the stop within 1 m of summary.json" "difference '$diff_m'" \
+  "$py" -c "import sys; sys.exit(0 if abs(float(sys.argv[1])) < 1.0 else 1)" "${diff_m:-nan}"
 
 # the tables: header, inputs, criteria with their intervals, the error trials one row each
 "$py" - "$work" <<'PY'
@@ -117,7 +131,7 @@ def check(ok, what):
     if not ok:
         fails.append(what)
         print("FAIL: " + what)
-for d in ("mc_mer", "mc_msl", "mc_err"):
+for d in ("mc_mer", "mc_msl", "mc_ac", "mc_err"):
     c = json.load(open(f"{w}/{d}/campaign.json"))
     page = html.unescape(open(f"{w}/{d}/report.html", encoding="utf-8").read())
     check(c["campaign"]["config_hash"] in page, f"{d}: config hash in the header")
@@ -135,6 +149,10 @@ for d in ("mc_mer", "mc_msl", "mc_err"):
           f"campaign.json {t['failed'] + t['error']}")
 c = json.load(open(f"{w}/mc_err/campaign.json"))
 check(c["trials"]["error"] >= 1, "mc_err: the fixture makes at least one error trial")
+ac = json.load(open(f"{w}/mc_ac/campaign.json")).get("aerocapture", {})
+page = html.unescape(open(f"{w}/mc_ac/report.html", encoding="utf-8").read())
+check("capture_ci95" in ac and f"ΔV ≤ {ac.get('dv_budget_mps', 0):.4g} m/s" in page,
+      "mc_ac: capture and dV-budget fractions")
 fp = json.load(open(f"{w}/mc_msl/campaign.json")).get("footprint", {})
 check("ellipse_3sigma" in fp and "ellipse_99" in fp, "mc_msl: campaign.json footprint ellipses")
 sys.exit(1 if fails else 0)
