@@ -252,6 +252,8 @@ def fig_aerocapture(c, out):
     if not has_columns(c, "orbit.apoapsis_alt_m", "orbit.periapsis_alt_m"):
         return None
     apo, peri = values(c, "orbit.apoapsis_alt_m"), values(c, "orbit.periapsis_alt_m")
+    if not (np.isfinite(apo) & np.isfinite(peri)).any():
+        return None
     outcome = [r.get("aerocapture.outcome", "") for r in c["rows"] if r["status"] == "completed"]
     fig, ax = plt.subplots(figsize=(6.4, 5.0))
     for word in sorted(set(outcome)):
