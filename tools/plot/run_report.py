@@ -24,6 +24,8 @@ from edl_plots import axis_label, plt
 # HYPAS HP_AC_PHASE codes (docs/guidance/hypas.md#telemetry)
 HYPAS_PHASES = {0: "HYPAS entry", 1: "HYPAS capture", 2: "HYPAS exit"}
 HYPAS_COLOURS = {0: "#eeeeee", 1: "#fce5cd", 2: "#d9ead3"}
+FSW_PALETTE = (edl_plots.PHASE_NAMES, edl_plots.PHASE_COLOURS)  # names, colours of the codes
+HYPAS_PALETTE = (HYPAS_PHASES, HYPAS_COLOURS)
 # A guidance mode is flown when one of its telemetry columns is non-zero (docs/outputs.md:
 # the columns of a mode that is not flown are 0).
 MODE_PREFIXES = {"theoretical": "th_", "npc": "pc_", "hypas": "hp_"}
@@ -75,10 +77,6 @@ def fsw_phase_spans(fsw):
     return edl_plots.phase_spans(fsw["time_s"], phase)
 
 
-FSW_PALETTE = (edl_plots.PHASE_NAMES, edl_plots.PHASE_COLOURS)
-HYPAS_PALETTE = (HYPAS_PHASES, HYPAS_COLOURS)
-
-
 def shade(ax, spans, palette=FSW_PALETTE):
     """Shades phase spans on a time axis (the sequencer's phases unless told)."""
     edl_plots.shade_spans(ax, spans, palette[1])
@@ -86,7 +84,7 @@ def shade(ax, spans, palette=FSW_PALETTE):
 
 def panel_figure(title, panels, ncols=2, size=(11, 3.6), spans=(), palette=FSW_PALETTE):
     """A figure with one axis per panel function draw(ax), in rows of ncols, and the legend
-    of the phases shaded (spans) above them."""
+    of the phases shaded (spans) below them."""
     nrows = (len(panels) + ncols - 1) // ncols
     fig, axes = plt.subplots(nrows, ncols, figsize=(size[0], size[1] * nrows), squeeze=False)
     flat = axes.ravel()
