@@ -399,12 +399,15 @@ def success_rows(c):
     return rows
 
 
-def counts_rows(c):
-    rows = []
-    for name, s in (c["campaign"].get("metrics") or {}).items():
-        for word, n in (s.get("counts") or {}).items() if isinstance(s, dict) else ():
-            rows.append((name, word, n))
-    return rows
+def counts_rows(stats):
+    """(name, value, trials) of the text inputs or metrics ({"counts": {value: n}})."""
+    return [(name, word, n) for name, s in stats.items() if isinstance(s, dict)
+            for word, n in (s.get("counts") or {}).items()]
+
+
+def counts_table(stats, what):
+    rows = counts_rows(stats)
+    return edl_html.table((what, "value", "trials"), rows, (0, 1)) if rows else ""
 
 
 def aerocapture_rows(c):
@@ -472,7 +475,8 @@ def main():
         E.section("Campaign", E.table(("item", "value"), header_rows(c), (0, 1))),
         E.section("Dispersed inputs (campaign.json inputs, all trials)",
                   E.table(STATS_HEADERS, stats_rows(camp.get("inputs") or {}, c["inputs"]),
-                          (0, 1))),
+                          (0, 1)),
+                  counts_table(camp.get("inputs") or {}, "text input")),
         E.section("Success criteria (Clopper–Pearson 95 % intervals)",
                   E.table(("criterion", "successes/trials", "fraction", "95 % interval"),
                           success_rows(c), (0,)) if camp.get("success") else
@@ -481,9 +485,7 @@ def main():
                   E.note("Histograms of the metrics that vary; dotted p1, solid p50, dashed "
                          "p99 (campaign.json)." if metrics else "No default metric varies."),
                   E.table(STATS_HEADERS, stats_rows(camp.get("metrics") or {}, metrics), (0, 1)),
-                  figures_html(hists),
-                  E.table(("text metric", "value", "trials"), counts_rows(c), (0, 1))
-                  if counts_rows(c) else ""),
+                  figures_html(hists), counts_table(camp.get("metrics") or {}, "text metric")),
         E.section("Landing footprint", figures_html([footprint]),
                   E.table(("item", "value"), footprint_rows(c), (0,))) if footprint else "",
         E.section("Aerocapture", figures_html([aerocapture]),
