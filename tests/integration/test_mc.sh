@@ -19,7 +19,7 @@ disp=$src/tests/integration/fixtures/mc_mer.yaml
 n=24
 failed=0
 fail() { echo "FAIL: $*"; failed=1; }
-mc() { "$edl" mc "$scn" --dispersions "$disp" --trials $n --quiet "$@"; }
+mc() { "$edl" mc "$scn" --dispersions "$disp" --trials $n --quiet --no-report "$@"; }
 same() { # dir_a dir_b what
   for f in trials.csv traj.bin campaign.json; do
     cmp -s "$1/$f" "$2/$f" || fail "$3: $f differs from the 1-job campaign"
@@ -32,7 +32,7 @@ mc --jobs 2 --out "$work/two" >/dev/null || fail "2 jobs: exit $?"
 same "$work/one" "$work/two" "2 jobs"
 
 # kill -9 part-way, then resume
-"$edl" mc "$scn" --dispersions "$disp" --trials $n --quiet --jobs 2 --out "$work/kill" \
+"$edl" mc "$scn" --dispersions "$disp" --trials $n --quiet --no-report --jobs 2 --out "$work/kill" \
   >/dev/null 2>&1 &
 pid=$! # edl itself (a shell function in the background would be a subshell)
 for _ in $(seq 1 100); do
@@ -47,7 +47,7 @@ rows=$(($(wc -l <"$work/kill/trials.csv") - 1))
 mc --jobs 2 --out "$work/kill" >/dev/null 2>&1
 [ $? -eq 1 ] || fail "a second start without --resume must be refused (exit 1)"
 # a campaign folder is one process's at a time
-"$edl" mc "$scn" --dispersions "$disp" --trials $n --quiet --jobs 1 --out "$work/kill" --resume \
+"$edl" mc "$scn" --dispersions "$disp" --trials $n --quiet --no-report --jobs 1 --out "$work/kill" --resume \
   >/dev/null 2>&1 &
 pid=$!
 sleep 0.3
@@ -63,7 +63,7 @@ same "$work/one" "$work/kill" "kill -9 at $rows and --resume"
 for r in 0:10 10:17 17:$n; do
   mc --jobs 2 --trial-range $r --out "$work/shards/shard-${r%:*}" >/dev/null || fail "shard $r"
 done
-"$edl" mc --merge "$work/shards" >/dev/null || fail "merge: exit $?"
+"$edl" mc --merge "$work/shards" --no-report >/dev/null || fail "merge: exit $?"
 same "$work/one" "$work/shards" "3 shards merged"
 
 # MPI, 2 ranks

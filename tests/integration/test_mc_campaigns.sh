@@ -16,7 +16,7 @@ for pair in msl_npc_landing:msl_npc_precision_landing venus_hypas_aerocapture:ve
   name=${pair%%:*}
   scn=${pair##*:}
   "$edl" mc "$src/scenarios/$scn.yaml" --dispersions "$src/scenarios/campaigns/$name.yaml" \
-    --trials 4 --jobs 2 --out "$work/$name" --quiet >/dev/null || { echo "FAIL: $name: exit $?"; failed=1; continue; }
+    --trials 4 --jobs 2 --out "$work/$name" --quiet --no-report >/dev/null || { echo "FAIL: $name: exit $?"; failed=1; continue; }
   /usr/bin/python3 - "$work/$name/campaign.json" "$name" <<'PY' || failed=1
 import json, sys
 c, name = json.load(open(sys.argv[1])), sys.argv[2]

@@ -72,7 +72,7 @@ sinfo -h -o %t | grep -q idle || { echo "FAIL: the node never became idle"; sinf
 
 scn=$src/scenarios/mer_ballistic.yaml
 disp=$src/tests/integration/fixtures/mc_mer.yaml
-"$edl" mc "$scn" --dispersions "$disp" --trials 18 --jobs 1 --quiet --out "$work/one" >/dev/null ||
+"$edl" mc "$scn" --dispersions "$disp" --trials 18 --jobs 1 --quiet --no-report --out "$work/one" >/dev/null ||
   fail "one process: exit $?"
 "$edl" mc "$scn" --dispersions "$disp" --trials 18 --jobs 1 --emit-slurm --shards 3 \
   --out "$work/slurm_mc" >/dev/null || fail "--emit-slurm: exit $?"

@@ -2,9 +2,10 @@
 # The command-line programs: edl (driver) and edl-plant (the plant process of a DDS or CAN run).
 # edl-fsw is built by fsw/app. All three land in this build folder: edl starts the other two
 # from its own.
-add_executable(edl edl_main.c edl_atmos.c edl_aero.c edl_mc.c edl_mc_cli.c edl_mc_slurm.c edl_corridor.c
+add_executable(edl edl_main.c edl_atmos.c edl_aero.c edl_mc.c edl_mc_cli.c edl_mc_slurm.c edl_corridor.c edl_report.c
   two_process_run.c)
 target_link_libraries(edl PRIVATE edl_plant_run edl_mc)
+target_compile_definitions(edl PRIVATE EDL_PLOT_DIR="${CMAKE_SOURCE_DIR}/tools/plot")
 
 if(EDL_WITH_DDS OR EDL_WITH_CAN)
   add_executable(edl-plant edl_plant_main.c)

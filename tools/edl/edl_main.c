@@ -19,6 +19,7 @@
 #include "edl_aero.h"
 #include "edl_corridor.h"
 #include "edl_mc.h"
+#include "edl_report.h"
 #include "inproc_run.h"
 #include "cli_rt.h"
 #include "run_common.h"
@@ -42,6 +43,7 @@ static void usage(FILE *f)
           "       edl aero MODEL --mach M --alpha-deg A [...] | --info   (edl aero --help)\n"
           "       edl mc SCENARIO --dispersions FILE [--trials N] [...]  (edl mc --help)\n"
           "       edl corridor SCENARIO [--target-apoapsis-m X] [...]  (edl corridor --help)\n"
+          "       edl report DIR   (the HTML report of a run or a campaign)\n"
           "       edl --help | --version\n\n"
           "  run       fly the scenario: plant and flight software in lockstep, outputs\n"
           "            trajectory.csv, fsw.csv, summary.json in DIR (default out/<scenario>)\n"
@@ -168,6 +170,9 @@ int main(int argc, char **argv)
     }
     if (argc >= 2 && strcmp(argv[1], "corridor") == 0) {
         return edl_corridor_main(argc - 1, argv + 1, run_data_dir());
+    }
+    if (argc >= 2 && strcmp(argv[1], "report") == 0) {
+        return edl_report_main(argc - 1, argv + 1);
     }
     while ((c = getopt_long(argc, argv, "ho:qV", longopts, NULL)) != -1) {
         switch (c) {

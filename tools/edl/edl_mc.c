@@ -14,6 +14,7 @@
 
 #include "edl_mc_cli.h"
 #include "edl_mc_slurm.h"
+#include "edl_report.h"
 #include "inproc_run.h"
 #include "mc_campaign.h"
 #include "mc_merge.h"
@@ -83,8 +84,9 @@ static mc_status_t merge(edl_mc_cli_t *cli, mc_campaign_t *c, char *err, size_t 
         st = MC_FAILED;
     }
     if (st == MC_OK) {
-        printf("edl mc: %u trials merged in %s (trials.csv, campaign.json)\n", m->trials,
-               cli->merge_dir);
+        bool report = !cli->no_report && edl_report_write(cli->merge_dir, true) == 0;
+        printf("edl mc: %u trials merged in %s (trials.csv, campaign.json%s)\n", m->trials,
+               cli->merge_dir, report ? ", report.html" : "");
     }
     free(m);
     return st;
@@ -118,7 +120,10 @@ static mc_status_t dispatch(const edl_mc_cli_t *cli, mc_campaign_t *c, char *err
     }
     mc_status_t st = mc_campaign_run(c, err, len);
     if (st == MC_OK) {
-        printf("edl mc: %u trials in %s (trials.csv, campaign.json)\n", c->end - c->first, out_dir);
+        bool whole = c->first == 0u && c->end == c->trials; /* a shard waits for its merge */
+        bool report = whole && !cli->no_report && edl_report_write(out_dir, true) == 0;
+        printf("edl mc: %u trials in %s (trials.csv, campaign.json%s)\n", c->end - c->first,
+               out_dir, report ? ", report.html" : "");
     }
     return st;
 }

@@ -46,6 +46,7 @@ static void usage(FILE *f)
           "  --emit-slurm        write DIR/slurm/{trials,merge}.sbatch and submit.sh: a Slurm\n"
           "                      array of K shards (--shards, default 4), then the merge\n"
           "  --merge DIR         combine the shard folders below DIR into DIR's campaign\n"
+          "  --no-report         no DIR/report.html (figures) after the campaign\n"
           "Exit status: 0 success, 1 failed or interrupted, 2 bad input\n",
           f);
 }
@@ -88,9 +89,10 @@ static int parse(int argc, char **argv, edl_mc_cli_t *cli)
                                          {"emit-slurm", no_argument, NULL, 'E'},
                                          {"shards", required_argument, NULL, 'S'},
                                          {"merge", required_argument, NULL, 'M'},
+                                         {"no-report", no_argument, NULL, 'N'},
                                          {NULL, 0, NULL, 0}};
     optind = 1;
-    for (int c; (c = getopt_long(argc, argv, "d:n:s:j:o:rR:k:qhES:M:", opts, NULL)) != -1;) {
+    for (int c; (c = getopt_long(argc, argv, "d:n:s:j:o:rR:k:qhES:M:N", opts, NULL)) != -1;) {
         bool ok = true;
         mc_options_t *m = &cli->mc;
         switch (c) {
@@ -129,6 +131,9 @@ static int parse(int argc, char **argv, edl_mc_cli_t *cli)
             break;
         case 'M':
             cli->merge_dir = optarg;
+            break;
+        case 'N':
+            cli->no_report = true;
             break;
         case 'h':
             usage(stdout);

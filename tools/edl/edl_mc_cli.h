@@ -23,6 +23,7 @@ typedef struct {
     bool emit_slurm;
     uint32_t shards;
     const char *merge_dir;
+    bool no_report; /* --no-report: no report.html after the campaign */
 } edl_mc_cli_t;
 
 /* Parses argv (argv[0] the command's name), fills in the defaults and installs the SIGINT and
