@@ -5,7 +5,7 @@
 # embedded-safe part (fsw/lib, the table codec, the portable executive, the FSW side of the
 # lockstep protocol and the partition) with no libyaml, cJSON, threads, DDS or SocketCAN.
 cmake_minimum_required(VERSION 3.20)
-project(edl_hil VERSION 0.3.0 LANGUAGES C)
+project(edl_hil VERSION 0.4.0 LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
