@@ -79,8 +79,20 @@ geodesic_t range_inverse(const ellipsoid_t *e, double lat1_rad, double lon1_rad,
     return great_circle(e, lat1_rad, lon1_rad, lat2_rad, lon2_rad);
 }
 
+geodesic_t range_track(const ellipsoid_t *e, const geodetic_t *ref, const geodetic_t *target)
+{
+    return range_inverse(e, target->lat_rad, target->lon_rad, ref->lat_rad, ref->lon_rad);
+}
+
 range_split_t range_split(const ellipsoid_t *e, const geodetic_t *ref, const geodetic_t *target,
                           const geodetic_t *current)
+{
+    const geodesic_t track = range_track(e, ref, target);
+    return range_split_on(e, &track, target, current);
+}
+
+range_split_t range_split_on(const ellipsoid_t *e, const geodesic_t *track,
+                             const geodetic_t *target, const geodetic_t *current)
 {
     range_split_t r;
     geodesic_t to_target =
@@ -88,8 +100,7 @@ range_split_t range_split(const ellipsoid_t *e, const geodetic_t *ref, const geo
     /* Azimuths seen from the target: towards the current position and towards ref. */
     geodesic_t t_cur =
         range_inverse(e, target->lat_rad, target->lon_rad, current->lat_rad, current->lon_rad);
-    geodesic_t t_ref =
-        range_inverse(e, target->lat_rad, target->lon_rad, ref->lat_rad, ref->lon_rad);
+    const geodesic_t t_ref = *track;
     double rm = mean_radius(e);
     double d = to_target.distance_m / rm;
     double delta = t_cur.azimuth_rad - t_ref.azimuth_rad;

@@ -39,4 +39,11 @@ typedef struct {
 range_split_t range_split(const ellipsoid_t *e, const geodetic_t *ref, const geodetic_t *target,
                           const geodetic_t *current);
 
+/* The track of range_split as seen from the target (the geodesic target -> ref), for callers
+ * that split many positions about one track: range_split_on(e, &track, target, current) is
+ * range_split(e, ref, target, current), bit for bit, with one inverse problem fewer. */
+geodesic_t range_track(const ellipsoid_t *e, const geodetic_t *ref, const geodetic_t *target);
+range_split_t range_split_on(const ellipsoid_t *e, const geodesic_t *track,
+                             const geodetic_t *target, const geodetic_t *current);
+
 #endif

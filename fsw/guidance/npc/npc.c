@@ -175,6 +175,14 @@ static void rk4(const npc_config_t *c, npc_traj_t *x, double bank, double k_rho,
     *x = add_scaled(x, &s, h / 6.0);
 }
 
+/* Range to the target split about the track from the reference (the track solved once,
+ * when the reference was recorded). */
+static range_split_t split(const npc_state_t *st, const geodetic_t *here)
+{
+    return st->have_ref ? range_split_on(&st->ell, &st->track, &st->target, here)
+                        : range_split(&st->ell, &st->ref, &st->target, here);
+}
+
 /* Geodetic latitude of a surface point with the given geocentric latitude. */
 static double geodetic_from_geocentric(const npc_config_t *c, double lat_c)
 {
@@ -283,7 +291,7 @@ npc_prediction_t npc_predict(const npc_state_t *st, const npc_traj_t *x0, const 
     out.steps = n;
     out.time_s = (double)n * c->step_s; /* to the step that crossed the end */
     geodetic_t here = {geodetic_from_geocentric(c, x.lat_rad), x.lon_rad, 0.0};
-    range_split_t rs = range_split(&st->ell, &st->ref, &st->target, &here);
+    range_split_t rs = split(st, &here);
     out.downrange_m = rs.downrange_m;
     out.crossrange_m = rs.crossrange_m;
     out.miss_m = rs.downrange_m - c->eng_start_m;
@@ -423,7 +431,7 @@ static npc_prediction_t correct(npc_state_t *st, const npc_traj_t *x, npc_profil
 
 static void fill_ranges(const npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
 {
-    range_split_t rs = range_split(&st->ell, &st->ref, &st->target, &nav->geodetic);
+    range_split_t rs = split(st, &nav->geodetic);
     out->drange_m = rs.downrange_m;
     out->crange_m = rs.crossrange_m;
     out->trange_m = rs.total_range_m;
@@ -514,6 +522,7 @@ void npc_step(npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
     st->time_s += st->period_s;
     if (!st->have_ref) {
         st->ref = nav->geodetic;
+        st->track = range_track(&st->ell, &st->ref, &st->target);
         st->have_ref = true;
     }
     vec3_t v_air = frames_relative_velocity(nav->pos_pci_m, nav->vel_pci_mps, c->gomega_radps);
@@ -564,7 +573,7 @@ void npc_outer(const npc_state_t *st, const nav_state_t *nav, npc_output_t *out)
         !(st->slope_m_per_rad > 0.0)) {
         return;
     }
-    range_split_t rs = range_split(&st->ell, &st->ref, &st->target, &nav->geodetic);
+    range_split_t rs = split(st, &nav->geodetic);
     double e = npc_energy(c, nav->radius_m, nav->velocity_mps);
     double r_pred = st->hist_drange0_m - hist_dist_at(st, e);
     double err = rs.downrange_m - r_pred;

@@ -57,6 +57,7 @@
 #include "edl_blocks.h"
 #include "bank_controller.h"
 #include "nav.h"
+#include "range.h"
 
 #define NPC_DUST_K 0.02 /* scale-height inflation per unit dust optical depth */
 
@@ -104,6 +105,7 @@ typedef struct {
     double period_s;                  /* guidance period */
     bool have_ref;                    /* track reference recorded (first call) */
     geodetic_t ref;                   /* start of the downrange/crossrange track */
+    geodesic_t track;                 /* range_track(ref, target), once ref is set */
     geodetic_t target;                /* geodetic target on the ellipsoid */
     bank_controller_state_t bc;       /* the NPC's copy of the pseudo-controller */
     bank_controller_config_t bc_pred; /* controller model run inside the predictor */
