@@ -23,6 +23,7 @@
 #include <cjson/cJSON.h>
 
 #include "mc_metrics.h"
+#include "run_files.h"
 #include "scenario_yaml.h"
 
 #define FIELDS_MAX   (5 + MC_DISPERSIONS_MAX + MC_METRICS_MAX)
@@ -459,23 +460,6 @@ static void add_aerocapture(cJSON *root, const pass1_t *p, double budget)
     }
 }
 
-static int write_json(const char *dir, cJSON *root, char *err, size_t len)
-{
-    char path[640], tmp[660];
-    snprintf(path, sizeof path, "%s/campaign.json", dir);
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    char *text = cJSON_Print(root);
-    FILE *f = text != NULL ? fopen(tmp, "w") : NULL;
-    bool ok = f != NULL && fputs(text, f) >= 0 && fputc('\n', f) != EOF;
-    ok = (f != NULL && fclose(f) == 0) && ok && rename(tmp, path) == 0;
-    free(text);
-    if (!ok) {
-        snprintf(err, len, "%s: cannot write: %s", path, strerror(errno));
-        return -1;
-    }
-    return 0;
-}
-
 static int first_pass(pass1_t *p, const mc_stats_input_t *in, char *err, size_t len)
 {
     reader_t rd;
@@ -542,7 +526,9 @@ int mc_stats_write(const mc_stats_input_t *in, char *err, size_t len)
         add_success(root, &p, in->spec);
         add_footprint(root, &p);
         add_aerocapture(root, &p, in->spec->dv_budget_mps);
-        rc = rc == 0 ? write_json(in->dir, root, err, len) : rc;
+        char path[640];
+        snprintf(path, sizeof path, "%s/campaign.json", in->dir);
+        rc = rc == 0 ? run_json_write(path, root, err, len) : rc;
     } else if (rc == 0) {
         snprintf(err, len, "campaign statistics: out of memory");
         rc = -1;

@@ -19,6 +19,7 @@
 #include <dirent.h>
 
 #include "crc32.h"
+#include "run_files.h"
 
 #define MANIFEST_FORMAT 1
 
@@ -50,20 +51,11 @@ int mc_manifest_write(const mc_store_info_t *in, char *err, size_t len)
     cJSON_AddNumberToObject(m, "first", in->first);
     cJSON_AddNumberToObject(m, "end", in->end);
     cJSON_AddStringToObject(m, "header", in->header);
-    char *text = cJSON_Print(m);
-    cJSON_Delete(m);
-    char path[640], tmp[660];
+    char path[640];
     snprintf(path, sizeof path, "%s/manifest.json", in->dir);
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    FILE *f = text != NULL ? fopen(tmp, "w") : NULL;
-    bool ok = f != NULL && fputs(text, f) >= 0 && fputc('\n', f) != EOF;
-    ok = (f != NULL && fclose(f) == 0) && ok && rename(tmp, path) == 0;
-    free(text);
-    if (!ok) {
-        snprintf(err, len, "%s: cannot write: %s", path, strerror(errno));
-        return -1;
-    }
-    return 0;
+    int rc = run_json_write(path, m, err, len);
+    cJSON_Delete(m);
+    return rc;
 }
 
 static bool text_item(const cJSON *m, const char *key, char *dst, size_t n)

@@ -1,19 +1,19 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * summary.json writer (see run_summary.h). cJSON builds the document; the text goes to
- * summary.json.tmp first and is renamed into place, so a reader never sees half a file.
+ * summary.json writer (see run_summary.h). cJSON builds the document; run_json_write puts it
+ * in place atomically, so a reader never sees half a file.
  */
 #include "run_summary.h"
 
-#include "can_catalogue.h"
-#include "range.h"
-
-#include <cjson/cJSON.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
+
+#include <cjson/cJSON.h>
+
+#include "can_catalogue.h"
+#include "range.h"
+#include "run_files.h"
 
 static cJSON *sample_object(const traj_sample_t *s)
 {
@@ -296,24 +296,10 @@ cJSON *run_summary_json(const run_summary_t *s)
 
 int run_summary_write(const char *dir, const run_summary_t *s, char *err, size_t err_len)
 {
-    char path[640], tmp[660];
+    char path[640];
     snprintf(path, sizeof path, "%s/summary.json", dir);
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
     cJSON *root = run_summary_json(s);
-    char *text = cJSON_Print(root);
+    int rc = run_json_write(path, root, err, err_len);
     cJSON_Delete(root);
-    if (text == NULL) {
-        snprintf(err, err_len, "%s: out of memory building the summary", path);
-        return -1;
-    }
-    FILE *f = fopen(tmp, "w");
-    int ok = f != NULL && fputs(text, f) >= 0 && fputc('\n', f) != EOF;
-    ok = (f != NULL && fclose(f) == 0) && ok;
-    free(text);
-    if (!ok || rename(tmp, path) != 0) {
-        snprintf(err, err_len, "%s: cannot write: %s", path, strerror(errno));
-        (void)remove(tmp);
-        return -1;
-    }
-    return 0;
+    return rc;
 }

@@ -15,16 +15,7 @@
 
 #include "mc_runner.h"
 #include "run_common.h"
-
-/* Set by SIGINT/SIGTERM (the only state a signal handler may touch): trials in flight stop,
- * the campaign keeps what is whole and can be resumed. */
-static volatile sig_atomic_t interrupted;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    interrupted = 1;
-}
+#include "run_files.h"
 
 static void usage(FILE *f)
 {
@@ -174,12 +165,7 @@ int edl_mc_parse(int argc, char **argv, const char *data_dir, edl_mc_cli_t *cli)
     cli->mc.jobs = cli->mc.jobs > 0u ? cli->mc.jobs : cpus > 0 ? (uint32_t)cpus : 1u;
     cli->mc.data_dir = data_dir;
     cli->mc.progress = run_progress_wanted(cli->quiet);
-    cli->mc.interrupted = &interrupted;
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    cli->mc.interrupted = run_catch_interrupts();
     return 0;
 }
 
@@ -191,9 +177,4 @@ int edl_mc_report(mc_status_t st, const char *err)
         fputs("edl mc: nothing was run\n", stderr);
     }
     return st == MC_BAD_INPUT ? EXIT_BAD_INPUT : EXIT_RUN_FAILED;
-}
-
-const volatile sig_atomic_t *edl_mc_interrupted(void)
-{
-    return &interrupted;
 }

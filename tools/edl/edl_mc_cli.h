@@ -33,7 +33,4 @@ int edl_mc_parse(int argc, char **argv, const char *data_dir, edl_mc_cli_t *cli)
 /* Prints a failed campaign's messages; returns the exit status (1, or 2 for bad input). */
 int edl_mc_report(mc_status_t st, const char *err);
 
-/* The flag the signal handlers set. */
-const volatile sig_atomic_t *edl_mc_interrupted(void);
-
 #endif

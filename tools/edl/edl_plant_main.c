@@ -20,17 +20,8 @@
 #include "cli_bus.h"
 #include "cli_rt.h"
 #include "run_common.h"
+#include "run_files.h"
 #include "run_realtime.h"
-
-/* Set by SIGINT/SIGTERM: the only state a signal handler may touch (C11 7.14.1.1), so it is
- * a static; the run reads it through the pointer in its options. */
-static volatile sig_atomic_t interrupted;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    interrupted = 1;
-}
 
 static void usage(FILE *f)
 {
@@ -139,18 +130,14 @@ static int fly(const plant_cli_t *cli, const run_loaded_t *l, lockstep_rt_t *rt)
         fprintf(stderr, "edl-plant: %s\n", err);
         return EXIT_RUN_FAILED;
     }
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    const volatile sig_atomic_t *interrupted = run_catch_interrupts();
     run_files_t files;
     plant_run_options_t opt = {run_sink_files(&files, out_dir),
                                cli->bus.transport,
                                cli->run_id != 0u ? cli->run_id : run_new_id(),
                                cli->timing,
                                cli->progress || run_progress_wanted(cli->quiet),
-                               &interrupted,
+                               interrupted,
                                cli->rt.realtime ? rt : NULL};
     plant_result_t res;
     plant_run(&l->ps, bus, &opt, &res);
