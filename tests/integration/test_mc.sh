@@ -66,9 +66,13 @@ done
 "$edl" mc --merge "$work/shards" --no-report >/dev/null || fail "merge: exit $?"
 same "$work/one" "$work/shards" "3 shards merged"
 
-# MPI, 2 ranks
+# MPI, 2 ranks. Open MPI leaves about 120 kB allocated at MPI_Finalize, much of it in MCA
+# components it has already unloaded (LeakSanitizer sees "<unknown module>", so suppressions
+# cannot name them): leak detection is off for the ranks only. The campaign code they run is the
+# code edl mc runs above with leak detection on.
 if [ -n "$mpi_mc" ]; then
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
     mpirun --oversubscribe -n 2 "$mpi_mc" "$scn" --dispersions "$disp" --trials $n --jobs 1 \
     --quiet --out "$work/mpi" >/dev/null || fail "mpirun -n 2: exit $?"
   same "$work/one" "$work/mpi" "MPI, 2 ranks"

@@ -5,7 +5,7 @@
  * stride picks every other trial (an MPI rank's share), and a campaign of trials whose drawn
  * scenario is refused records them as errors and goes on.
  */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* nftw (mc_test_files.h) */
 
 #include <setjmp.h>
 #include <stdarg.h>

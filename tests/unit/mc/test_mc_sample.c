@@ -6,7 +6,7 @@
  * the properties that make campaigns reproducible: the same trial gives the same values, and
  * adding a dispersion leaves the others' values unchanged.
  */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* nftw (mc_test_files.h) */
 
 #include <math.h>
 #include <setjmp.h>

@@ -4,7 +4,7 @@
  * scenario, cumulative weights, the Cholesky factor of a covariance) and the exact message,
  * at its line and column, of each kind of bad input.
  */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* nftw (mc_test_files.h) */
 
 #include <math.h>
 #include <setjmp.h>

@@ -6,7 +6,7 @@
  * statistics over completed trials only, text counts, success fractions over all trials, the
  * footprint of four landing points whose covariance is known, and the aerocapture fractions.
  */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* nftw (mc_test_files.h) */
 
 #include <math.h>
 #include <setjmp.h>

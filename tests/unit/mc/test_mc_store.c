@@ -5,7 +5,7 @@
  * -9), so appending again gives the files an uninterrupted campaign would have; another
  * campaign, a campaign without --resume and a folder of other files are refused.
  */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* nftw (mc_test_files.h) */
 
 #include <fcntl.h>
 #include <setjmp.h>
