@@ -3,7 +3,10 @@
 # bottom up: fsw/lib, idl (generated messages and table blocks), rt, bus, fsw (partition, app),
 # plant (models, scenario, run), tools (executables only). EDL_FSW_ONLY builds just the
 # embedded-safe part (fsw/lib, the table codec, the portable executive, the FSW side of the
-# lockstep protocol and the partition) with no libyaml, cJSON, threads, DDS or SocketCAN.
+# lockstep protocol and the partition) with no libyaml, cJSON, threads, DDS or SocketCAN; with
+# EDL_FSW_APP it adds edl-fsw (a flight computer's FSW process). The cross-builds for a Cortex-M7
+# (the PIL image of fsw/app/m7) and an aarch64 Linux computer use cmake/toolchains
+# (docs/embedded.md).
 cmake_minimum_required(VERSION 3.20)
 project(edl_hil VERSION 0.3.0 LANGUAGES C)
 
@@ -15,13 +18,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(EDL_FSW_ONLY "Build only the embedded-safe FSW partition and what it needs" OFF)
+option(EDL_FSW_APP "With EDL_FSW_ONLY: also build edl-fsw (Cyclone DDS) for a flight computer" OFF)
 option(EDL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(EDL_SANITIZE_THREAD "Build with ThreadSanitizer (not with EDL_SANITIZE)" OFF)
 option(EDL_WITH_DDS "Build the Cyclone DDS transport (Debian: cyclonedds-dev, cyclonedds-tools)" ON)
 option(EDL_WITH_CAN "Build the SocketCAN transport (Linux; Debian: libsocketcan-dev)" ON)
+set(EDL_TARGET "host" CACHE STRING "flight target of this build: host, m7 or aarch64 (cmake/toolchains)")
 option(EDL_BUILD_TESTS "Build the cmocka unit and integration tests" ON)
 
-add_compile_options(-Wall -Wextra)
+# -ffp-contract=off: no fused multiply-add anywhere, so that a target with FMA instructions
+# rounds as the host does (ISO C mode already implies it for GCC; said here for every compiler).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+# A cross-build's processor flags (cmake/toolchains): on every target, whatever CMAKE_C_FLAGS says.
+add_compile_options(${EDL_TARGET_COMPILE_OPTIONS})
+add_link_options(${EDL_TARGET_LINK_OPTIONS})
 if(EDL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -39,17 +49,24 @@ endif()
 find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
 find_library(MATH_LIB m REQUIRED)
 
-if(NOT EDL_FSW_ONLY)
-  # Where the shipped data files live; EDL_DATA_DIR in the environment overrides it at run time.
-  add_compile_definitions(EDL_VERSION="${PROJECT_VERSION}"
-    EDL_DEFAULT_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+# The host parts of idl/, rt/ and bus/ (names, POSIX clock, bus API and backends): every build but
+# the FSW-only one without the app.
+if(EDL_FSW_ONLY AND NOT EDL_FSW_APP)
+  set(EDL_HOST_LIBS OFF)
+else()
+  set(EDL_HOST_LIBS ON)
+  add_compile_definitions(EDL_VERSION="${PROJECT_VERSION}")
   find_package(PkgConfig REQUIRED)
-  pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
-  pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
   find_package(Threads REQUIRED)
   if(EDL_WITH_DDS)
     find_package(CycloneDDS REQUIRED)
   endif()
+endif()
+if(NOT EDL_FSW_ONLY)
+  # Where the shipped data files live; EDL_DATA_DIR in the environment overrides it at run time.
+  add_compile_definitions(EDL_DEFAULT_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+  pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+  pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 endif()
 
 # Layers point down: a file including a header of a layer above it fails the build.

@@ -2,7 +2,7 @@
  *
  * The transport-neutral bus API: the only public face of bus/ (docs/style.md: the Cyclone DDS
  * layering). A bus endpoint sends and receives bus_msg_t with a timeout; backends (inproc, Cyclone
- * DDS, SocketCAN) live behind it privately. Every call returns a bus_status_t the caller checks.
+ * DDS, SocketCAN, serial line) live behind it privately. Every call returns a bus_status_t the caller checks.
  */
 #ifndef EDL_BUS_H
 #define EDL_BUS_H
@@ -12,6 +12,8 @@
 #include <stdint.h>
 
 #include "bus_msg.h"
+#include "can_codec.h"
+#include "slcan.h"
 
 typedef struct bus bus_t;
 
@@ -79,15 +81,7 @@ typedef struct {
     double data_bitrate_bps;    /* CAN FD data phase */
 } bus_can_options_t;
 
-typedef struct {
-    uint64_t frames;            /* frames taken into a transfer */
-    uint64_t transfers;         /* complete messages delivered */
-    uint64_t rejected_crc;      /* complete transfers whose CRC-32 did not match */
-    uint64_t rejected_sequence; /* frames out of order or of another transfer counter */
-    uint64_t rejected_length;   /* frames of the wrong length or index, or bad padding */
-    uint64_t unknown_id;        /* identifiers not in the catalogue for our peer */
-    uint64_t transfer_gaps;     /* a transfer counter skipped (a transfer lost before us) */
-} bus_can_rx_counters_t;
+typedef can_rx_counters_t bus_can_rx_counters_t; /* can_codec.h */
 
 typedef struct {
     uint64_t tx_frames[BUS_MSG_CHANNELS], rx_frames[BUS_MSG_CHANNELS]; /* per catalogue entry */
@@ -107,5 +101,27 @@ typedef struct {
 bus_status_t bus_can_open(const bus_can_options_t *opt, bus_t **out, char *err, size_t err_len);
 /* BUS_E_ARG if bus is not a CAN endpoint. */
 bus_status_t bus_can_get_stats(const bus_t *bus, bus_can_stats_t *stats);
+
+/* Serial-line transport: the CAN catalogue's classic frames (can_codec.h) in SLCAN lines
+ * (slcan.h), as through a USB-CAN adapter, on a serial device or pty (set to raw 8N1 at
+ * 115200 Bd) or a Unix socket (QEMU's socket chardev of an emulated UART; docs/embedded.md).
+ * At open it sends an adapter's start-up commands (C, S8: 1 Mbit/s, O); answers and "z"
+ * confirmations are taken and counted, not required. */
+typedef struct {
+    bus_role_t role;
+    const char *path;
+    int64_t connect_timeout_ns; /* a socket path that does not exist yet is retried this long */
+} bus_serial_options_t;
+
+typedef struct {
+    slcan_counters_t slcan; /* lines received: frames, commands, rejected */
+    can_rx_counters_t rx;   /* transfers: delivered and rejected */
+    uint64_t tx_frames, tx_bytes, rx_bytes;
+} bus_serial_stats_t;
+
+bus_status_t bus_serial_open(const bus_serial_options_t *opt, bus_t **out, char *err,
+                             size_t err_len);
+/* BUS_E_ARG if bus is not a serial endpoint. */
+bus_status_t bus_serial_get_stats(const bus_t *bus, bus_serial_stats_t *stats);
 
 #endif

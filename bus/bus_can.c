@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "can_codec.h"
+#include "can_log.h"
 #include "can_socket.h"
 
 #define ENOBUFS_RETRIES  2000 /* x 50 us: up to 100 ms for the queue to drain */

@@ -14,7 +14,8 @@
 #include <stdint.h>
 
 #include "bus_msg.h"
-#include "edl_host_desc.h"
+#include "edl_desc.h"
+#include "edl_msg_desc.h"
 
 #define CAN_ID_STRIDE   0x80u /* identifiers per message: at most 128 frames a transfer */
 #define CAN_PAYLOAD_MAX 1024u /* bytes of the largest message payload (checked below) */
@@ -27,7 +28,7 @@ _Static_assert((BUS_MSG_PACKED_MAX + 4u + 6u) / 7u <= CAN_ID_STRIDE,
                "a message needs more classic CAN frames than it has identifiers");
 
 /* One catalogue entry: a message and its sender, its base identifier and field list
- * (generated from idl/messages.toml, edl_host_desc.h). */
+ * (generated from idl/messages.toml, edl_msg_desc.h). */
 typedef edl_msg_info_t can_message_t;
 
 /* The catalogue, in priority (identifier) order; n set to its length. */

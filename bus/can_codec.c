@@ -1,13 +1,9 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * CAN transfer codec (see can_codec.h).
+ * CAN transfer codec (see can_codec.h). Embedded-safe: no heap, no stdio; the PIL target links it.
  */
 #include "can_codec.h"
 
-#include <inttypes.h>
-#include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "crc32.h"
@@ -158,84 +154,4 @@ int can_reassemble(can_reassembler_t *r, const can_wire_frame_t *f, bus_msg_t *o
     abandon(s);
     r->counters.transfers++;
     return 1;
-}
-
-double can_frame_bus_time_s(uint8_t len, bool fd, double nominal_bps, double data_bps)
-{
-    double n8 = 8.0 * len;
-    if (!fd) {
-        /* SOF..CRC (34 + 8n bits) stuffed every 4 bits at worst, + delimiters, ACK, EOF, IFS */
-        double bits = 44.0 + n8 + floor((33.0 + n8) / 4.0) + 3.0;
-        return bits / nominal_bps;
-    }
-    /* Arbitration (SOF, ID, RRS, IDE, FDF, res, BRS = 17 bits, 4 stuff bits) and the tail
-     * (CRC delimiter, ACK, ACK delimiter, EOF 7, IFS 3) at the nominal rate. */
-    double nominal_bits = 17.0 + 4.0 + 13.0;
-    double crc_bits = len > 16u ? 21.0 : 17.0;
-    double data_bits = 5.0 + n8 + floor((4.0 + n8) / 4.0) /* ESI, DLC, data, dynamic stuff */
-                       + 4.0 + crc_bits + ceil((4.0 + crc_bits) / 4.0); /* count, CRC, fixed */
-    return nominal_bits / nominal_bps + data_bits / data_bps;
-}
-
-int can_log_format(char *line, size_t cap, int64_t unix_ns, const char *ifname,
-                   const can_wire_frame_t *f)
-{
-    char hex[2 * CAN_FRAME_DATA_MAX + 1];
-    for (size_t i = 0u; i < f->len; i++) {
-        snprintf(&hex[2u * i], 3, "%02X", f->data[i]);
-    }
-    hex[2u * f->len] = '\0';
-    long long sec = (long long)(unix_ns / 1000000000LL);
-    long usec = (long)((unix_ns % 1000000000LL) / 1000LL);
-    if (f->fd) {
-        return snprintf(line, cap, "(%lld.%06ld) %s %03" PRIX32 "##%X%s", sec, usec, ifname,
-                        f->can_id, 1u /* bit-rate switch */, hex);
-    }
-    return snprintf(line, cap, "(%lld.%06ld) %s %03" PRIX32 "#%s", sec, usec, ifname, f->can_id,
-                    hex);
-}
-
-static int hex_nibble(char c)
-{
-    if (c >= '0' && c <= '9') {
-        return c - '0';
-    }
-    if (c >= 'A' && c <= 'F') {
-        return c - 'A' + 10;
-    }
-    if (c >= 'a' && c <= 'f') {
-        return c - 'a' + 10;
-    }
-    return -1;
-}
-
-int can_log_parse(const char *line, can_wire_frame_t *f)
-{
-    memset(f, 0, sizeof *f);
-    const char *p = strchr(line, ')');
-    p = p != NULL ? strchr(p + 2, ' ') : NULL; /* after "(time) ifname" */
-    if (p == NULL) {
-        return -1;
-    }
-    char *end = NULL;
-    unsigned long id = strtoul(p + 1, &end, 16);
-    if (end == p + 1 || *end != '#' || id > 0x7FFu) {
-        return -1;
-    }
-    f->can_id = (uint32_t)id;
-    p = end + 1;
-    if (*p == '#') {
-        f->fd = true;
-        if (hex_nibble(p[1]) < 0) {
-            return -1;
-        }
-        p += 2;
-    }
-    size_t n = 0u;
-    while (hex_nibble(p[0]) >= 0 && hex_nibble(p[1]) >= 0 && n < CAN_FRAME_DATA_MAX) {
-        f->data[n++] = (uint8_t)(hex_nibble(p[0]) << 4 | hex_nibble(p[1]));
-        p += 2;
-    }
-    f->len = (uint8_t)n;
-    return (*p == '\0' || *p == '\n' || *p == '\r') && (f->fd || n <= 8u) ? 0 : -1;
 }

@@ -1,9 +1,9 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * CAN transfers of bus messages, without sockets (testable anywhere): segmentation of a
- * message into CAN FD (64-byte) or classic (8-byte) frames, the receiving side's reassembly
- * with its checks and reject counters, the worst-case time a frame occupies the bus, and the
- * candump -L log line format.
+ * CAN transfers of bus messages, without sockets (testable anywhere, embedded-safe: the PIL
+ * target uses it over its serial line): segmentation of a message into CAN FD (64-byte) or
+ * classic (8-byte) frames and the receiving side's reassembly with its checks and reject
+ * counters. The bus time of a frame and the candump -L log lines are in can_log.h.
  *
  * Frame i of a transfer has identifier base_id + i (can_catalogue.h); data byte 0 is the
  * per-message transfer counter (mod 256), the rest carries payload then CRC-32 (little-endian)
@@ -18,7 +18,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "bus.h"
+#include "bus_msg.h"
 #include "can_catalogue.h"
 
 #define CAN_FRAME_DATA_MAX 64u
@@ -38,7 +38,15 @@ size_t can_transfer_frames(const can_message_t *m, bool fd, uint8_t *last_len);
 size_t can_segment(const can_message_t *m, const bus_msg_t *msg, bool fd, uint8_t counter,
                    can_wire_frame_t *frames, size_t cap);
 
-typedef bus_can_rx_counters_t can_rx_counters_t; /* see bus.h */
+typedef struct {
+    uint64_t frames;            /* frames taken into a transfer */
+    uint64_t transfers;         /* complete messages delivered */
+    uint64_t rejected_crc;      /* complete transfers whose CRC-32 did not match */
+    uint64_t rejected_sequence; /* frames out of order or of another transfer counter */
+    uint64_t rejected_length;   /* frames of the wrong length or index, or bad padding */
+    uint64_t unknown_id;        /* identifiers not in the catalogue for our peer */
+    uint64_t transfer_gaps;     /* a transfer counter skipped (a transfer lost before us) */
+} can_rx_counters_t;
 
 typedef struct {
     bool active;
@@ -62,19 +70,5 @@ void can_reassembler_init(can_reassembler_t *r, bus_role_t peer, bool fd);
 /* Takes one received frame. 1: *out holds a complete, CRC-checked message; 0: nothing yet
  * (or the frame was rejected and counted). */
 int can_reassemble(can_reassembler_t *r, const can_wire_frame_t *f, bus_msg_t *out);
-
-/* Worst-case time (s) a data frame of len bytes occupies the bus: 11-bit identifier, maximal
- * bit stuffing, 3-bit intermission. Classic at nominal_bps; FD with bit-rate switch:
- * arbitration and end of frame at nominal_bps, data phase at data_bps (ISO 11898-1:2015
- * frame layout, CRC-17/21 with fixed stuff bits). */
-double can_frame_bus_time_s(uint8_t len, bool fd, double nominal_bps, double data_bps);
-
-/* "(sec.usec) IF ID#DATA" (classic) or "(sec.usec) IF ID##FDATA" (FD, flags nibble F) as
- * candump -L writes; returns the line length (without a newline). */
-int can_log_format(char *line, size_t cap, int64_t unix_ns, const char *ifname,
-                   const can_wire_frame_t *f);
-
-/* Parses such a line; 0 ok, -1 if it is not one. */
-int can_log_parse(const char *line, can_wire_frame_t *f);
 
 #endif

@@ -11,13 +11,16 @@
 #include <string.h>
 
 const char CLI_BUS_USAGE[] =
-    "  --transport NAME       dds (default) or can\n"
+    "  --transport NAME       dds (default), can or serial\n"
     "  --domain N             DDS domain id (default: $EDL_DDS_DOMAIN, else 0)\n"
     "  --can-if IF            CAN interface (default vcan0)\n"
     "  --can-classic          classic 8-byte CAN frames instead of CAN FD\n"
     "  --can-log FILE         log every frame in candump -L format (replay with canplayer)\n"
     "  --can-bitrate BPS      nominal bit rate for the bus-load figures (default 1000000)\n"
-    "  --can-data-bitrate BPS CAN FD data-phase bit rate (default 5000000)\n";
+    "  --can-data-bitrate BPS CAN FD data-phase bit rate (default 5000000)\n"
+    "  --serial PATH          serial transport: SLCAN on a tty, pty or Unix socket (QEMU)\n";
+
+#define SERIAL_CONNECT_TIMEOUT_NS 30000000000LL /* for an emulator's socket to appear */
 
 void cli_bus_defaults(cli_bus_t *b, const char *transport)
 {
@@ -62,6 +65,9 @@ int cli_bus_option(cli_bus_t *b, int code, const char *arg, char *err, size_t er
     case CLI_OPT_CAN_BITRATE:
         b->bitrate_arg = arg;
         return parse_bps("--can-bitrate", arg, &b->can_bitrate_bps, err, err_len);
+    case CLI_OPT_SERIAL:
+        b->serial_path = arg;
+        return 1;
     case CLI_OPT_CAN_DATA_BITRATE:
         b->data_bitrate_arg = arg;
         return parse_bps("--can-data-bitrate", arg, &b->can_data_bitrate_bps, err, err_len);
@@ -73,16 +79,22 @@ int cli_bus_option(cli_bus_t *b, int code, const char *arg, char *err, size_t er
 int cli_bus_finish(cli_bus_t *b, char *err, size_t err_len)
 {
     bool dds = strcmp(b->transport, "dds") == 0, can = strcmp(b->transport, "can") == 0;
-    if (!dds && !can) {
-        snprintf(err, err_len, "--transport %s: unknown (dds or can)", b->transport);
+    bool serial = strcmp(b->transport, "serial") == 0;
+    if (!dds && !can && !serial) {
+        snprintf(err, err_len, "--transport %s: unknown (dds, can or serial)", b->transport);
         return -1;
     }
-    if (dds && (b->can_log != NULL || b->can_classic)) {
+    if (!can && (b->can_log != NULL || b->can_classic)) {
         snprintf(err, err_len, "--can-log and --can-classic need --transport can");
         return -1;
     }
-    if (can && b->domain_arg != NULL) {
-        snprintf(err, err_len, "--domain is a DDS option; CAN runs use --can-if");
+    if (!dds && b->domain_arg != NULL) {
+        snprintf(err, err_len, "--domain is a DDS option; CAN runs use --can-if, serial --serial");
+        return -1;
+    }
+    if (serial != (b->serial_path != NULL)) {
+        snprintf(err, err_len, serial ? "--transport serial needs --serial PATH"
+                                      : "--serial PATH needs --transport serial");
         return -1;
     }
     return dds ? bus_dds_choose_domain(b->domain_arg, &b->domain_id, err, err_len) : 0;
@@ -90,6 +102,10 @@ int cli_bus_finish(cli_bus_t *b, char *err, size_t err_len)
 
 int cli_bus_open(const cli_bus_t *b, bus_role_t role, bus_t **bus, char *err, size_t err_len)
 {
+    if (strcmp(b->transport, "serial") == 0) {
+        bus_serial_options_t o = {role, b->serial_path, SERIAL_CONNECT_TIMEOUT_NS};
+        return bus_serial_open(&o, bus, err, err_len) == BUS_OK ? 0 : -1;
+    }
     if (strcmp(b->transport, "can") == 0) {
         bus_can_options_t o = {role,       b->can_if,          b->can_classic,
                                b->can_log, b->can_bitrate_bps, b->can_data_bitrate_bps};
@@ -103,6 +119,8 @@ void cli_bus_describe(const cli_bus_t *b, char *text, size_t len)
 {
     if (strcmp(b->transport, "can") == 0) {
         snprintf(text, len, "can %s (%s)", b->can_if, b->can_classic ? "classic CAN" : "CAN FD");
+    } else if (strcmp(b->transport, "serial") == 0) {
+        snprintf(text, len, "serial %s (SLCAN)", b->serial_path);
     } else {
         snprintf(text, len, "dds domain %u", b->domain_id);
     }
@@ -116,6 +134,11 @@ int cli_bus_args(const cli_bus_t *b, bool with_log, char **argv, int argc, char 
         snprintf(storage[0], 32, "%u", b->domain_id);
         argv[argc++] = "--domain";
         argv[argc++] = storage[0];
+        return argc;
+    }
+    if (strcmp(b->transport, "serial") == 0) {
+        argv[argc++] = "--serial";
+        argv[argc++] = (char *)b->serial_path;
         return argc;
     }
     argv[argc++] = "--can-if";

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * The bus options shared by edl, edl-plant and edl-fsw (--transport, --domain, --can-*):
+ * The bus options shared by edl, edl-plant and edl-fsw (--transport, --domain, --can-*, --serial):
  * their getopt table entries, parsing with checked values, the usage text, opening the chosen
  * transport for a role, and the argument list edl hands on to its two processes.
  */
@@ -20,7 +20,8 @@ enum {
     CLI_OPT_CAN_CLASSIC,
     CLI_OPT_CAN_LOG,
     CLI_OPT_CAN_BITRATE,
-    CLI_OPT_CAN_DATA_BITRATE
+    CLI_OPT_CAN_DATA_BITRATE,
+    CLI_OPT_SERIAL
 };
 
 /* Entries for a program's getopt_long table. */
@@ -31,6 +32,7 @@ enum {
         {"can-classic", no_argument, NULL, CLI_OPT_CAN_CLASSIC},                                   \
         {"can-log", required_argument, NULL, CLI_OPT_CAN_LOG},                                     \
         {"can-bitrate", required_argument, NULL, CLI_OPT_CAN_BITRATE},                             \
+        {"serial", required_argument, NULL, CLI_OPT_SERIAL},                                       \
     {                                                                                              \
         "can-data-bitrate", required_argument, NULL, CLI_OPT_CAN_DATA_BITRATE                      \
     }
@@ -39,8 +41,9 @@ enum {
 extern const char CLI_BUS_USAGE[];
 
 typedef struct {
-    const char *transport; /* "dds" or "can" */
+    const char *transport; /* "dds", "can" or "serial" */
     const char *domain_arg, *can_if, *can_log, *bitrate_arg, *data_bitrate_arg;
+    const char *serial_path; /* --serial: tty, pty or Unix socket */
     bool can_classic;
     uint32_t domain_id;
     double can_bitrate_bps, can_data_bitrate_bps;
@@ -57,7 +60,7 @@ int cli_bus_finish(cli_bus_t *b, char *err, size_t err_len);
 /* Opens the transport for role; 0 ok, -1 with err. */
 int cli_bus_open(const cli_bus_t *b, bus_role_t role, bus_t **bus, char *err, size_t err_len);
 
-/* "dds domain 7" / "can vcan0 (CAN FD)": for messages. */
+/* "dds domain 7" / "can vcan0 (CAN FD)" / "serial PATH (SLCAN)": for messages. */
 void cli_bus_describe(const cli_bus_t *b, char *text, size_t len);
 
 /* Appends the options that reproduce b to argv (for a child process); with_log adds

@@ -27,6 +27,4 @@ target_include_directories(edl_fsw PUBLIC
 target_link_libraries(edl_fsw PUBLIC edl_idl_core edl_fswlib ${MATH_LIB})
 add_dependencies(edl_fsw edl_generated)
 
-if(NOT EDL_FSW_ONLY)
-  add_subdirectory(app)
-endif()
+add_subdirectory(app)

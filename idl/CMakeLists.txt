@@ -3,9 +3,9 @@
 # reads messages.toml, fsw/core/core.toml and the module descriptions of fsw/modules.cmake and
 # writes, into the build tree: the C structs and block descriptors (gen/idl), the partition's
 # slot dispatch (gen/fsw), the DDS IDL, and the ICD tables (gen/docs; docs/generated/ holds the
-# committed copy, checked by a test). Two libraries: edl_idl_core (the table codec and the block
-# descriptors: embedded-safe, in the FSW-only build) and edl_idl_host (names, scenario keys,
-# fsw.csv columns, message field lists), plus edl_idl (Cyclone DDS types) with DDS.
+# committed copy, checked by a test). Two libraries: edl_idl_core (the table codec, the block
+# descriptors and the message field lists: embedded-safe, in the FSW-only build) and edl_idl_host
+# (names, scenario keys, fsw.csv columns), plus edl_idl (Cyclone DDS types) with DDS.
 include(${CMAKE_SOURCE_DIR}/fsw/modules.cmake)
 set(EDL_GEN_DIR ${CMAKE_BINARY_DIR}/gen CACHE INTERNAL "generated sources")
 set(gen_args --messages ${CMAKE_CURRENT_SOURCE_DIR}/messages.toml
@@ -20,7 +20,8 @@ list(APPEND gen_args --idl-dir ${EDL_GEN_DIR}/idl --fsw-dir ${EDL_GEN_DIR}/fsw
   --docs-dir ${EDL_GEN_DIR}/docs)
 set(gen_outputs
   ${EDL_GEN_DIR}/idl/edl_msg.h ${EDL_GEN_DIR}/idl/edl_blocks.h ${EDL_GEN_DIR}/idl/edl_table_desc.c
-  ${EDL_GEN_DIR}/idl/edl_host_desc.c ${EDL_GEN_DIR}/idl/edl_host_ids.h ${EDL_GEN_DIR}/idl/edl.idl ${EDL_GEN_DIR}/idl/edl_dds_map.h
+  ${EDL_GEN_DIR}/idl/edl_host_desc.c ${EDL_GEN_DIR}/idl/edl_msg_desc.c
+  ${EDL_GEN_DIR}/idl/edl_host_ids.h ${EDL_GEN_DIR}/idl/edl.idl ${EDL_GEN_DIR}/idl/edl_dds_map.h
   ${EDL_GEN_DIR}/fsw/fsw_modules.h ${EDL_GEN_DIR}/fsw/fsw_modules.c
   ${EDL_GEN_DIR}/docs/icd-messages.md ${EDL_GEN_DIR}/docs/icd-blocks.md
   ${EDL_GEN_DIR}/docs/telemetry.md)
@@ -37,17 +38,18 @@ add_custom_command(OUTPUT ${gen_outputs}
   COMMENT "Generating messages, table blocks and dispatch from the descriptions")
 add_custom_target(edl_generated DEPENDS ${gen_outputs})
 
-add_library(edl_idl_core STATIC edl_table.c ${EDL_GEN_DIR}/idl/edl_table_desc.c)
+add_library(edl_idl_core STATIC edl_table.c ${EDL_GEN_DIR}/idl/edl_table_desc.c
+  ${EDL_GEN_DIR}/idl/edl_msg_desc.c)
 target_include_directories(edl_idl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${EDL_GEN_DIR}/idl)
 target_link_libraries(edl_idl_core PUBLIC edl_fswlib ${MATH_LIB})
 add_dependencies(edl_idl_core edl_generated)
 
-if(NOT EDL_FSW_ONLY)
+if(EDL_HOST_LIBS)
   add_library(edl_idl_host STATIC ${EDL_GEN_DIR}/idl/edl_host_desc.c)
   target_link_libraries(edl_idl_host PUBLIC edl_idl_core)
 endif()
 
-if(EDL_WITH_DDS AND NOT EDL_FSW_ONLY)
+if(EDL_WITH_DDS AND EDL_HOST_LIBS)
   # idlc_generate gives an INTERFACE target carrying the generated .c, which every consumer
   # would compile again; it is wrapped once here in a STATIC library.
   idlc_generate(TARGET edl_idl_gen FILES ${EDL_GEN_DIR}/idl/edl.idl

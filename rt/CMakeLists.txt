@@ -6,7 +6,7 @@ add_library(edl_rt_core STATIC timing_hist.c rt_clock.c rt_exec.c)
 target_include_directories(edl_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edl_rt_core PUBLIC ${MATH_LIB})
 
-if(NOT EDL_FSW_ONLY)
+if(EDL_HOST_LIBS)
   add_library(edl_rt STATIC rt_clock_posix.c rt_knobs.c rt_report.c cli_args.c cli_rt.c)
   target_link_libraries(edl_rt PUBLIC edl_rt_core)
 endif()

@@ -1,10 +1,9 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * edl-fsw: the flight-software process. Opens the bus (Cyclone DDS or SocketCAN), waits for a
- * plant,
- * answers its Hello, takes the configuration table over the bus (it reads no files), then
- * serves one Sensors -> Commands frame at a time until Stop (docs/design.md §3). Started by
- * `edl run`, or by hand on another machine for a hardware-in-the-loop set-up (docs/transports.md).
+ * edl-fsw: the flight-software process. Opens the bus (Cyclone DDS, SocketCAN or a serial line),
+ * waits for a plant, answers its Hello, takes the configuration table over the bus (it reads no
+ * files), then serves one Sensors -> Commands frame at a time until Stop (docs/design.md §3).
+ * Started by `edl run`, or by hand on another machine for a hardware-in-the-loop set-up (docs/transports.md).
  * Exit status: 0 after a completed run, 1 when the run failed or the plant went silent,
  * 2 on bad usage.
  */
@@ -24,8 +23,9 @@
 
 static void usage(FILE *f)
 {
-    fputs("usage: edl-fsw [--transport dds|can] [--domain N] [--can-if IF] [--can-classic]\n"
-          "               [--run-id N] [--startup-timeout S] [--frame-timeout S] [--quiet]\n"
+    fputs("usage: edl-fsw [--transport dds|can|serial] [--domain N] [--can-if IF] [--can-classic]\n"
+          "               [--serial PATH] [--run-id N] [--startup-timeout S]\n"
+          "               [--frame-timeout S] [--quiet]\n"
           "               [--realtime [--rt-priority P] [--rt-cpu N] [--rt-catch-up N]\n"
           "               [--rt-strict] [--timing-json FILE]]\n\n",
           f);
@@ -169,6 +169,8 @@ int main(int argc, char **argv)
     }
     bus_can_stats_t can;
     bool have_can = bus_can_get_stats(bus, &can) == BUS_OK;
+    bus_serial_stats_t ser;
+    bool have_serial = bus_serial_get_stats(bus, &ser) == BUS_OK;
     bus_close(bus);
     if (res.exit_code != 0 || !cli.quiet) {
         fprintf(stderr,
@@ -186,6 +188,16 @@ int main(int argc, char **argv)
                 (unsigned long long)can.rx.transfers, (unsigned long long)can.rx.rejected_crc,
                 (unsigned long long)can.rx.rejected_sequence,
                 (unsigned long long)can.rx.rejected_length, (unsigned long long)can.error_frames);
+    }
+    if (have_serial && (res.exit_code != 0 || !cli.quiet)) {
+        fprintf(stderr,
+                "edl-fsw: serial: %llu transfers received; rejected %llu malformed and %llu "
+                "overlong lines, %llu CRC, %llu sequence, %llu length\n",
+                (unsigned long long)ser.rx.transfers,
+                (unsigned long long)ser.slcan.rejected_syntax,
+                (unsigned long long)ser.slcan.rejected_long, (unsigned long long)ser.rx.rejected_crc,
+                (unsigned long long)ser.rx.rejected_sequence,
+                (unsigned long long)ser.rx.rejected_length);
     }
     return res.exit_code == 0 ? 0 : 1;
 }

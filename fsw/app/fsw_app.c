@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * FSW application loop (see fsw_app.h). The protocol is bus/lockstep_fsw.c, the partition
- * fsw/core/fsw_partition.c; this file joins them to a bus endpoint and its timeouts.
+ * behind it fsw_node.c; this file joins them to a bus endpoint and its timeouts.
  */
 #include "fsw_app.h"
 
@@ -10,46 +10,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Decodes and checks the table, starts the partition and its rate groups on the sim clock. */
-static fsw_table_status_t configure(void *ctx, const uint8_t *image, uint32_t len)
-{
-    fsw_app_t *app = ctx;
-    fsw_table_status_t s = fsw_table_decode(image, len, &app->table);
-    if (s.code == FSW_TABLE_OK) {
-        s = fsw_table_check(&app->table);
-    }
-    if (s.code == FSW_TABLE_OK && fsw_init(&app->partition, &app->table) != FSW_OK) {
-        s = fsw_table_status(FSW_TABLE_E_START);
-    }
-    rt_clock_t sim = rt_sim_clock(&app->sim_clock);
-    if (s.code == FSW_TABLE_OK && fsw_exec_init(&app->exec, &sim, &app->exec_io, &app->partition,
-                                                RT_POLICY_SKIP, 0u, NULL) != 0) {
-        s = fsw_table_status(FSW_TABLE_E_START);
-    }
-    return s;
-}
-
-/* Lockstep: the Sensors drive the sim clock and name the frame the executive runs. */
-static bool run_frame(void *ctx, uint32_t seq, const fsw_sensors_t *sensors, fsw_commands_t *cmd,
-                      fsw_telemetry_t *tlm)
-{
-    fsw_app_t *app = ctx;
-    app->exec_io.sensors = *sensors;
-    rt_sim_clock_set_frame(&app->sim_clock, seq, app->exec.period_ns);
-    rt_exec_run_frame(&app->exec, seq);
-    *cmd = app->exec_io.commands;
-    if (app->exec_io.telemetry_due) {
-        *tlm = app->exec_io.telemetry;
-    }
-    return app->exec_io.telemetry_due;
-}
-
 void fsw_app_init(fsw_app_t *app, bus_t *bus, uint32_t run_id, fsw_app_result_t *res)
 {
     memset(app, 0, sizeof *app);
     memset(res, 0, sizeof *res);
     app->bus = bus;
-    lockstep_fsw_hooks_t hooks = {configure, run_frame, app};
+    lockstep_fsw_hooks_t hooks = fsw_node_hooks(&app->node);
     lockstep_fsw_init(&app->core, run_id, &hooks);
     res->exit_code = 1;
 }

@@ -1,9 +1,9 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
  * The FSW application layer (the only part of fsw/ that touches the OS and the bus): the
- * FSW side of the lockstep protocol (bus/lockstep_fsw.h) on a bus endpoint, with the
- * partition behind it: the table it assembles is decoded and checked here and starts the
- * partition's rate groups; each Sensors(k) runs one base frame (docs/design.md §3). A re-sent
+ * FSW side of the lockstep protocol (bus/lockstep_fsw.h) on a bus endpoint, with the node
+ * behind it (fsw_node.h: the table it assembles is decoded and checked and starts the
+ * partition's rate groups; each Sensors(k) runs one base frame; docs/design.md §3). A re-sent
  * Sensors(k) gets the cached Commands(k): the partition never steps a frame twice.
  */
 #ifndef EDL_FSW_APP_H
@@ -13,8 +13,7 @@
 #include <stdint.h>
 
 #include "bus.h"
-#include "fsw_exec.h"
-#include "fsw_partition.h"
+#include "fsw_node.h"
 #include "lockstep_fsw.h"
 
 typedef struct {
@@ -31,16 +30,12 @@ typedef struct {
     char message[256]; /* why it ended */
 } fsw_app_result_t;
 
-/* The app's state: the protocol (bus/lockstep_fsw.h), the partition and its executive. */
+/* The app's state: the protocol (bus/lockstep_fsw.h) and the node behind it (fsw_node.h). */
 typedef struct {
     bus_t *bus;
     lockstep_fsw_t core; /* Hello, table, frames, re-sends, Stop */
-    fsw_table_t table;   /* the last table decoded */
-    fsw_partition_t partition;
-    rt_exec_t exec;           /* the partition's rate groups (fsw_exec.h) */
-    rt_sim_clock_t sim_clock; /* lockstep: set from each Sensors' frame */
-    fsw_exec_io_t exec_io;
-    bool done; /* Stop received or a failure: res says which */
+    fsw_node_t node;     /* the table, the partition and its executive */
+    bool done;           /* Stop received or a failure: res says which */
 } fsw_app_t;
 
 typedef enum {

@@ -47,7 +47,7 @@ static void job_bus_in(void *ctx, uint32_t frame)
         }
     }
     uint32_t seq = rt->newest.header.seq;
-    int64_t now = app->exec.clock.now_ns(app->exec.clock.ctx);
+    int64_t now = app->node.exec.clock.now_ns(app->node.exec.clock.ctx);
     if (rt->have_used && seq == rt->used_seq) {
         rt->counters.stale++;
         if (now - rt->last_fresh_ns > rt->frame_timeout_ns && !rt->done) {
@@ -61,7 +61,7 @@ static void job_bus_in(void *ctx, uint32_t frame)
     rt->counters.late += seq < frame ? 1u : 0u;
     rt->used_seq = seq;
     rt->have_used = true;
-    app->exec_io.sensors = rt->newest.body.sensors;
+    app->node.exec_io.sensors = rt->newest.body.sensors;
 }
 
 static void job_bus_out(void *ctx, uint32_t frame)
@@ -76,15 +76,15 @@ static void job_bus_out(void *ctx, uint32_t frame)
     memset(&m, 0, sizeof m);
     m.header = rt->newest.header;
     bus_status_t st = BUS_OK;
-    if (app->exec_io.telemetry_due) {
+    if (app->node.exec_io.telemetry_due) {
         m.type = BUS_MSG_TELEMETRY;
-        m.body.telemetry = app->exec_io.telemetry;
+        m.body.telemetry = app->node.exec_io.telemetry;
         st = bus_send(app->bus, &m);
         memset(&m.body, 0, sizeof m.body);
     }
     m.type = BUS_MSG_COMMANDS;
-    m.body.commands.cmd = app->exec_io.commands;
-    m.body.commands.telemetry_follows = app->exec_io.telemetry_due ? 1u : 0u;
+    m.body.commands.cmd = app->node.exec_io.commands;
+    m.body.commands.telemetry_follows = app->node.exec_io.telemetry_due ? 1u : 0u;
     if (st == BUS_OK) {
         st = bus_send(app->bus, &m);
     }
@@ -145,22 +145,22 @@ void fsw_app_run_realtime(fsw_app_t *app, bus_t *bus, const fsw_app_options_t *o
     }
     rt_clock_t mono = rt_monotonic_clock();
     fsw_exec_hooks_t hooks = {job_bus_in, job_bus_out, rt};
-    if (fsw_exec_init(&app->exec, &mono, &app->exec_io, &app->partition, ro->policy,
+    if (fsw_exec_init(&app->node.exec, &mono, &app->node.exec_io, &app->node.partition, ro->policy,
                       ro->max_catch_up, &hooks) != 0) {
         snprintf(res->message, sizeof res->message, "the executive refused the table's rates");
         return;
     }
     int64_t first = mono.now_ns(mono.ctx);
     rt->last_fresh_ns = first;
-    rt_exec_start(&app->exec, first + app->exec.period_ns / 4);
+    rt_exec_start(&app->node.exec, first + app->node.exec.period_ns / 4);
     while (!rt->done) {
-        (void)rt_exec_tick(&app->exec);
+        (void)rt_exec_tick(&app->node.exec);
     }
 }
 
 void fsw_rt_json(const fsw_rt_t *rt, FILE *f)
 {
-    const rt_exec_t *ex = &rt->app->exec;
+    const rt_exec_t *ex = &rt->app->node.exec;
     fprintf(f, "{\"period_ns\": %lld, \"policy\": \"%s\", \"max_catch_up\": %u,\n",
             (long long)ex->period_ns, ex->policy == RT_POLICY_SKIP ? "skip" : "catch-up",
             ex->max_catch_up);

@@ -9,7 +9,8 @@ the build (never edited by hand):
   --idl-dir   edl_msg.h          message C structs, enums, the telemetry struct
               edl_blocks.h       table block C structs, module ids, field indices, fsw_table_t
               edl_table_desc.c   block descriptors for the table codec (embedded-safe)
-              edl_host_desc.c    scenario keys, names, fsw.csv columns, message field lists
+              edl_host_desc.c    scenario keys, names, fsw.csv columns
+              edl_msg_desc.c     message field lists, the CAN catalogue's (embedded-safe)
               edl.idl            the DDS IDL (Cyclone idlc)
               edl_dds_map.h      DDS topic table and layout checks for bus/bus_dds.c
   --fsw-dir   fsw_modules.h/.c   the partition's slot unions and switch dispatch
@@ -677,7 +678,7 @@ def gen_host_ids_h(mods):
 
 def gen_host_desc_c(constants, structs, messages, core, mods):
     o = [header_comment("idl/messages.toml, fsw/core/core.toml and the module descriptions",
-                        "Host-side descriptors: scenario keys, names, fsw.csv columns, message fields."),
+                        "Host-side descriptors: scenario keys, names, fsw.csv columns."),
          "#include <math.h>\n#include <stddef.h>\n\n#include \"edl_blocks.h\"\n#include \"edl_host_desc.h\"\n#include \"edl_msg.h\"\n"]
     for m in [core] + mods:
         for extra, fl in ((False, m.fields), (True, m.extras)):
@@ -729,6 +730,15 @@ def gen_host_desc_c(constants, structs, messages, core, mods):
                 n += 1
     o.append("};\n")
     o.append(f"const size_t EDL_N_TLM_COLUMNS = {n}u;\n")
+    return "\n".join(o)
+
+
+def gen_msg_desc_c(structs, messages, core, mods):
+    """The message field lists and channels (edl_msg_desc.h): what the CAN catalogue walks, on
+    the host and on a target alike."""
+    o = [header_comment("idl/messages.toml, fsw/core/core.toml and the module descriptions",
+                        "Message field lists and channels, in CAN identifier order (embedded-safe data)."),
+         "#include <stddef.h>\n\n#include \"edl_desc.h\"\n#include \"edl_msg.h\"\n#include \"edl_msg_desc.h\"\n"]
     # message fields, flattened
     flat = {}
     for s in messages:
@@ -1063,7 +1073,8 @@ def main():
         msgs, core, mods = load_all(args)
         tomllib_cache.update(msgs=msgs, core=core, mods=mods)
         constants, structs, messages = message_model(msgs, args.messages)
-        host_c, chans, flat = gen_host_desc_c(constants, structs, messages, core, mods)
+        host_c = gen_host_desc_c(constants, structs, messages, core, mods)
+        msg_c, chans, flat = gen_msg_desc_c(structs, messages, core, mods)
     except DescError as e:
         print(f"edlgen: {e}", file=sys.stderr)
         return 1
@@ -1074,6 +1085,7 @@ def main():
         write(os.path.join(args.idl_dir, "edl_blocks.h"), gen_blocks_h(core, mods))
         write(os.path.join(args.idl_dir, "edl_table_desc.c"), gen_table_desc_c(core, mods))
         write(os.path.join(args.idl_dir, "edl_host_desc.c"), host_c)
+        write(os.path.join(args.idl_dir, "edl_msg_desc.c"), msg_c)
         write(os.path.join(args.idl_dir, "edl_host_ids.h"), gen_host_ids_h(mods))
         write(os.path.join(args.idl_dir, "edl.idl"), gen_idl(constants, structs, messages, core, mods))
         write(os.path.join(args.idl_dir, "edl_dds_map.h"), gen_dds_map(messages, chans, flat))

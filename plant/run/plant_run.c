@@ -432,6 +432,7 @@ static void finish_summary(run_t *r)
     memcpy(s->aero_envelope, r->envelope.db.n, sizeof s->aero_envelope);
     s->counters = r->lockstep.counters;
     s->have_can = bus_can_get_stats(r->lockstep.bus, &s->can) == BUS_OK;
+    s->have_serial = bus_serial_get_stats(r->lockstep.bus, &s->serial) == BUS_OK;
     s->wall_time_s = wall_now_s() - r->wall_start_s;
 }
 

@@ -137,6 +137,25 @@ static void add_counters(cJSON *root, const run_summary_t *s)
     cJSON_AddNumberToObject(rt, "max", h->n > 0u ? (double)h->max_ns * 1e-3 : 0.0);
 }
 
+/* The serial line's SLCAN lines and CAN transfers, with what was rejected (docs/embedded.md). */
+static void add_serial(cJSON *root, const bus_serial_stats_t *c)
+{
+    cJSON *j = cJSON_AddObjectToObject(root, "serial");
+    cJSON_AddNumberToObject(j, "bytes_sent", (double)c->tx_bytes);
+    cJSON_AddNumberToObject(j, "bytes_received", (double)c->rx_bytes);
+    cJSON_AddNumberToObject(j, "frames_sent", (double)c->tx_frames);
+    cJSON_AddNumberToObject(j, "frames_received", (double)c->slcan.frames);
+    cJSON_AddNumberToObject(j, "transfers_received", (double)c->rx.transfers);
+    cJSON *rej = cJSON_AddObjectToObject(j, "rejected");
+    cJSON_AddNumberToObject(rej, "malformed_lines", (double)c->slcan.rejected_syntax);
+    cJSON_AddNumberToObject(rej, "overlong_lines", (double)c->slcan.rejected_long);
+    cJSON_AddNumberToObject(rej, "crc", (double)c->rx.rejected_crc);
+    cJSON_AddNumberToObject(rej, "sequence", (double)c->rx.rejected_sequence);
+    cJSON_AddNumberToObject(rej, "length", (double)c->rx.rejected_length);
+    cJSON_AddNumberToObject(rej, "unknown_id", (double)c->rx.unknown_id);
+    cJSON_AddNumberToObject(j, "transfer_gaps", (double)c->rx.transfer_gaps);
+}
+
 /* Frames per message, rejects, and the bus time they need: the load the bus would carry if the
  * run went at its FSW frame rate in real time. */
 static void add_can(cJSON *root, const run_summary_t *s)
@@ -276,6 +295,9 @@ static cJSON *build(const run_summary_t *s)
     }
     if (s->have_final && guidance == EDL_MODULE_THEORETICAL) {
         add_target(root, s);
+    }
+    if (s->have_serial) {
+        add_serial(root, &s->serial);
     }
     if (s->have_can) {
         add_can(root, s);

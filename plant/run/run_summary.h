@@ -59,6 +59,8 @@ typedef struct {
     timing_hist_t frame_round_trip; /* wall time from Sensors(k) out to frame k complete */
     bool have_can;                  /* a CAN run: frame and reject counters below */
     bus_can_stats_t can;
+    bool have_serial; /* a serial-line run: line and transfer counters below */
+    bus_serial_stats_t serial;
     uint32_t frames;
     double lockstep_wall_s; /* wall time of the frame loop (frames per second = frames / this) */
     uint64_t plant_steps;

@@ -9,8 +9,9 @@ The layers (docs/design.md §1), each with what it may include besides itself:
   idl_host        idl/ host descriptors; generated host ids, DDS map, edl.h    idl_core, lib
   rt_core         rt/ portable executive, sim clock, histograms                -
   rt_host         rt/ POSIX clock, knobs, reports, options                     rt_core
-  bus_core        bus/ FSW side of the lockstep protocol, message envelope     idl_core, lib
-  bus_host        bus/ API, backends, plant side, CAN codec                    bus_core, idl_*, rt_*, lib
+  bus_core        bus/ FSW side of the lockstep protocol, message envelope,    idl_core, lib
+                  CAN catalogue and transfers, SLCAN
+  bus_host        bus/ API, backends, plant side, CAN log format               bus_core, idl_*, rt_*, lib
   fsw             fsw/ partition and modules; generated fsw_modules.h          idl_core, lib
   plant_models    plant/ planet, gravity, atmos, aero, trim, dynamics         lib
   fsw_app         fsw/app                              fsw, bus_*, rt_*, idl_*, lib
@@ -25,14 +26,14 @@ import re
 import subprocess
 import sys
 
-IDL_CORE_FILES = {"idl/edl_desc.h", "idl/edl_table.h", "idl/edl_table.c"}
+IDL_CORE_FILES = {"idl/edl_desc.h", "idl/edl_table.h", "idl/edl_table.c", "idl/edl_msg_desc.h"}
 GENERATED = {  # generated header: its layer
     "edl_msg.h": "idl_core", "edl_blocks.h": "idl_core", "edl_host_ids.h": "idl_host",
     "edl_dds_map.h": "idl_host", "edl.h": "idl_host", "fsw_modules.h": "fsw",
     "dds_loopback_config.h": "bus_host",
 }
 RT_CORE = {"timing_hist", "rt_clock", "rt_exec"}
-BUS_CORE = {"lockstep_fsw", "bus_msg"}
+BUS_CORE = {"lockstep_fsw", "bus_msg", "can_catalogue", "can_codec", "slcan"}
 PLANT_MODELS = ("plant/planet/", "plant/gravity/", "plant/atmos/", "plant/aero/", "plant/trim/",
                 "plant/dynamics/")
 BELOW = {

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "can_codec.h"
+#include "can_log.h"
 #include "can_socket.h"
 #include "cli_args.h"
 #include "crc32.h"

@@ -17,6 +17,7 @@
 #include <cmocka.h>
 
 #include "can_codec.h"
+#include "can_log.h"
 
 static uint64_t rng = 0x9E3779B97F4A7C15ull;
 

@@ -186,7 +186,7 @@ static void test_handshake_and_frames(void **state)
     /* The FSW holds the table as sent: re-encoded, it is the same image byte for byte
      * (compared as images because the struct has padding). */
     uint8_t again[FSW_TABLE_IMAGE_MAX];
-    assert_int_equal(fsw_table_encode(&r->app.table, again, sizeof again), r->table_len);
+    assert_int_equal(fsw_table_encode(&r->app.node.table, again, sizeof again), r->table_len);
     assert_memory_equal(again, r->table, r->table_len);
     for (uint32_t k = 0u; k < FRAMES; k++) {
         frame_ok(r, k);
@@ -194,7 +194,7 @@ static void test_handshake_and_frames(void **state)
     expect_clean_counters(&r->lp.counters);
     expect_clean_counters(&r->result.counters);
     assert_int_equal(r->result.frames, FRAMES);
-    assert_int_equal(r->app.partition.frame, FRAMES);
+    assert_int_equal(r->app.node.partition.frame, FRAMES);
     /* Hello + TableAck + one Commands per frame + FswTelemetry on frames 0, 4, ..., 16: the
      * plant received exactly these, so no answer was duplicated or discarded on the way. */
     assert_int_equal(bus_stats(r->plant_end).received, 2u + FRAMES + FRAMES / TLM_DIV);
@@ -225,7 +225,7 @@ static void test_foreign_run_ignored(void **state)
     frame_ok(r, 2u);
     assert_int_equal(r->result.counters.foreign_ignored, 1u);
     assert_int_equal(r->result.frames, 3u);
-    assert_int_equal(r->app.partition.frame, 3u);
+    assert_int_equal(r->app.node.partition.frame, 3u);
 }
 
 static void test_stale_commands_ignored(void **state)
@@ -256,10 +256,10 @@ static void test_resent_sensors_answered_from_cache(void **state)
     assert_int_equal(r->lp.counters.resends, 1u);
     assert_int_equal(r->result.resent_commands, 1u);
     assert_int_equal(r->result.frames, TLM_DIV + 1u);
-    assert_int_equal(r->app.partition.frame, TLM_DIV + 1u);
+    assert_int_equal(r->app.node.partition.frame, TLM_DIV + 1u);
     assert_int_equal(r->app.core.next_seq, TLM_DIV + 1u);
     frame_ok(r, TLM_DIV + 1u); /* and the run goes on in step */
-    assert_int_equal(r->app.partition.frame, TLM_DIV + 2u);
+    assert_int_equal(r->app.node.partition.frame, TLM_DIV + 2u);
     assert_int_equal(r->result.resent_commands, 1u);
 }
 
@@ -487,7 +487,7 @@ static void test_one_table_per_run(void **state)
     bus_table_ack_t ack = send_raw_table(r, r->table, r->table_len);
     assert_int_equal(ack.status, FSW_TABLE_OK);
     assert_int_equal(ack.table_crc, fsw_table_image_crc(r->table, r->table_len));
-    assert_int_equal(r->app.partition.frame, 2u); /* not restarted */
+    assert_int_equal(r->app.node.partition.frame, 2u); /* not restarted */
     assert_int_equal(r->result.counters.unexpected, 0u);
 
     fsw_table_t other = edl_test_constant_bank_table(PERIOD_NS, TLM_DIV, -BANK_RAD, ALPHA_RAD);
@@ -499,7 +499,7 @@ static void test_one_table_per_run(void **state)
     assert_int_equal(r->result.counters.unexpected, 1u);
     assert_true(r->app.core.configured);
     frame_ok(r, 2u); /* still BANK_RAD, in step */
-    assert_int_equal(r->app.partition.frame, 3u);
+    assert_int_equal(r->app.node.partition.frame, 3u);
 }
 
 int main(void)
