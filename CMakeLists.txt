@@ -87,6 +87,7 @@ add_subdirectory(fsw)
 if(EDL_FSW_ONLY)
   return()
 endif()
+include(cmake/EdlCross.cmake)
 add_subdirectory(plant)
 add_subdirectory(tools)
 

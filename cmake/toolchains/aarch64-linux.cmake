@@ -12,15 +12,15 @@ set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
 set(EDL_TARGET aarch64 CACHE STRING "flight target of this build (cmake/toolchains)")
 
 set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
-set(EDL_TARGET_COMPILE_OPTIONS -ffp-contract=off) # applied by the top-level CMakeLists.txt
 
-# Debian's multiarch layout: arm64 libraries and their CMake packages under
-# /usr/lib/aarch64-linux-gnu, headers under /usr/include (+ /usr/include/aarch64-linux-gnu).
-set(CMAKE_FIND_ROOT_PATH /usr/lib/aarch64-linux-gnu /usr)
-set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
-set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
-set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
-set(CMAKE_PREFIX_PATH /usr/lib/aarch64-linux-gnu/cmake)
-# Programs run under qemu-aarch64 with the arm64 loader and libraries where Debian puts them.
-set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L /usr/aarch64-linux-gnu)
+# Debian's multiarch layout: the compiler finds its own C library (/usr/aarch64-linux-gnu, from
+# libc6-dev-arm64-cross); Cyclone DDS's CMake package, library and arch-specific header
+# (dds/features.h) are the arm64 ones under /usr/lib/aarch64-linux-gnu and
+# /usr/include/aarch64-linux-gnu, its other headers the shared ones in /usr/include.
+set(EDL_TARGET_COMPILE_OPTIONS -ffp-contract=off -isystem /usr/include/aarch64-linux-gnu)
+set(CycloneDDS_DIR /usr/lib/aarch64-linux-gnu/cmake/CycloneDDS CACHE PATH "arm64 Cyclone DDS")
+set(MATH_LIB m CACHE STRING "math library (glibc's libm for aarch64, chosen by the driver)")
+# The arm64 shared libraries' own dependencies (libiceoryx, libssl) are found at link time here.
+set(EDL_TARGET_LINK_OPTIONS -Wl,-rpath-link,/usr/lib/aarch64-linux-gnu)
+# Programs run under qemu-aarch64; the arm64 loader and libraries are where Debian puts them.
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64)
