@@ -2,7 +2,8 @@
  *
  * The transport-neutral bus API: the only public face of bus/ (docs/style.md: the Cyclone DDS
  * layering). A bus endpoint sends and receives bus_msg_t with a timeout; backends (inproc, Cyclone
- * DDS, SocketCAN, serial line) live behind it privately. Every call returns a bus_status_t the caller checks.
+ * DDS, SocketCAN, serial line) live behind it privately. Every call returns a bus_status_t the
+ * caller checks.
  */
 #ifndef EDL_BUS_H
 #define EDL_BUS_H

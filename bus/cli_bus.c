@@ -93,8 +93,9 @@ int cli_bus_finish(cli_bus_t *b, char *err, size_t err_len)
         return -1;
     }
     if (serial != (b->serial_path != NULL)) {
-        snprintf(err, err_len, serial ? "--transport serial needs --serial PATH"
-                                      : "--serial PATH needs --transport serial");
+        snprintf(err, err_len,
+                 serial ? "--transport serial needs --serial PATH"
+                        : "--serial PATH needs --transport serial");
         return -1;
     }
     return dds ? bus_dds_choose_domain(b->domain_arg, &b->domain_id, err, err_len) : 0;

@@ -20,7 +20,7 @@
 
 #include "can_codec.h"
 
-#define SLCAN_LINE_MAX 32u /* "t" + 3 + 1 + 16 and a margin: longer is not a classic frame */
+#define SLCAN_LINE_MAX       32u /* "t" + 3 + 1 + 16 and a margin: longer is not a classic frame */
 #define SLCAN_FRAME_TEXT_MAX (1u + 3u + 1u + 16u + 1u) /* the longest frame line, with its \r */
 
 typedef enum {

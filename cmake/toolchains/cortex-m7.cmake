@@ -3,7 +3,9 @@
 # arm-none-eabi-gcc (gcc-arm-none-eabi) with newlib (libnewlib-arm-none-eabi), bare metal.
 # -mfpu=fpv5-d16 -mfloat-abi=hard: doubles in the FPU (the v7e-m+dp/hard multilib of newlib's
 # libm); -ffp-contract=off: no fused multiply-add, the same rounding as the host's SSE2 code;
-# -ffunction-sections/-fdata-sections with --gc-sections: only what is called is linked.
+# -ffunction-sections/-fdata-sections with --gc-sections: only what is called is linked;
+# -fstack-usage -fcallgraph-info=su: each object's frames and calls (.su, .ci), from which
+# scripts/fsw-budget computes the worst-case stack; -g: struct sizes for the RAM budget.
 # Use with -DEDL_FSW_ONLY=ON (the embedded-safe libraries) and the image of fsw/app/m7.
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
@@ -14,7 +16,8 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY) # no startup code at compiler 
 
 # Applied by the top-level CMakeLists.txt to every target (CMAKE_C_FLAGS stays the user's).
 set(EDL_TARGET_COMPILE_OPTIONS -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb
-  -ffreestanding -ffp-contract=off -ffunction-sections -fdata-sections)
+  -ffreestanding -ffp-contract=off -ffunction-sections -fdata-sections -g
+  -fstack-usage -fcallgraph-info=su)
 set(EDL_TARGET_LINK_OPTIONS -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb
   -nostartfiles -Wl,--gc-sections)
 

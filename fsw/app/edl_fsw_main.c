@@ -3,9 +3,9 @@
  * edl-fsw: the flight-software process. Opens the bus (Cyclone DDS, SocketCAN or a serial line),
  * waits for a plant, answers its Hello, takes the configuration table over the bus (it reads no
  * files), then serves one Sensors -> Commands frame at a time until Stop (docs/design.md §3).
- * Started by `edl run`, or by hand on another machine for a hardware-in-the-loop set-up (docs/transports.md).
- * Exit status: 0 after a completed run, 1 when the run failed or the plant went silent,
- * 2 on bad usage.
+ * Started by `edl run`, or by hand on another machine for a hardware-in-the-loop set-up
+ * (docs/transports.md). Exit status: 0 after a completed run, 1 when the run failed or the plant
+ * went silent, 2 on bad usage.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -193,9 +193,9 @@ int main(int argc, char **argv)
         fprintf(stderr,
                 "edl-fsw: serial: %llu transfers received; rejected %llu malformed and %llu "
                 "overlong lines, %llu CRC, %llu sequence, %llu length\n",
-                (unsigned long long)ser.rx.transfers,
-                (unsigned long long)ser.slcan.rejected_syntax,
-                (unsigned long long)ser.slcan.rejected_long, (unsigned long long)ser.rx.rejected_crc,
+                (unsigned long long)ser.rx.transfers, (unsigned long long)ser.slcan.rejected_syntax,
+                (unsigned long long)ser.slcan.rejected_long,
+                (unsigned long long)ser.rx.rejected_crc,
                 (unsigned long long)ser.rx.rejected_sequence,
                 (unsigned long long)ser.rx.rejected_length);
     }

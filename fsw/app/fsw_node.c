@@ -16,8 +16,8 @@ static fsw_table_status_t configure(void *ctx, const uint8_t *image, uint32_t le
         s = fsw_table_status(FSW_TABLE_E_START);
     }
     rt_clock_t sim = rt_sim_clock(&n->sim_clock);
-    if (s.code == FSW_TABLE_OK && fsw_exec_init(&n->exec, &sim, &n->exec_io, &n->partition,
-                                                RT_POLICY_SKIP, 0u, NULL) != 0) {
+    if (s.code == FSW_TABLE_OK &&
+        fsw_exec_init(&n->exec, &sim, &n->exec_io, &n->partition, RT_POLICY_SKIP, 0u, NULL) != 0) {
         s = fsw_table_status(FSW_TABLE_E_START);
     }
     return s;

@@ -1,9 +1,15 @@
 # SPDX-License-Identifier: Apache-2.0
-# The command-line programs: edl (driver) and edl-plant (the plant process of a DDS or CAN run).
+# The command-line programs: edl (driver) and edl-plant (the plant process of a DDS, CAN or serial
+# run).
 # edl-fsw is built by fsw/app. All three land in this build folder: edl starts the other two
 # from its own.
 add_executable(edl edl_main.c edl_atmos.c edl_aero.c two_process_run.c)
 target_link_libraries(edl PRIVATE edl_plant_run)
+# --transport pil-m7 boots this build's Cortex-M7 image (cmake/EdlCross.cmake) unless told another
+target_compile_definitions(edl PRIVATE EDL_M7_IMAGE_DEFAULT="${EDL_M7_IMAGE}")
+if(TARGET cross_m7)
+  add_dependencies(edl cross_m7)
+endif()
 
 if(EDL_WITH_DDS OR EDL_WITH_CAN)
   add_executable(edl-plant edl_plant_main.c)

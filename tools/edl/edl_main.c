@@ -2,7 +2,8 @@
  *
  * `edl`: the command-line driver (docs/command-line.md). `edl run` validates the scenario,
  * builds the plant and the FSW table, then runs plant and FSW in lockstep over the chosen
- * transport (default: edl-plant and edl-fsw processes over Cyclone DDS) and writes the outputs;
+ * transport (default: edl-plant and edl-fsw processes over Cyclone DDS; pil-m7: edl-plant and
+ * the Cortex-M7 PIL image in QEMU over a serial line, docs/embedded.md) and writes the outputs;
  * `edl validate` only checks the file. Exit status
  * (docs/design.md §9): 0 success, 1 run failed, 2 bad input or usage.
  */
@@ -12,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "bus.h"
 #include "cli_bus.h"
@@ -31,8 +33,9 @@
 
 static void usage(FILE *f)
 {
-    fputs("usage: edl run SCENARIO [--out DIR] [--transport dds|can|inproc] [--domain N]\n"
-          "                [--can-if IF] [--can-classic] [--can-log FILE] [--quiet]\n"
+    fputs("usage: edl run SCENARIO [--out DIR] [--transport dds|can|serial|pil-m7|inproc]\n"
+          "                [--domain N] [--can-if IF] [--can-classic] [--can-log FILE]\n"
+          "                [--serial PATH] [--quiet]\n"
           "                [--realtime [--rt-priority P] [--rt-cpu N] [--rt-catch-up N]\n"
           "                [--rt-strict]]\n"
           "       edl validate SCENARIO\n"
@@ -47,6 +50,9 @@ static void usage(FILE *f)
           "  --transport NAME       dds: edl-plant and edl-fsw processes over Cyclone DDS "
           "(default)\n"
           "                         can: the same two processes over SocketCAN\n"
+          "                         serial: the same over a serial line (SLCAN, --serial)\n"
+          "                         pil-m7: edl-plant and the Cortex-M7 PIL image in\n"
+          "                         qemu-system-arm over its UART (processor in the loop)\n"
           "                         inproc: plant and FSW partitions in this process\n",
           f);
     fputs(CLI_BUS_USAGE, f);
@@ -54,6 +60,7 @@ static void usage(FILE *f)
     fputs("  --quiet                no progress line\n\n"
           "Environment: EDL_DATA_DIR  data folder (default: the source tree's data/)\n"
           "             CYCLONEDDS_URI  replaces the built-in loopback-only DDS configuration\n"
+          "             EDL_M7_IMAGE  the Cortex-M7 PIL image (default: this build's)\n"
           "Exit status: 0 success, 1 run failed, 2 bad input\n",
           f);
 }
@@ -97,12 +104,48 @@ typedef struct {
     cli_bus_t bus; /* transport "inproc" is handled here, the others by cli_bus */
     bool quiet;
     cli_rt_t rt;
+    const char *m7_image; /* pil-m7 */
 } run_cli_t;
+
+/* --transport pil-m7: the image (EDL_M7_IMAGE, else this build's), a fresh folder for the
+ * socket of QEMU's UART chardev, and the serial transport on it. 0, or -1 with a message. */
+static int pil_m7_prepare(run_cli_t *cli, char *dir, size_t dir_len, char *sock, size_t sock_len,
+                          char *err, size_t err_len)
+{
+    const char *env = getenv("EDL_M7_IMAGE");
+    cli->m7_image = env != NULL && env[0] != '\0' ? env : EDL_M7_IMAGE_DEFAULT;
+    if (cli->m7_image[0] == '\0' || access(cli->m7_image, R_OK) != 0) {
+        snprintf(err, err_len,
+                 "--transport pil-m7: no Cortex-M7 image '%s' (built by a host build where "
+                 "arm-none-eabi-gcc is installed; or set EDL_M7_IMAGE)",
+                 cli->m7_image);
+        return -1;
+    }
+    if (cli->rt.realtime) {
+        snprintf(err, err_len, "--transport pil-m7 runs in lockstep only (no --realtime)");
+        return -1;
+    }
+    snprintf(dir, dir_len, "/tmp/edl-pil-XXXXXX");
+    if (mkdtemp(dir) == NULL) {
+        snprintf(err, err_len, "cannot make a folder for the serial line's socket in /tmp");
+        return -1;
+    }
+    snprintf(sock, sock_len, "%s/uart0.sock", dir);
+    cli->bus.transport = "serial";
+    cli->bus.serial_path = sock;
+    return 0;
+}
 
 static int cmd_run(const char *path, run_cli_t *cli)
 {
     bool inproc = strcmp(cli->bus.transport, "inproc") == 0;
-    char err[160];
+    bool pil_m7 = strcmp(cli->bus.transport, "pil-m7") == 0;
+    char err[256], pil_dir[32] = "", sock[64] = "";
+    if (pil_m7 &&
+        pil_m7_prepare(cli, pil_dir, sizeof pil_dir, sock, sizeof sock, err, sizeof err) != 0) {
+        fprintf(stderr, "edl: %s\n", err);
+        return EXIT_BAD_INPUT;
+    }
     if (!inproc && cli_bus_finish(&cli->bus, err, sizeof err) != 0) {
         fprintf(stderr, "edl: %s\n", err);
         return EXIT_BAD_INPUT;
@@ -120,7 +163,13 @@ static int cmd_run(const char *path, run_cli_t *cli)
     }
     bool progress = run_progress_wanted(cli->quiet);
     if (!inproc) {
-        two_process_options_t two = {path, out_dir, &cli->bus, run_new_id(), progress, &cli->rt};
+        two_process_options_t two = {path,
+                                     out_dir,
+                                     &cli->bus,
+                                     run_new_id(),
+                                     progress,
+                                     &cli->rt,
+                                     pil_m7 ? cli->m7_image : NULL};
         rc = two_process_run(&two);
     } else {
         run_files_t files;
@@ -132,6 +181,10 @@ static int cmd_run(const char *path, run_cli_t *cli)
         rc = run_inproc(&l->ps, &opt, out_dir, &cli->rt);
     }
     free(l);
+    if (pil_m7) {
+        unlink(sock);
+        rmdir(pil_dir);
+    }
     if (rc == 0 && cli->rt.realtime &&
         run_realtime_finish(path, out_dir, inproc ? "inproc" : cli->bus.transport) != 0) {
         rc = EXIT_RUN_FAILED;
@@ -148,7 +201,7 @@ int main(int argc, char **argv)
                                              CLI_BUS_LONGOPTS,
                                              CLI_RT_LONGOPTS,
                                              {NULL, 0, NULL, 0}};
-    run_cli_t cli = {NULL, {0}, false, {0}};
+    run_cli_t cli = {NULL, {0}, false, {0}, NULL};
     cli_bus_defaults(&cli.bus, DEFAULT_TRANSPORT);
     cli_rt_defaults(&cli.rt);
     char err[160] = "";

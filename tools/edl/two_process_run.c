@@ -122,7 +122,7 @@ static int start(child_t *c, const char *path, char *const argv[])
         close(out[1]);
         close(err[0]);
         close(err[1]);
-        execv(path, argv);
+        execvp(path, argv); /* a path, or a program on $PATH (QEMU) */
         fprintf(stderr, "cannot start %s: %s\n", path, strerror(errno));
         _exit(127);
     }
@@ -212,6 +212,39 @@ static void supervise(child_t *plant, child_t *fsw)
     }
 }
 
+/* qemu-system-arm on the AN500 board: the image with semihosting (its exit status is QEMU's),
+ * UART0 on a socket chardev at serial_path (the plant connects), UART1 (the console) to stdout.
+ * Returns argc; storage must outlive argv. */
+static int m7_argv(const two_process_options_t *opt, char **argv, char storage[][PATH_MAX + 64])
+{
+    snprintf(storage[0], sizeof storage[0], "socket,id=line,path=%s,server=on,wait=off",
+             opt->bus->serial_path);
+    snprintf(storage[1], sizeof storage[1], "%s", opt->m7_image);
+    char *const args[] = {"qemu-system-arm",
+                          "-M",
+                          "mps2-an500",
+                          "-display",
+                          "none",
+                          "-monitor",
+                          "none",
+                          "-semihosting-config",
+                          "enable=on,target=native",
+                          "-kernel",
+                          storage[1],
+                          "-chardev",
+                          storage[0],
+                          "-serial",
+                          "chardev:line",
+                          "-chardev",
+                          "file,id=console,path=/dev/stdout",
+                          "-serial",
+                          "chardev:console"};
+    int n = (int)(sizeof args / sizeof args[0]);
+    memcpy(argv, args, sizeof args);
+    argv[n] = NULL;
+    return n;
+}
+
 int two_process_run(const two_process_options_t *opt)
 {
     char dir[PATH_MAX], plant_path[PATH_MAX + 16], fsw_path[PATH_MAX + 16];
@@ -221,6 +254,7 @@ int two_process_run(const two_process_options_t *opt)
     }
     snprintf(plant_path, sizeof plant_path, "%s/edl-plant", dir);
     snprintf(fsw_path, sizeof fsw_path, "%s/edl-fsw", dir);
+    char m7_store[2][PATH_MAX + 64];
     char run_id[16], plant_store[3][32], fsw_store[3][32];
     snprintf(run_id, sizeof run_id, "%u", opt->run_id);
     char *plant_argv[24] = {plant_path,
@@ -243,6 +277,10 @@ int two_process_run(const two_process_options_t *opt)
     }
     plant_argv[pn] = NULL;
     fsw_argv[fn] = NULL;
+    if (opt->m7_image != NULL) {
+        m7_argv(opt, fsw_argv, m7_store);
+        snprintf(fsw_path, sizeof fsw_path, "%s", fsw_argv[0]);
+    }
     child_t plant = {
         "plant", -1, false, 0, {-1, stdout, "[plant] ", "", 0u}, {-1, stderr, "[plant] ", "", 0u}};
     child_t fsw = {

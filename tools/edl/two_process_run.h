@@ -1,7 +1,9 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * `edl run --transport dds|can`: plant and flight software as two processes (edl-plant and
- * edl-fsw, docs/design.md §2) talking over Cyclone DDS or SocketCAN in lockstep; edl supervises
+ * `edl run --transport dds|can|serial|pil-m7`: plant and flight software as two processes
+ * (edl-plant and edl-fsw, docs/design.md §2) talking over Cyclone DDS, SocketCAN or a serial line
+ * in lockstep; for pil-m7 the FSW process is QEMU booting the Cortex-M7 PIL image, its UART on a
+ * socket chardev the plant's serial backend connects to (docs/embedded.md). edl supervises
  * them.
  */
 #ifndef EDL_TWO_PROCESS_RUN_H
@@ -20,6 +22,8 @@ typedef struct {
     uint32_t run_id; /* given to both processes, so parallel runs on one domain never pair up */
     bool progress;
     const cli_rt_t *rt; /* real-time options for both; the FSW writes DIR/timing_fsw.json */
+    const char *m7_image; /* pil-m7: this image in qemu-system-arm instead of edl-fsw; bus is
+                             serial, its path QEMU's socket */
 } two_process_options_t;
 
 /* The edl exit status: 0 both succeeded, 2 the plant found bad input, 1 otherwise. */

@@ -28,6 +28,12 @@ SECTIONS
         *(.ARM.exidx* .gnu.linkonce.armexidx.*)
     } > FLASH
 
+    .stack (NOLOAD) : {
+        . = ALIGN(8);
+        . = . + EDL_STACK_BYTES;
+        m7_stack_top = .;
+    } > RAM
+
     .data : {
         . = ALIGN(8);
         m7_data_start = .;
@@ -45,9 +51,4 @@ SECTIONS
         m7_bss_end = .;
     } > RAM
 
-    .stack (NOLOAD) : {
-        . = ALIGN(8);
-        . = . + EDL_STACK_BYTES;
-        m7_stack_top = .;
-    } > RAM
 }

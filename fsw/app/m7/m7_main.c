@@ -37,6 +37,9 @@ typedef struct {
     uint8_t can_counter[BUS_MSG_CHANNELS]; /* per catalogue entry: next transfer counter */
     lockstep_fsw_t core;
     fsw_node_t node;
+    /* message buffers in static RAM, not on the stack (its budget is the partition's) */
+    bus_msg_t in, out[LOCKSTEP_FSW_REPLIES_MAX];
+    can_wire_frame_t frames[CAN_ID_STRIDE];
 } m7_app_t;
 
 static m7_app_t APP; /* the image's one instance: in .bss, its size is the RAM budget's */
@@ -49,11 +52,10 @@ static void send_message(m7_app_t *a, const bus_msg_t *msg)
     if (m == NULL) {
         return;
     }
-    can_wire_frame_t frames[CAN_ID_STRIDE];
-    size_t count = can_segment(m, msg, false, a->can_counter[m - cat]++, frames, CAN_ID_STRIDE);
+    size_t count = can_segment(m, msg, false, a->can_counter[m - cat]++, a->frames, CAN_ID_STRIDE);
     for (size_t i = 0u; i < count; i++) {
         char text[SLCAN_FRAME_TEXT_MAX];
-        size_t len = slcan_encode(&frames[i], text);
+        size_t len = slcan_encode(&a->frames[i], text);
         m7_uart_write(&a->line, (const uint8_t *)text, len);
     }
 }
@@ -75,15 +77,13 @@ static lockstep_fsw_event_t take_byte(m7_app_t *a, uint8_t byte)
     if (ev == SLCAN_COMMAND) {
         answer_command(a, slcan_command(&a->slcan));
     }
-    bus_msg_t in;
-    if (ev != SLCAN_FRAME || can_reassemble(&a->can_rx, &f, &in) != 1) {
+    if (ev != SLCAN_FRAME || can_reassemble(&a->can_rx, &f, &a->in) != 1) {
         return LOCKSTEP_FSW_CONTINUE;
     }
-    bus_msg_t out[LOCKSTEP_FSW_REPLIES_MAX];
     uint32_t n = 0u;
-    lockstep_fsw_event_t result = lockstep_fsw_handle(&a->core, &in, out, &n);
+    lockstep_fsw_event_t result = lockstep_fsw_handle(&a->core, &a->in, a->out, &n);
     for (uint32_t i = 0u; i < n; i++) {
-        send_message(a, &out[i]);
+        send_message(a, &a->out[i]);
     }
     return result;
 }
@@ -101,7 +101,8 @@ static void report(const m7_app_t *a, const char *why)
     m7_console_text(why);
     report_counter(" (", c->frames);
     report_counter(" frames; ", c->resent_commands);
-    report_counter(" re-sent Sensors answered from the cache; ignored: ", c->counters.foreign_ignored);
+    report_counter(" re-sent Sensors answered from the cache; ignored: ",
+                   c->counters.foreign_ignored);
     report_counter(" foreign, ", c->counters.stale_ignored);
     report_counter(" stale, ", c->counters.unexpected);
     m7_console_line(" unexpected)");

@@ -4,7 +4,9 @@
  * vector table, reset and exception entry): the vector table (initial stack pointer, reset,
  * faults), the reset handler that turns on the FPU (CPACR, CP10 and CP11), copies .data from
  * flash, zeroes .bss and calls m7_main, and a fault handler that reports the fault on the
- * console and ends the emulation with status 3 (m7_semihost.h). Symbols from m7.ld.
+ * console and ends the emulation with status 3 (m7_semihost.h). The handler first moves the
+ * stack pointer back to the top of the stack: a fault from a stack overflow (a bus fault below
+ * RAM, m7.ld) leaves none to report with. Symbols from m7.ld.
  */
 #include <stdint.h>
 #include <string.h>
@@ -31,7 +33,10 @@ __attribute__((section(".vectors"), used)) static const m7_vector_t VECTORS[M7_V
     m7_fault, /* MemManage */
     m7_fault, /* BusFault */
     m7_fault, /* UsageFault */
-    0, 0, 0, 0,
+    0,
+    0,
+    0,
+    0,
     m7_fault, /* SVCall */
     m7_fault, /* DebugMonitor */
     0,
@@ -39,10 +44,20 @@ __attribute__((section(".vectors"), used)) static const m7_vector_t VECTORS[M7_V
     m7_fault, /* SysTick */
 };
 
-void m7_fault(void)
+void m7_fault_report(void);
+
+void m7_fault_report(void)
 {
-    m7_console_line("edl-fsw-m7: processor fault; stopping");
+    m7_console_line("edl-fsw-m7: processor fault (a stack overflow, or a bad access); stopping");
     m7_semihost_exit(3);
+}
+
+__attribute__((naked)) void m7_fault(void)
+{
+    __asm__ volatile("ldr r0, =m7_stack_top\n\t"
+                     "mov sp, r0\n\t"
+                     "b m7_fault_report\n\t"
+                     ".ltorg");
 }
 
 void m7_reset(void)
