@@ -11,3 +11,16 @@ set(EDL_FSW_MODULES
   guidance/npc
   control/bank_pc
 )
+
+# EDL_FSW_MODULES_ONLY (a list of the folders above): build only those, in the order above. The
+# memory and stack budgets (scripts/fsw-budget) build one Cortex-M7 image per guidance
+# configuration this way; the message layouts, and so the layout id, follow the list.
+if(EDL_FSW_MODULES_ONLY)
+  set(edl_all_modules ${EDL_FSW_MODULES})
+  set(EDL_FSW_MODULES)
+  foreach(m IN LISTS edl_all_modules)
+    if(m IN_LIST EDL_FSW_MODULES_ONLY)
+      list(APPEND EDL_FSW_MODULES ${m})
+    endif()
+  endforeach()
+endif()

@@ -9,8 +9,8 @@
 #include <math.h>
 #include <string.h>
 
-#define SUB         (1u << TIMING_HIST_SUB_BITS) /* 16 */
-#define EXACT_BELOW (2u * SUB)                   /* 32 */
+#define SUB         (1u << TIMING_HIST_SUB_BITS) /* 16 on the host */
+#define EXACT_BELOW (2u * SUB)                   /* 32 on the host */
 
 void timing_hist_reset(timing_hist_t *h)
 {

@@ -5,15 +5,19 @@
  * within 1/32 of the true sample value; values below 32 ns are exact). Fixed size (976
  * buckets), no allocation, mergeable: merging two histograms gives the histogram of the
  * combined samples. Used for lockstep frame round trips and, in rt/, for wake-up latency and
- * per-rate-group execution time.
+ * per-rate-group execution time. A target with little RAM builds with fewer sub-buckets
+ * (-DTIMING_HIST_SUB_BITS=2: 4 per octave, within 1/8, 252 buckets; cmake/toolchains).
  */
 #ifndef EDL_TIMING_HIST_H
 #define EDL_TIMING_HIST_H
 
 #include <stdint.h>
 
+#ifndef TIMING_HIST_SUB_BITS
 #define TIMING_HIST_SUB_BITS 4u /* 16 sub-buckets per octave above 32 ns */
-#define TIMING_HIST_BUCKETS  976u
+#endif
+/* 2^b exact values below 2^(b+1), then 2^b buckets for each most significant bit b+1..63 */
+#define TIMING_HIST_BUCKETS ((1u << TIMING_HIST_SUB_BITS) * (65u - TIMING_HIST_SUB_BITS))
 
 typedef struct {
     uint64_t count[TIMING_HIST_BUCKETS];
