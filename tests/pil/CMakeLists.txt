@@ -1,0 +1,47 @@
+# SPDX-License-Identifier: Apache-2.0
+# Processor-in-the-loop tests (docs/embedded.md), label `pil`, each name saying its target (m7,
+# aarch64): the cross-builds and the budgets, one short fixture of each guidance family on the
+# emulated Cortex-M7 (compared with the host run: identical, or within the bounds below, each
+# naming the libm functions that differ), the fault cases, and the aarch64 edl-fsw over DDS.
+# The PIL runs take one core each (QEMU polls): they hold one resource lock between them.
+find_program(EDL_QEMU_ARM qemu-system-arm)
+find_program(EDL_QEMU_A64 qemu-aarch64)
+set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+set(pil_env "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+
+function(pil_test name)
+  add_test(NAME ${name} COMMAND ${ARGN} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS pil ENVIRONMENT "${pil_env}" TIMEOUT 600
+    RESOURCE_LOCK pil_cpu)
+endfunction()
+
+if(EDL_M7_IMAGE)
+  pil_test(pil_m7_cross_build ${CMAKE_CURRENT_SOURCE_DIR}/test_cross_builds.sh m7 ${EDL_M7_IMAGE})
+  pil_test(pil_m7_budget ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/fsw-budget
+    --build-root ${CMAKE_BINARY_DIR}/pil/budget --check)
+  pil_test(pil_m7_ram_overflow ${CMAKE_CURRENT_SOURCE_DIR}/test_ram_overflow.sh ${CMAKE_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR}/pil/ram32)
+endif()
+if(EDL_M7_IMAGE AND EDL_QEMU_ARM)
+  set(run_m7 ${CMAKE_CURRENT_SOURCE_DIR}/test_pil_m7.sh $<TARGET_FILE:edl>)
+  pil_test(pil_m7_constant_bank ${run_m7} ${fixtures}/constant_bank_short.yaml
+    ${CMAKE_BINARY_DIR}/pil/m7_constant_bank)
+  pil_test(pil_m7_theoretical_gravity_turn ${run_m7} ${fixtures}/theoretical_gt_short.yaml
+    ${CMAKE_BINARY_DIR}/pil/m7_theoretical_gravity_turn
+    --bound miss=1e-11)
+  pil_test(pil_m7_hypas ${run_m7} ${fixtures}/hypas_short.yaml ${CMAKE_BINARY_DIR}/pil/m7_hypas)
+  pil_test(pil_m7_npc ${run_m7} ${fixtures}/npc_short.yaml ${CMAKE_BINARY_DIR}/pil/m7_npc
+    --bound altitude=2e-9 --bound speed=5e-10)
+  pil_test(pil_m7_faults ${CMAKE_CURRENT_SOURCE_DIR}/test_pil_m7_faults.sh
+    $<TARGET_FILE_DIR:edl> ${EDL_M7_IMAGE} ${fixtures}/constant_bank_short.yaml
+    ${CMAKE_BINARY_DIR}/pil/m7_faults)
+endif()
+if(EDL_A64_FSW)
+  pil_test(pil_aarch64_cross_build ${CMAKE_CURRENT_SOURCE_DIR}/test_cross_builds.sh aarch64
+    ${EDL_A64_FSW})
+endif()
+if(EDL_A64_FSW AND EDL_QEMU_A64 AND EDL_WITH_DDS)
+  pil_test(pil_aarch64_dds_npc ${CMAKE_CURRENT_SOURCE_DIR}/test_pil_aarch64.sh
+    $<TARGET_FILE_DIR:edl> ${EDL_A64_FSW} ${CMAKE_SOURCE_DIR}/scenarios/msl_npc_precision_landing.yaml
+    ${CMAKE_BINARY_DIR}/pil/aarch64_dds_npc 70)
+endif()
