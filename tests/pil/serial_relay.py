@@ -77,18 +77,16 @@ def main():
     to_plant = Damage(a.corrupt_every, a.drop_every, a.mute_fsw_after)
     deadline = time.monotonic() + a.timeout
     peers = {plant: (target, to_fsw), target: (plant, to_plant)}
-    while time.monotonic() < deadline:
+    while peers and time.monotonic() < deadline:
         ready, _, _ = select.select(list(peers), [], [], 1.0)
-        done = False
         for s in ready:
             data = s.recv(65536)
-            if not data:
-                done = True
-                break
             other, damage = peers[s]
-            other.sendall(damage.apply(data))
-        if done:
-            break
+            if data:
+                other.sendall(damage.apply(data))
+            else:  # half-close: what is queued still reaches the other side (QEMU's Stop)
+                other.shutdown(socket.SHUT_WR)
+                del peers[s]
     print(f"serial_relay: to the FSW {to_fsw.n} bytes, {to_fsw.corrupted} changed, "
           f"{to_fsw.dropped} dropped; to the plant {to_plant.n} bytes, {to_plant.corrupted} "
           f"changed, {to_plant.dropped} dropped", file=sys.stderr)

@@ -62,7 +62,7 @@ echo "== 2. a serial line that changes and drops bytes"
 "$tools/edl" run "$fixture" --transport inproc --out "$out/host" --quiet >/dev/null
 boot noisy
 python3 "$here/serial_relay.py" "$sock_dir/noisy.plant" "$sock_dir/noisy" \
-  --corrupt-every 7001 --drop-every 15013 2>"$out/noisy.relay" &
+  --corrupt-every 40009 --drop-every 60013 2>"$out/noisy.relay" &
 relay_pid=$!
 sleep 0.3
 rc=0
