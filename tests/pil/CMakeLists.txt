@@ -45,3 +45,9 @@ if(EDL_A64_FSW AND EDL_QEMU_A64 AND EDL_WITH_DDS)
     $<TARGET_FILE_DIR:edl> ${EDL_A64_FSW} ${CMAKE_SOURCE_DIR}/scenarios/msl_npc_precision_landing.yaml
     ${CMAKE_BINARY_DIR}/pil/aarch64_dds_npc 70)
 endif()
+
+# The instruction-count plugin of scripts/pil-cycles (a QEMU TCG plugin: host code loaded into
+# QEMU, so without this build's sanitizer options).
+add_library(edl_insn_count MODULE insn_count.c)
+set_target_properties(edl_insn_count PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-fvisibility=hidden"
+  LINK_OPTIONS "" C_VISIBILITY_PRESET hidden)
