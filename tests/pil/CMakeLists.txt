@@ -28,10 +28,14 @@ if(EDL_M7_IMAGE AND EDL_QEMU_ARM)
     ${CMAKE_BINARY_DIR}/pil/m7_constant_bank)
   pil_test(pil_m7_theoretical_gravity_turn ${run_m7} ${fixtures}/theoretical_gt_short.yaml
     ${CMAKE_BINARY_DIR}/pil/m7_theoretical_gravity_turn
-    --bound miss=1e-11)
+    --bound miss=1e-11) # sin, cos, tan, atan2, acos (pil_m7_libm): 2.7e-12 m measured
   pil_test(pil_m7_hypas ${run_m7} ${fixtures}/hypas_short.yaml ${CMAKE_BINARY_DIR}/pil/m7_hypas)
-  pil_test(pil_m7_npc ${run_m7} ${fixtures}/npc_short.yaml ${CMAKE_BINARY_DIR}/pil/m7_npc
-    --bound altitude=2e-9 --bound speed=5e-10)
+  pil_test(pil_m7_npc ${run_m7} ${fixtures}/npc_short.yaml ${CMAKE_BINARY_DIR}/pil/m7_npc)
+  # newlib's trigonometric and inverse functions, cbrt and hypot are not glibc's (1-3 ulp apart
+  # on some arguments); exp, log, pow, sqrt, fmod agree bit for bit (docs/embedded.md).
+  pil_test(pil_m7_libm ${CMAKE_CURRENT_SOURCE_DIR}/test_libm_m7.sh $<TARGET_FILE:libm_probe_host>
+    ${CMAKE_BINARY_DIR}/cross-m7/fsw/app/m7/edl-libm-probe-m7.elf ${CMAKE_BINARY_DIR}/pil/m7_libm
+    acos,asin,atan,atan2,cbrt,cos,hypot,sin,tan)
   pil_test(pil_m7_faults ${CMAKE_CURRENT_SOURCE_DIR}/test_pil_m7_faults.sh
     $<TARGET_FILE_DIR:edl> ${EDL_M7_IMAGE} ${fixtures}/constant_bank_short.yaml
     ${CMAKE_BINARY_DIR}/pil/m7_faults)
@@ -51,3 +55,7 @@ endif()
 add_library(edl_insn_count MODULE insn_count.c)
 set_target_properties(edl_insn_count PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-fvisibility=hidden"
   LINK_OPTIONS "" C_VISIBILITY_PRESET hidden)
+
+# The libm probe on the host, against the Cortex-M7 image's (fsw/app/m7/CMakeLists.txt).
+add_executable(libm_probe_host libm_probe.c libm_probe_host.c)
+target_link_libraries(libm_probe_host PRIVATE ${MATH_LIB})
