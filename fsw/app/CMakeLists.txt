@@ -15,6 +15,14 @@ if(NOT EDL_HOST_LIBS)
   return()
 endif()
 
+if(EDL_TARGET STREQUAL "aarch64")
+  # The libm probe of tests/pil (test_libm.sh) with this target's libm.
+  add_executable(edl-libm-probe-aarch64 ${CMAKE_SOURCE_DIR}/tests/pil/libm_probe.c
+    ${CMAKE_SOURCE_DIR}/tests/pil/libm_probe_host.c)
+  target_include_directories(edl-libm-probe-aarch64 PRIVATE ${CMAKE_SOURCE_DIR}/tests/pil)
+  target_link_libraries(edl-libm-probe-aarch64 PRIVATE ${MATH_LIB})
+endif()
+
 add_library(edl_fsw_app STATIC fsw_app.c fsw_app_rt.c)
 target_include_directories(edl_fsw_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edl_fsw_app PUBLIC edl_fsw_node edl_bus edl_rt)

@@ -33,7 +33,7 @@ if(EDL_M7_IMAGE AND EDL_QEMU_ARM)
   pil_test(pil_m7_npc ${run_m7} ${fixtures}/npc_short.yaml ${CMAKE_BINARY_DIR}/pil/m7_npc)
   # newlib's trigonometric and inverse functions, cbrt and hypot are not glibc's (1-3 ulp apart
   # on some arguments); exp, log, pow, sqrt, fmod agree bit for bit (docs/embedded.md).
-  pil_test(pil_m7_libm ${CMAKE_CURRENT_SOURCE_DIR}/test_libm_m7.sh $<TARGET_FILE:libm_probe_host>
+  pil_test(pil_m7_libm ${CMAKE_CURRENT_SOURCE_DIR}/test_libm.sh m7 $<TARGET_FILE:libm_probe_host>
     ${CMAKE_BINARY_DIR}/cross-m7/fsw/app/m7/edl-libm-probe-m7.elf ${CMAKE_BINARY_DIR}/pil/m7_libm
     acos,asin,atan,atan2,cbrt,cos,hypot,sin,tan)
   pil_test(pil_m7_faults ${CMAKE_CURRENT_SOURCE_DIR}/test_pil_m7_faults.sh
@@ -43,6 +43,12 @@ endif()
 if(EDL_A64_FSW)
   pil_test(pil_aarch64_cross_build ${CMAKE_CURRENT_SOURCE_DIR}/test_cross_builds.sh aarch64
     ${EDL_A64_FSW})
+endif()
+if(EDL_A64_FSW AND EDL_QEMU_A64)
+  # arm64 glibc's cbrt and hypot are not x86-64 glibc's (x86-64 has its own implementations).
+  pil_test(pil_aarch64_libm ${CMAKE_CURRENT_SOURCE_DIR}/test_libm.sh aarch64
+    $<TARGET_FILE:libm_probe_host> ${CMAKE_BINARY_DIR}/cross-aarch64/fsw/app/edl-libm-probe-aarch64
+    ${CMAKE_BINARY_DIR}/pil/aarch64_libm cbrt,hypot)
 endif()
 if(EDL_A64_FSW AND EDL_QEMU_A64 AND EDL_WITH_DDS)
   pil_test(pil_aarch64_dds_npc ${CMAKE_CURRENT_SOURCE_DIR}/test_pil_aarch64.sh

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0
  *
- * The libm probe on the host (glibc's libm): the lines on standard output.
+ * The libm probe on a Linux host or target (glibc's libm): the lines on standard output.
  */
 #include <stdio.h>
 

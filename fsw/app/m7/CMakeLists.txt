@@ -15,7 +15,7 @@ target_link_options(edl-fsw-m7 PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/m7.ld
   -Wl,--defsym=EDL_RAM_BYTES=${ram_bytes} -Wl,--defsym=EDL_STACK_BYTES=${stack_bytes}
   -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/edl-fsw-m7.map -Wl,--print-memory-usage)
 
-# The libm probe of tests/pil (test_libm_m7.sh): this start-up code and console with newlib's
+# The libm probe of tests/pil (test_libm.sh): this start-up code and console with newlib's
 # libm, to name the functions whose results differ from the host's.
 add_executable(edl-libm-probe-m7 m7_startup.c m7_uart.c m7_console.c m7_semihost.c
   ${CMAKE_SOURCE_DIR}/tests/pil/libm_probe.c ${CMAKE_SOURCE_DIR}/tests/pil/libm_probe_m7.c)

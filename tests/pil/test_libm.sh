@@ -1,20 +1,25 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Which libm functions make the Cortex-M7 runs differ from the host's (docs/embedded.md): the
-# libm probe on the host (glibc) and on the emulated Cortex-M7 (newlib), compared result by
-# result. Prints, per function, how many of the probe's arguments give another result and the
-# largest difference in units in the last place; fails unless the functions that differ are
-# exactly EXPECTED (a comma-separated list, the one docs/embedded.md names).
-# usage: test_libm_m7.sh HOST_PROBE M7_PROBE_IMAGE OUT_DIR EXPECTED
+# Which libm functions make a target's runs differ from the host's (docs/embedded.md): the libm
+# probe on the host (x86-64 glibc) and on the target (m7: newlib in the emulated Cortex-M7;
+# aarch64: arm64 glibc under qemu-aarch64), compared result by result. Prints, per function, how
+# many of the probe's arguments give another result and the largest difference in units in the
+# last place; fails unless the functions that differ are exactly EXPECTED (a comma-separated
+# list, the one docs/embedded.md names).
+# usage: test_libm.sh m7|aarch64 HOST_PROBE TARGET_PROBE OUT_DIR EXPECTED
 set -euo pipefail
-host=$1 image=$2 out=$3 expected=$4
+target=$1 host=$2 probe=$3 out=$4 expected=$5
 rm -rf "$out"
 mkdir -p "$out"
 "$host" >"$out/host.txt"
-timeout 120 qemu-system-arm -M mps2-an500 -display none -monitor none \
-  -semihosting-config enable=on,target=native -kernel "$image" -serial null \
-  -chardev "file,id=console,path=$out/m7.txt" -serial chardev:console
-python3 - "$out/host.txt" "$out/m7.txt" "$expected" <<'PY'
+if [ "$target" = m7 ]; then
+  timeout 120 qemu-system-arm -M mps2-an500 -display none -monitor none \
+    -semihosting-config enable=on,target=native -kernel "$probe" -serial null \
+    -chardev "file,id=console,path=$out/target.txt" -serial chardev:console
+else
+  timeout 120 qemu-aarch64 "$probe" >"$out/target.txt"
+fi
+python3 - "$out/host.txt" "$out/target.txt" "$expected" "$target" <<'PY'
 import struct, sys
 def load(path):
     rows = {}
@@ -38,7 +43,7 @@ for name, (n, worst) in sorted(stats.items()):
     total = sum(1 for k in host if k[0] == name)
     print(f"libm: {name:6} {n:5} of {total} results differ" + (f", by at most {worst} ulp" if n else ""))
 want = sorted(x for x in sys.argv[3].split(",") if x)
-print("libm: newlib differs from glibc in: " + (", ".join(differ) or "nothing"))
+print(f"libm: {sys.argv[4]} differs from the host in: " + (", ".join(differ) or "nothing"))
 if differ != want:
     print(f"FAIL: expected differences in {', '.join(want) or 'nothing'}")
     sys.exit(1)
