@@ -94,7 +94,6 @@ typedef struct {
 extern const edl_tlm_column_t EDL_TLM_COLUMNS[];
 extern const size_t EDL_N_TLM_COLUMNS;
 
-
 /* The module (or the core block) with this id, or NULL. */
 const edl_module_info_t *edl_module_by_id(uint16_t id);
 

@@ -38,8 +38,7 @@ void qemu_plugin_register_atexit_cb(qemu_plugin_id_t id, exit_cb_t cb, void *use
 #define EXPORT __attribute__((visibility("default")))
 EXPORT extern int qemu_plugin_version;
 EXPORT int qemu_plugin_version = 1;
-EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_t *info, int argc,
-                               char **argv);
+EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_t *info, int argc, char **argv);
 
 typedef struct {
     uint64_t begin, end; /* block addresses (Thumb bit cleared) */

@@ -10,11 +10,26 @@
 #include <stdint.h>
 #include <string.h>
 
-typedef enum { F_SIN, F_COS, F_TAN, F_ASIN, F_ACOS, F_ATAN, F_ATAN2, F_EXP, F_LOG, F_POW,
-               F_SQRT, F_CBRT, F_HYPOT, F_FMOD, F_COUNT } fn_t;
+typedef enum {
+    F_SIN,
+    F_COS,
+    F_TAN,
+    F_ASIN,
+    F_ACOS,
+    F_ATAN,
+    F_ATAN2,
+    F_EXP,
+    F_LOG,
+    F_POW,
+    F_SQRT,
+    F_CBRT,
+    F_HYPOT,
+    F_FMOD,
+    F_COUNT
+} fn_t;
 
-static const char *const NAMES[F_COUNT] = {"sin",  "cos", "tan", "asin", "acos",  "atan", "atan2",
-                                           "exp",  "log", "pow", "sqrt", "cbrt", "hypot", "fmod"};
+static const char *const NAMES[F_COUNT] = {"sin", "cos", "tan", "asin", "acos", "atan",  "atan2",
+                                           "exp", "log", "pow", "sqrt", "cbrt", "hypot", "fmod"};
 
 static double uniform(uint64_t *state, double lo, double hi)
 {

@@ -21,7 +21,7 @@ typedef struct {
     const cli_bus_t *bus; /* checked (cli_bus_finish); a CAN log is written by the plant */
     uint32_t run_id; /* given to both processes, so parallel runs on one domain never pair up */
     bool progress;
-    const cli_rt_t *rt; /* real-time options for both; the FSW writes DIR/timing_fsw.json */
+    const cli_rt_t *rt;   /* real-time options for both; the FSW writes DIR/timing_fsw.json */
     const char *m7_image; /* pil-m7: this image in qemu-system-arm instead of edl-fsw; bus is
                              serial, its path QEMU's socket */
 } two_process_options_t;
