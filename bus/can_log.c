@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slcan.h"
+
 double can_frame_bus_time_s(uint8_t len, bool fd, double nominal_bps, double data_bps)
 {
     double n8 = 8.0 * len;
@@ -45,20 +47,6 @@ int can_log_format(char *line, size_t cap, int64_t unix_ns, const char *ifname,
                     hex);
 }
 
-static int hex_nibble(char c)
-{
-    if (c >= '0' && c <= '9') {
-        return c - '0';
-    }
-    if (c >= 'A' && c <= 'F') {
-        return c - 'A' + 10;
-    }
-    if (c >= 'a' && c <= 'f') {
-        return c - 'a' + 10;
-    }
-    return -1;
-}
-
 int can_log_parse(const char *line, can_wire_frame_t *f)
 {
     memset(f, 0, sizeof *f);
@@ -76,14 +64,14 @@ int can_log_parse(const char *line, can_wire_frame_t *f)
     p = end + 1;
     if (*p == '#') {
         f->fd = true;
-        if (hex_nibble(p[1]) < 0) {
+        if (slcan_hex_value(p[1]) < 0) {
             return -1;
         }
         p += 2;
     }
     size_t n = 0u;
-    while (hex_nibble(p[0]) >= 0 && hex_nibble(p[1]) >= 0 && n < CAN_FRAME_DATA_MAX) {
-        f->data[n++] = (uint8_t)(hex_nibble(p[0]) << 4 | hex_nibble(p[1]));
+    while (slcan_hex_value(p[0]) >= 0 && slcan_hex_value(p[1]) >= 0 && n < CAN_FRAME_DATA_MAX) {
+        f->data[n++] = (uint8_t)(slcan_hex_value(p[0]) << 4 | slcan_hex_value(p[1]));
         p += 2;
     }
     f->len = (uint8_t)n;

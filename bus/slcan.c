@@ -16,7 +16,7 @@ void slcan_decoder_init(slcan_decoder_t *d)
     memset(d, 0, sizeof *d);
 }
 
-static int hex_value(char c)
+int slcan_hex_value(char c)
 {
     if (c >= '0' && c <= '9') {
         return c - '0';
@@ -35,7 +35,7 @@ static int32_t hex_field(const char *text, size_t n)
 {
     int32_t v = 0;
     for (size_t i = 0u; i < n; i++) {
-        int h = hex_value(text[i]);
+        int h = slcan_hex_value(text[i]);
         if (h < 0) {
             return -1;
         }
@@ -51,7 +51,7 @@ static int parse_frame(const char *line, size_t len, can_wire_frame_t *f)
         return -1;
     }
     int32_t id = hex_field(&line[1], 3u);
-    int dlc = hex_value(line[4]);
+    int dlc = slcan_hex_value(line[4]);
     if (id < 0 || id > 0x7FF || dlc < 0 || dlc > 8 || len != 5u + 2u * (size_t)dlc) {
         return -1;
     }

@@ -55,6 +55,9 @@ slcan_event_t slcan_decode_byte(slcan_decoder_t *d, uint8_t byte, can_wire_frame
 /* The text of the command line just decoded (valid until the next byte), NUL-terminated. */
 const char *slcan_command(const slcan_decoder_t *d);
 
+/* The value of a hex digit (either case), -1 if c is not one (also for candump logs). */
+int slcan_hex_value(char c);
+
 /* The line of a classic data frame, "\r" included, into out (at least SLCAN_FRAME_TEXT_MAX
  * bytes); its length, 0 if the frame is not a classic one of at most 8 bytes. */
 size_t slcan_encode(const can_wire_frame_t *f, char *out);

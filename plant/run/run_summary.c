@@ -137,6 +137,16 @@ static void add_counters(cJSON *root, const run_summary_t *s)
     cJSON_AddNumberToObject(rt, "max", h->n > 0u ? (double)h->max_ns * 1e-3 : 0.0);
 }
 
+/* The transfers a CAN reassembler rejected, into rej; then the transfer gaps beside it. */
+static void add_transfer_rejects(cJSON *j, cJSON *rej, const can_rx_counters_t *rx)
+{
+    cJSON_AddNumberToObject(rej, "crc", (double)rx->rejected_crc);
+    cJSON_AddNumberToObject(rej, "sequence", (double)rx->rejected_sequence);
+    cJSON_AddNumberToObject(rej, "length", (double)rx->rejected_length);
+    cJSON_AddNumberToObject(rej, "unknown_id", (double)rx->unknown_id);
+    cJSON_AddNumberToObject(j, "transfer_gaps", (double)rx->transfer_gaps);
+}
+
 /* The serial line's SLCAN lines and CAN transfers, with what was rejected (docs/embedded.md). */
 static void add_serial(cJSON *root, const bus_serial_stats_t *c)
 {
@@ -149,11 +159,7 @@ static void add_serial(cJSON *root, const bus_serial_stats_t *c)
     cJSON *rej = cJSON_AddObjectToObject(j, "rejected");
     cJSON_AddNumberToObject(rej, "malformed_lines", (double)c->slcan.rejected_syntax);
     cJSON_AddNumberToObject(rej, "overlong_lines", (double)c->slcan.rejected_long);
-    cJSON_AddNumberToObject(rej, "crc", (double)c->rx.rejected_crc);
-    cJSON_AddNumberToObject(rej, "sequence", (double)c->rx.rejected_sequence);
-    cJSON_AddNumberToObject(rej, "length", (double)c->rx.rejected_length);
-    cJSON_AddNumberToObject(rej, "unknown_id", (double)c->rx.unknown_id);
-    cJSON_AddNumberToObject(j, "transfer_gaps", (double)c->rx.transfer_gaps);
+    add_transfer_rejects(j, rej, &c->rx);
 }
 
 /* Frames per message, rejects, and the bus time they need: the load the bus would carry if the
@@ -181,12 +187,7 @@ static void add_can(cJSON *root, const run_summary_t *s)
             cJSON_AddNumberToObject(rx, key, (double)c->rx_frames[i]);
         }
     }
-    cJSON *rej = cJSON_AddObjectToObject(j, "rejected");
-    cJSON_AddNumberToObject(rej, "crc", (double)c->rx.rejected_crc);
-    cJSON_AddNumberToObject(rej, "sequence", (double)c->rx.rejected_sequence);
-    cJSON_AddNumberToObject(rej, "length", (double)c->rx.rejected_length);
-    cJSON_AddNumberToObject(rej, "unknown_id", (double)c->rx.unknown_id);
-    cJSON_AddNumberToObject(j, "transfer_gaps", (double)c->rx.transfer_gaps);
+    add_transfer_rejects(j, cJSON_AddObjectToObject(j, "rejected"), &c->rx);
     cJSON_AddNumberToObject(j, "enobufs_retries", (double)c->enobufs_retries);
     cJSON_AddNumberToObject(j, "error_frames", (double)c->error_frames);
     cJSON_AddNumberToObject(j, "rx_queue_drops", (double)c->rx_queue_drops);
