@@ -9,6 +9,8 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include <cjson/cJSON.h>
+
 #include "bus.h"
 #include "edl_msg.h"
 #include "geodesy.h"
@@ -66,6 +68,13 @@ typedef struct {
     uint64_t plant_steps;
     double wall_time_s;
 } run_summary_t;
+
+/* What became of an aerocapture: captured (an elliptic orbit after the exit), escape
+ * (hyperbolic), impact (stopped at the ground) or in_atmosphere (stopped before either). */
+const char *run_summary_capture_outcome(const run_summary_t *s);
+
+/* The summary as a cJSON tree (the caller deletes it), NULL when out of memory. */
+cJSON *run_summary_json(const run_summary_t *s);
 
 /* Writes dir/summary.json; 0 ok, -1 with a message. */
 int run_summary_write(const char *dir, const run_summary_t *s, char *err, size_t err_len);

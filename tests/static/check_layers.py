@@ -17,6 +17,7 @@ The layers (docs/design.md §1), each with what it may include besides itself:
   fsw_app         fsw/app                              fsw, bus_*, rt_*, idl_*, lib
   plant_scenario  plant/scenario                       fsw, plant_models, idl_*, lib
   plant_run       plant/run                            plant_scenario, fsw_app and all below
+  plant_mc        plant/mc (Monte Carlo campaigns)     plant_run and all below
   tools           tools/                               everything
 tests/ may include anything. A header is found by its file name among the repository's and the
 generated ones; a name that is not unique is itself an error. Usage: check_layers.py SOURCE_DIR
@@ -50,7 +51,8 @@ BELOW = {
     "plant_scenario": {"fsw", "plant_models", "idl_core", "idl_host", "lib"},
 }
 BELOW["plant_run"] = BELOW["fsw_app"] | BELOW["plant_scenario"] | {"fsw_app", "plant_scenario"}
-BELOW["tools"] = set(BELOW) | {"plant_run"}
+BELOW["plant_mc"] = BELOW["plant_run"] | {"plant_run"}
+BELOW["tools"] = set(BELOW) | {"plant_run", "plant_mc"}
 
 
 def layer_of(path):
@@ -73,6 +75,8 @@ def layer_of(path):
         return "plant_scenario"
     if path.startswith("plant/run/"):
         return "plant_run"
+    if path.startswith("plant/mc/"):
+        return "plant_mc"
     if path.startswith("tools/"):
         return "tools"
     return None  # tests and anything else: unrestricted
@@ -81,8 +85,9 @@ def layer_of(path):
 def main():
     src = sys.argv[1] if len(sys.argv) > 1 else "."
     try:
-        listed = subprocess.run(["git", "-C", src, "ls-files", "*.c", "*.h"],
-                                capture_output=True, text=True)
+        # tracked files and new ones not yet added (but not ignored ones such as build trees)
+        listed = subprocess.run(["git", "-C", src, "ls-files", "--cached", "--others",
+                                 "--exclude-standard", "*.c", "*.h"], capture_output=True, text=True)
         files = listed.stdout.split() if listed.returncode == 0 else []
     except OSError:
         files = []
