@@ -6,11 +6,9 @@
 add_executable(edl edl_main.c edl_atmos.c edl_aero.c edl_mc.c edl_mc_cli.c edl_mc_slurm.c edl_corridor.c
   two_process_run.c)
 target_link_libraries(edl PRIVATE edl_plant_run edl_mc)
-# --transport pil-m7 boots this build's Cortex-M7 image (cmake/EdlCross.cmake) unless told another
+# --transport pil-m7 boots this build's Cortex-M7 image (cmake/EdlCross.cmake, built with `all`)
+# unless told another
 target_compile_definitions(edl PRIVATE EDL_M7_IMAGE_DEFAULT="${EDL_M7_IMAGE}")
-if(TARGET cross_m7)
-  add_dependencies(edl cross_m7)
-endif()
 
 if(EDL_WITH_DDS OR EDL_WITH_CAN)
   add_executable(edl-plant edl_plant_main.c)
