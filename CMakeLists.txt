@@ -8,7 +8,7 @@
 # (the PIL image of fsw/app/m7) and an aarch64 Linux computer use cmake/toolchains
 # (docs/embedded.md).
 cmake_minimum_required(VERSION 3.20)
-project(edl_hil VERSION 0.3.0 LANGUAGES C)
+project(edl_hil VERSION 0.4.0 LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
