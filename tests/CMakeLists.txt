@@ -17,3 +17,8 @@ add_test(NAME docs_generated_messages_current
 add_test(NAME docs_generated_telemetry_current
   COMMAND ${CMAKE_COMMAND} -E compare_files ${EDL_GEN_DIR}/docs/telemetry.md
     ${CMAKE_SOURCE_DIR}/docs/generated/telemetry.md)
+# The summary goldens' check can fail: doctored summaries (a zero gone non-zero, an unknown
+# numeric key, a missing one) against tests/regression/check_summary.py.
+add_test(NAME regression_check_summary
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/regression/test_check_summary.py
+    ${CMAKE_SOURCE_DIR})

@@ -4,11 +4,20 @@
 
 usage: make_golden.py SUMMARY.json > tests/regression/<scenario>.json
 Review the run first (physics, not just "it ran"): a golden freezes behaviour.
-The relative tolerance 1e-6 allows for compiler and optimisation-level differences in the
-last bits of libm results; a model change moves these values by far more.
+"values": every path of PATHS the run reports, zeros included (a metric that goes from 0 to
+non-zero -- propellant, plane error, envelope violations -- must fail), as [expected, 1e-6]:
+the relative tolerance 1e-6 allows for compiler and optimisation-level differences in the
+last bits of libm results; a model change moves these values by far more. A zero is compared
+with check_summary.py's absolute tolerance (ABS_TOL). "keys": every other numeric path of the
+summary (outside check_summary.IGNORED, the run's own bookkeeping), whose presence is checked:
+a numeric key the golden does not know, or one it knows that is gone, fails.
 """
 import json
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_summary import numeric_paths  # noqa: E402  (one walk of the summary, shared)
 
 PATHS = ["final.time_s", "final.altitude_m", "final.velocity_mps", "final.mach",
          "final.latitude_deg", "final.longitude_deg", "final.fpa_deg", "final.heat_load_jm2",
@@ -25,18 +34,11 @@ PATHS = ["final.time_s", "final.altitude_m", "final.velocity_mps", "final.mach",
 def main():
     with open(sys.argv[1], encoding="utf-8") as f:
         s = json.load(f)
-    values = {}
-    for path in PATHS:
-        node = s
-        try:
-            for part in path.split("."):
-                node = node[part]
-        except KeyError:
-            continue
-        if isinstance(node, (int, float)) and node != 0:
-            values[path] = [node, 1e-6]
+    found = numeric_paths(s)
+    values = {path: [found[path], 1e-6] for path in PATHS if path in found}
     golden = {"scenario": s["scenario"], "status": s["status"], "stop_reason": s["stop_reason"],
-              "event_names": [e["name"] for e in s.get("events", [])], "values": values}
+              "event_names": [e["name"] for e in s.get("events", [])], "values": values,
+              "keys": sorted(p for p in found if p not in values)}
     json.dump(golden, sys.stdout, indent=2)
     print()
 
