@@ -10,8 +10,9 @@
 #   target as the end point (PC_ENG_START 0); bank limits 15-165 deg, nominal bank below
 #   2000 m/s 60 deg; RK4 step 2 s, 4 corrector predictions per 1 Hz cycle, trust region 10 deg;
 #   reversal corridor PC_DELZT 1 deg of the range to go; bank pseudo-controller at 5 deg/s^2,
-#   20 deg/s inside the NPC and in the vehicle; outer loop between the 1 Hz calls at gain 0.3
-#   of the range error, |d cos(bank)| <= 0.1.
+#   20 deg/s inside the NPC and in the vehicle; the outer loop between the 1 Hz calls off
+#   (outer_gain 0): at gain 0.3 it did not help on held-out dispersed cases (400 trials,
+#   scripts/npc-outer-loop-heldout, docs/guidance/npc.md#outer-loop).
 # Approximations: constant C_L/C_D; Mars mean atmosphere (the FSW table samples its mean
 #   profile every 10 km); no winds; perfect navigation.
 scenario: msl_npc_precision_landing
@@ -48,7 +49,7 @@ fsw:
       delzt_deg: 1.0
       step_s: 2.0
       iter_max: 4
-      outer_gain: 0.3
+      outer_gain: 0
       outer_dcos_max: 0.1
       maxrate_pc_dps: 20
       maxaccel_pc_dps2: 5

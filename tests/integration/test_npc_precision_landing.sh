@@ -2,12 +2,14 @@
 # SPDX-License-Identifier: Apache-2.0
 # NPC precision landing (report §5.2.2) through the real CLI, closed loop, MSL-like reference
 # case (scenarios/msl_npc_precision_landing.yaml) and its dispersions:
-#  * nominal: miss at the end of guided entry (12 km) <= 1 km;
+#  * nominal, the outer loop off as shipped (outer_gain 0): miss at the end of guided entry
+#    (12 km) <= 310 m, about twice the measured 152.6 m;
 #  * the plant's atmosphere at its -3 sigma / +3 sigma density modes (low3, high3: the FSW
 #    table keeps the mean profile) and the vehicle's C_L at +-10 % (L/D +-10 %, the FSW table
-#    keeps the nominal): miss <= 5 km;
-#  * the outer loop between calls (outer_gain 0.3): the nominal miss is not worse than with it
-#    off (outer_gain 0) beyond 25 m (both inside the corrector's 200 m PC_RNG_RES deadband);
+#    keeps the nominal): miss within about twice its measured value (below), the density
+#    estimate k_rho within 0.002 of its measured value, the L/D estimate within 0.01 of 1 +- 0.1;
+#  * the outer loop on (outer_gain 0.3): the nominal still within 310 m (the loop's code path
+#    flies); both misses printed (on held-out cases it does not help: docs/guidance/npc.md);
 #  * segment 4 flown (scenarios/mars_human_npc_terminal.yaml): the engines start once PC_TRANGE
 #    <= PC_ENG_START, thrust = PC_ENG_MULT x 2 MN along -V_rel, the propellant bookkeeping
 #    holds (mass lost = propellant used = integral of T/(g0 Isp)), the miss is reported;
@@ -32,10 +34,10 @@ make_case density_high3 's/^  model: mars$/  model: mars\n  perturbation: {mode:
 fsw_aero='s/^    npc:$/    npc:\n      cl: 0.348\n      cd: 1.45/'
 make_case ld_plus10 "s/cl: 0.348}/cl: 0.3828}/;$fsw_aero"
 make_case ld_minus10 "s/cl: 0.348}/cl: 0.3132}/;$fsw_aero"
-make_case no_outer 's/^      outer_gain: .*/      outer_gain: 0/'
-grep -q '^      outer_gain: 0.3$' "$work/nominal.yaml" && grep -q '^      outer_gain: 0$' "$work/no_outer.yaml" ||
-  { echo "FAIL: the scenario's outer_gain key not found"; exit 1; }
-for c in nominal density_low3 density_high3 ld_plus10 ld_minus10 no_outer; do
+make_case outer_on 's/^      outer_gain: .*/      outer_gain: 0.3/'
+grep -q '^      outer_gain: 0$' "$work/nominal.yaml" && grep -q '^      outer_gain: 0.3$' "$work/outer_on.yaml" ||
+  { echo "FAIL: the scenario's outer_gain 0 (outer loop off) not found"; exit 1; }
+for c in nominal density_low3 density_high3 ld_plus10 ld_minus10 outer_on; do
   "$edl" run "$work/$c.yaml" --out "$work/$c" --quiet >"$work/$c.log" 2>&1 ||
     { echo "FAIL: $c run exited $?"; cat "$work/$c.log"; exit 1; }
 done
@@ -63,14 +65,20 @@ def miss_of(c, lat_t=lat_t, lon_t=lon_t):
             math.cos(lat_c) * math.cos(lat_t) * math.cos(lon - lon_t))
     return rm * math.acos(min(1.0, cosd))
 print(f"{'case':<14} {'miss_m':>9} {'downrange_m':>12} {'crossrange_m':>12} {'reversals':>9} {'k_rho':>7} {'k_ld':>6}")
-for c, limit in [("nominal", 1000.0), ("density_low3", 5000.0), ("density_high3", 5000.0),
-                 ("ld_plus10", 5000.0), ("ld_minus10", 5000.0)]:
+# Miss bounds: about twice the measured misses (docs/guidance/npc.md, outer loop off as the
+# scenario ships: 152.6, 146.0, 156.1, 158.9, 105.8 m; with it on, nominal 151.2 m), so a
+# change that doubles a miss fails while the 200 m PC_RNG_RES deadband still has room.
+# Density estimates: the last cycle's k_rho, measured 1.0067 (nominal, mean atmosphere),
+# 0.9263 (low3), 1.0875 (high3), within 0.002: a fortieth of the modes' 7-9 % offsets from 1.
+K_RHO = {"nominal": 1.0067, "density_low3": 0.9263, "density_high3": 1.0875}
+for c, limit in [("nominal", 310.0), ("density_low3", 300.0), ("density_high3", 320.0),
+                 ("ld_plus10", 320.0), ("ld_minus10", 220.0), ("outer_on", 310.0)]:
     rows = list(csv.DictReader(open(f"{w}/{c}/fsw.csv")))
     miss = miss_of(c)
     last = rows[-1]
     print(f"{c:<14} {miss:9.1f} {float(last['pc_drange_m']):12.1f} "
           f"{float(last['pc_crange_m']):12.1f} {int(last['pc_reversals']):9d} "
-          f"{float(last['pc_k_rho']):7.3f} {float(last['pc_k_ld']):6.3f}")
+          f"{float(last['pc_k_rho']):7.4f} {float(last['pc_k_ld']):6.3f}")
     check(miss <= limit, f"{c}: miss {miss:.1f} m <= {limit:.0f} m")
     # PC_TRANGE is from the last 1 Hz cycle: within the distance flown in one period
     tol = float(last["nav_velocity_mps"]) * 1.0 + 50.0
@@ -81,9 +89,9 @@ for c, limit in [("nominal", 1000.0), ("density_low3", 5000.0), ("density_high3"
     check(int(last["pc_reversals"]) >= 1, f"{c}: bank reversals commanded")
     it = max(int(r["pc_iterations"]) for r in rows)
     check(1 <= it <= 5, f"{c}: predictions per cycle {it} within 1..5")
-    if c.startswith("density"):
+    if c in K_RHO:
         k = float(last["pc_k_rho"])
-        check((k < 1.0) == (c == "density_low3"), f"{c}: density estimate {k:.3f} on the right side of 1")
+        check(abs(k - K_RHO[c]) < 0.002, f"{c}: density estimate {k:.4f} within 0.002 of {K_RHO[c]}")
     if c.startswith("ld"):
         k = float(last["pc_k_ld"])
         want = 1.1 if c == "ld_plus10" else 0.9
@@ -118,8 +126,8 @@ check(s["stop_reason"] != "time_s" and (speed <= 20.0 + 1e-6 or s["final"]["alti
 t_burn = float(burn[-1]["time_s"]) - float(burn[0]["time_s"]) if burn else 0.0
 print(f"terminal: miss {miss_t:.1f} m at the stop, engines on for {t_burn:.1f} s, "
       f"{used:.1f} kg of propellant")
-m_on, m_off = miss_of("nominal"), miss_of("no_outer")
-print(f"outer loop: nominal miss {m_on:.1f} m with it, {m_off:.1f} m without (outer_gain 0)")
-check(m_on <= m_off + 25.0, f"outer loop: miss {m_on:.1f} m not worse than {m_off:.1f} m + 25 m")
+m_on, m_off = miss_of("outer_on"), miss_of("nominal")
+print(f"outer loop: nominal miss {m_on:.1f} m with it (outer_gain 0.3), {m_off:.1f} m without "
+      f"(as shipped; held-out campaigns: scripts/npc-outer-loop-heldout)")
 sys.exit(1 if fails else 0)
 PY
