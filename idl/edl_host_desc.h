@@ -55,6 +55,7 @@ typedef struct {
     const char *report; /* the report's mnemonic, "" if none */
     const char *doc;
     const char *check; /* what the module's config_check asks of the field, "" if nothing */
+    uint8_t unused;    /* 1: accepted (and carried), but no FSW law reads it: validate warns */
 } edl_key_t;
 
 typedef struct {

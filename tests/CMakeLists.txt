@@ -22,3 +22,7 @@ add_test(NAME docs_generated_telemetry_current
 add_test(NAME regression_check_summary
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/regression/test_check_summary.py
     ${CMAKE_SOURCE_DIR})
+# The unused = true marks of the module descriptions (edl validate's warnings) agree with the
+# FSW code: marked if and only if no FSW code reads the field.
+add_test(NAME unused_keys COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/static/check_unused_keys.py
+  ${CMAKE_SOURCE_DIR})

@@ -138,6 +138,9 @@ class Field:
         self.report = d.get("report", "")
         self.doc = d.get("doc", "")
         self.check = d.get("check", "")  # what the module's own check asks of it, in words
+        # a key the loader accepts and the table may carry but no FSW law reads: edl validate
+        # warns where it is given (tests/static/check_unused_keys.py keeps the mark true)
+        self.unused = bool(d.get("unused", False))
         self.count_field_name = d.get("count")
         self.ge_name, self.le_name = d.get("ge"), d.get("le")
         self.open = d.get("open", "")
@@ -159,6 +162,8 @@ class Field:
             self.key_kind = "EDL_KEY_NUMBER"
         if self.key is None:
             self.key_kind = "EDL_KEY_NONE"
+            if self.unused:
+                fail(self.where, "unused marks a scenario key; this field has no key")
         self._range(d)
         self._default(d)
         self.offset_from = d.get("offset_from")
@@ -655,7 +660,7 @@ def key_entry(m, f, extra):
     return (f"    {{{c_str(f.name)}, {key}, {c_str(f.unit)}, {c_double(f.scale)}, {f.key_kind}, "
             f"{f.default_kind}, {c_double(f.default_si)}, {ref}, {off}, {enum_names}, {enum_values}, "
             f"{c_double(f.lo)}, {c_double(f.hi)}, {flags_of(f)}, {c_str(f.report)}, {c_str(f.doc)}, "
-            f"{c_str(f.check)}}},")
+            f"{c_str(f.check)}, {1 if f.unused else 0}u}},")
 
 
 def gen_host_ids_h(mods):
@@ -1037,11 +1042,13 @@ def gen_docs(constants, structs, messages, core, mods, chans, flat):
             d = {"EDL_DEF_VALUE": fmt_si(f.default_si), "EDL_DEF_REQUIRED": "required",
                  "EDL_DEF_CONTEXT": f"{f.default_ref}", "EDL_DEF_FIELD": f"= {f.default_ref}",
                  "EDL_DEF_DERIVED": "derived (host)", "EDL_DEF_NONE": "-"}[f.default_kind]
-            blk.append(f"| {f.index} | {f.name} | {t} | {rng} | {key} | {d} | {f.report} | {f.doc} |")
+            doc = f.doc + (" (not used by the FSW: `edl validate` warns)" if f.unused else "")
+            blk.append(f"| {f.index} | {f.name} | {t} | {rng} | {key} | {d} | {f.report} | {doc} |")
         if m.extras:
             blk.append("\nHost-only keys (read with the block, not in the table):\n")
             for f in m.extras:
-                blk.append(f"- `{f.key}`" + (f" [{f.unit}]" if f.unit else "") + f": {f.doc}")
+                blk.append(f"- `{f.key}`" + (f" [{f.unit}]" if f.unit else "") + f": {f.doc}" +
+                           (" (not used by the FSW: `edl validate` warns)" if f.unused else ""))
         blk.append("")
     tl = ["<!-- " + HEADER_NOTE.format("fsw/core/core.toml and the module descriptions") + " -->",
           "# FSW telemetry dictionary (generated)", "",

@@ -204,4 +204,10 @@ typedef struct {
  * left in an unspecified state and must not be used. */
 int scenario_load(const char *path, scenario_t *out, scenario_errors_t *errs);
 
+/* The keys of a loaded scenario that the loader accepts but no FSW law reads (those marked
+ * `unused = true` in their module.toml), given in the file: one warning line each, in file
+ * order, "file:line:col: key.path: warning: ...", into text (whole lines that fit). Returns
+ * how many there are. */
+size_t scenario_unused_keys(const scenario_t *s, char *text, size_t len);
+
 #endif

@@ -7,13 +7,16 @@
  * range the FSW checks, with "file:line:column: key.path: message" errors; keys of modules not
  * selected are refused. Defaults: the description's value, another field of the block, or a
  * value of the scenario (vehicle, propulsion, frame); the planet's come at set-up
- * (scenario_table.c). Module-specific rules live in scenario_modules.c.
+ * (scenario_table.c). Module-specific rules live in scenario_modules.c. Keys the descriptions
+ * mark unused (no FSW law reads them) are accepted; scenario_unused_keys() lists those given.
  */
 #include "scenario.h"
 #include "scenario_modules.h"
 #include "scenario_yaml.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "edl_table.h"
@@ -487,4 +490,69 @@ void scn_fsw_finish(const scn_map_t *root, scenario_t *out)
             scenario_defaults(root->ctx, out, slot);
         }
     }
+}
+
+/* ---- keys accepted but not used ---- */
+
+typedef struct {
+    scenario_loc_t at;
+    const char *path; /* the slot's map */
+    const edl_key_t *key;
+} unused_key_t;
+
+static int unused_cmp(const void *a, const void *b)
+{
+    const unused_key_t *x = a, *y = b;
+    if (x->at.line != y->at.line) {
+        return x->at.line < y->at.line ? -1 : 1;
+    }
+    return x->at.col < y->at.col ? -1 : (x->at.col > y->at.col);
+}
+
+/* The given keys of one slot marked unused in its description, appended to list. */
+static size_t slot_unused(const scenario_slot_t *ss, unused_key_t *list, size_t n, size_t cap)
+{
+    const edl_module_info_t *m = ss->module;
+    for (size_t i = 0u; i < m->block->n_fields && n < cap; i++) {
+        if (ss->given[i] && m->keys[i].unused != 0u) {
+            list[n++] = (unused_key_t){ss->field_at[i], ss->path, &m->keys[i]};
+        }
+    }
+    for (size_t i = 0u; i < m->n_extras && n < cap; i++) {
+        if (ss->extra_given[i] && m->extras[i].unused != 0u) {
+            list[n++] = (unused_key_t){ss->extra_at[i], ss->path, &m->extras[i]};
+        }
+    }
+    return n;
+}
+
+size_t scenario_unused_keys(const scenario_t *s, char *text, size_t len)
+{
+    enum { CAP = EDL_SLOT_COUNT * (EDL_BLOCK_FIELDS_MAX + EDL_BLOCK_EXTRAS_MAX) };
+    unused_key_t list[CAP];
+    size_t n = 0u, used = 0u;
+    for (uint32_t slot = 0u; slot < EDL_SLOT_COUNT; slot++) {
+        if (s->fsw.slot[slot].module != NULL) {
+            n = slot_unused(&s->fsw.slot[slot], list, n, CAP);
+        }
+    }
+    qsort(list, n, sizeof list[0], unused_cmp);
+    if (len > 0u) {
+        text[0] = '\0';
+    }
+    for (size_t i = 0u; i < n; i++) {
+        const edl_key_t *k = list[i].key;
+        char line[SCENARIO_PATH_MAX + SCN_KEYPATH_MAX + 160];
+        bool report = k->report[0] != '\0';
+        int w = snprintf(
+            line, sizeof line,
+            "%s:%lu:%lu: %s.%s: warning: accepted but not used: no FSW law reads it%s%s%s\n",
+            s->source_path, list[i].at.line, list[i].at.col, list[i].path, k->key,
+            report ? " (" : "", k->report, report ? " is only carried in the table)" : "");
+        if (w > 0 && (size_t)w < sizeof line && used + (size_t)w < len) {
+            memcpy(text + used, line, (size_t)w + 1u);
+            used += (size_t)w;
+        }
+    }
+    return n;
 }

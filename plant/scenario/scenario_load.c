@@ -11,6 +11,7 @@
 #include "scenario_source.h"
 #include "scenario_yaml.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -157,6 +158,17 @@ static void load_initial(const scn_map_t *root, scenario_t *out)
     out->initial.azimuth_rad = azimuth_deg * SCN_DEG_TO_RAD;
 }
 
+/* fsw.frame_hz as the FSW's core block allows its period (frame_period_ns of
+ * fsw/core/core.toml, the one description of that range: [1, 1e9] ns is [1, 1e9] Hz), and no
+ * faster than RATE_HZ (the loader's own bound: the plant steps at least once a frame). */
+static scn_range_t frame_hz_range(void)
+{
+    const edl_field_t *period = &EDL_BLOCKS[EDL_MODULE_CORE].fields[CORE_F_FRAME_PERIOD_NS];
+    scn_range_t r = {SCN_NS_PER_S / period->hi, fmin(RATE_HZ.hi, SCN_NS_PER_S / period->lo),
+                     (period->flags & EDL_F_HI_OPEN) != 0u, false};
+    return r;
+}
+
 /* The FSW frame period must be a whole number of nanoseconds: the bus clock is integer ns. */
 static void load_fsw(const scn_map_t *root, scenario_t *out)
 {
@@ -166,7 +178,7 @@ static void load_fsw(const scn_map_t *root, scenario_t *out)
     if (scn_get_map(root, "fsw", true, keys, &f) != SCN_OK) {
         return;
     }
-    if (scn_get_number(&f, "frame_hz", true, RATE_HZ, &out->fsw.frame_hz) == SCN_OK) {
+    if (scn_get_number(&f, "frame_hz", true, frame_hz_range(), &out->fsw.frame_hz) == SCN_OK) {
         double period_ns = SCN_NS_PER_S / out->fsw.frame_hz;
         if (fabs(period_ns - round(period_ns)) < 1e-6) {
             out->fsw.frame_period_ns = (int64_t)llround(period_ns);
@@ -250,15 +262,26 @@ static void load_output(const scn_map_t *root, scenario_t *out)
         return;
     }
     double ratio = out->fsw.frame_hz / out->output.rate_hz;
-    if (ratio >= 1.0 - 1e-9 && fabs(ratio - round(ratio)) < 1e-9) {
+    /* frames per sample is the core block's telemetry_divisor (fsw/core/core.toml range) */
+    const edl_field_t *div = &EDL_BLOCKS[EDL_MODULE_CORE].fields[CORE_F_TELEMETRY_DIVISOR];
+    bool divides = ratio >= 1.0 - 1e-9 && fabs(ratio - round(ratio)) < 1e-9;
+    if (divides && round(ratio) <= div->hi) {
         out->output.frames_per_sample = (int32_t)lround(ratio);
         return;
     }
     yaml_node_t *at = scn_map_value(&o, "rate_hz");
     at = at ? at : (o.node ? o.node : root->node);
-    char rate[32], frame[32];
+    char rate[32], frame[32], frames[32], most[32];
     scn_fmt_number(rate, sizeof rate, out->output.rate_hz);
     scn_fmt_number(frame, sizeof frame, out->fsw.frame_hz);
+    scn_fmt_number(frames, sizeof frames, round(ratio));
+    scn_fmt_number(most, sizeof most, div->hi);
+    if (divides) {
+        scn_error(root->ctx, at, "output.rate_hz",
+                  "%s Hz is %s FSW frames per sample; the FSW allows at most %s", rate, frames,
+                  most);
+        return;
+    }
     scn_error(root->ctx, at, "output.rate_hz", "%s%s Hz does not divide the FSW frame rate (%s Hz)",
               scn_map_value(&o, "rate_hz") ? "" : "the default ", rate, frame);
 }

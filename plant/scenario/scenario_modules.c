@@ -62,7 +62,12 @@ static void npc_load(const scn_map_t *section, scenario_t *out, scenario_slot_t 
     double div = out->fsw.frame_hz / ss->extra[NPC_X_RATE_HZ];
     uint32_t divisor = (uint32_t)llround(div);
     if (out->fsw.frame_hz > 0.0 && (fabs(div - round(div)) > 1e-9 || divisor < 1u)) {
-        error_at(section, ss->extra_at[NPC_X_RATE_HZ], "rate_hz", "must divide fsw.frame_hz");
+        bool given = ss->extra_given[NPC_X_RATE_HZ];
+        char msg[80];
+        (void)snprintf(msg, sizeof msg, "the default %g Hz must divide fsw.frame_hz",
+                       ss->extra[NPC_X_RATE_HZ]);
+        error_at(section, given ? ss->extra_at[NPC_X_RATE_HZ] : ss->at, "rate_hz",
+                 given ? "must divide fsw.frame_hz" : msg);
         divisor = 1u;
     }
     out->fsw.table.core.guidance_divisor = divisor;

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Bad input through the real CLI: every broken scenario of tests/unit/scenario/bad/ must make
 # `edl validate` and `edl run` exit 2 with the expected file:line:column message, and `edl run`
-# must write nothing. Also: usage errors exit 2; --help and --version exit 0.
+# must write nothing. Keys accepted but unused: validate warns at each (exit 0). Also: usage
+# errors exit 2; --help and --version exit 0.
 # usage: test_cli_bad_input.sh EDL_BINARY SOURCE_DIR
 set -u
 edl=$1
@@ -24,6 +25,32 @@ while read -r file expected; do
   grep -qF -- "$expected" "$work/r.err"; check "run $file message" $? "stderr lacks: $expected"
   [ ! -e "$out" ]; check "run $file wrote nothing" $? "$out exists"
 done <"$bad/EXPECTED.txt"
+
+# Keys the loader accepts but no FSW law reads (unused = true in their module.toml): validate
+# accepts the file and warns once per key, at its line and column, naming it; a file without
+# them gets no warning.
+unused=$src/tests/integration/fixtures/npc_unused_keys.yaml
+"$edl" validate "$unused" >"$work/u.out" 2>"$work/u.err"; rc=$?
+check "validate unused keys exit" $([ $rc -eq 0 ]; echo $?) "exit $rc: $(cat "$work/u.err")"
+while read -r at key; do
+  grep -qF -- "npc_unused_keys.yaml:$at: fsw.guidance.npc.$key: warning: accepted but not used" "$work/u.err"
+  check "validate warns about $key at $at" $? "stderr: $(cat "$work/u.err")"
+done <<'KEYS'
+34:18 daltd_mps
+35:17 bcontrol
+36:20 gjdate_days
+37:16 flgvelr
+38:24 profile_alt_vel
+39:18 rcalc_set
+40:16 gtvac_n
+41:16 gispv_s
+42:18 gaexit_m2
+KEYS
+n=$(grep -c "warning:" "$work/u.err")
+check "validate unused keys: 9 warnings" $([ "$n" -eq 9 ]; echo $?) "$n warning lines"
+"$edl" validate "$src/scenarios/msl_npc_precision_landing.yaml" >/dev/null 2>"$work/u0.err"; rc=$?
+check "validate without unused keys: no warning" $([ $rc -eq 0 ] && [ ! -s "$work/u0.err" ]; echo $?) \
+  "exit $rc: $(cat "$work/u0.err")"
 
 "$edl" run "$work/missing.yaml" --out "$work/m" 2>"$work/m.err"; rc=$?
 check "missing file exit" $([ $rc -eq 2 ]; echo $?) "exit $rc"

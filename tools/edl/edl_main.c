@@ -79,6 +79,10 @@ static int cmd_validate(const char *path)
         return rc;
     }
     const scenario_t *scn = &l->scn;
+    char warnings[4096];
+    if (scenario_unused_keys(scn, warnings, sizeof warnings) > 0u) {
+        fputs(warnings, stderr);
+    }
     printf("%s: ok (scenario %s, planet %s, FSW %.0f Hz, plant dt %.6g s, table %zu bytes)\n", path,
            scn->name, scn->planet, scn->fsw.frame_hz, (double)scn->plant.dt_ns * 1e-9,
            l->ps.fsw_table_len);
