@@ -266,11 +266,11 @@ static const bad_case_t BAD_CASES[] = {
     {"yaml_indent.yaml", "8:16: yaml: mapping values are not allowed in this context", 1},
     /* values the loader used to accept and the FSW table refused, without a line: the ranges
      * are the core block's (fsw/core/core.toml), the default named where it is the cause */
-    {"frame_below_1hz.yaml", "21:13: fsw.frame_hz: must be in [1, 10000]", 1},
+    {"frame_below_1hz.yaml", "22:13: fsw.frame_hz: must be in [1, 10000]", 1},
     {"output_rate_table.yaml",
-     "26:19: output.rate_hz: 1e-5 Hz is 5e6 FSW frames per sample; the FSW allows at most 1e6", 1},
+     "27:19: output.rate_hz: 1e-5 Hz is 5e6 FSW frames per sample; the FSW allows at most 1e6", 1},
     {"npc_rate_default.yaml",
-     "28:7: fsw.guidance.npc.rate_hz: the default 1 Hz must divide fsw.frame_hz", 1},
+     "29:7: fsw.guidance.npc.rate_hz: the default 1 Hz must divide fsw.frame_hz", 1},
     {"yaml_bracket.yaml",
      "25:5: yaml: did not find expected ',' or '}' (while parsing a flow mapping at line 24, "
      "column 8)",

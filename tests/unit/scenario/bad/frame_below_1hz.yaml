@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # 0.5 Hz: a whole 2e9 ns, but the FSW core block's frame_period_ns allows at most 1e9 ns (1 Hz)
 scenario: bad_case
 planet: mars

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # NPC at the default guidance rate_hz (1 Hz), which does not divide fsw.frame_hz 2.5: reported at
 # the npc map, the default named
 scenario: bad_case

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # 50 Hz / 1e-5 Hz = 5e6 frames per sample: the core block's telemetry_divisor allows at most 1e6
 scenario: bad_case
 planet: mars
