@@ -54,7 +54,7 @@ add_test(NAME integration_npc_precision_landing
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_npc_precision_landing.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_npc_precision_landing PROPERTIES
-  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=43" TIMEOUT 600)
 # Real-time mode end to end over DDS and inproc: timing.json, lockstep difference, --rt-strict.
 add_test(NAME integration_realtime
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
