@@ -46,8 +46,9 @@ set_tests_properties(integration_aero_cli PROPERTIES ENVIRONMENT "EDL_DATA_DIR=$
 add_test(NAME integration_hypas
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# About 190 s under ASan on an idle 2-core machine, 550 s on a loaded one: the time-out is a guard.
 set_tests_properties(integration_hypas PROPERTIES
-  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 1200)
 # NPC precision landing, MSL-like: nominal, +-3 sigma density and +-10 % L/D, each miss within
 # about twice its measured value, the density estimate at its measured k_rho.
 add_test(NAME integration_npc_precision_landing
