@@ -7,7 +7,6 @@
 #include <inttypes.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "slcan.h"
@@ -47,21 +46,41 @@ int can_log_format(char *line, size_t cap, int64_t unix_ns, const char *ifname,
                     hex);
 }
 
+/* Hexadecimal digits at *p (at most max of them) into *v; their number (0: none). */
+static size_t parse_hex(const char **p, size_t max, unsigned long *v)
+{
+    size_t n = 0u;
+    *v = 0u;
+    while (n < max && slcan_hex_value((*p)[0]) >= 0) {
+        *v = *v << 4 | (unsigned long)slcan_hex_value((*p)[0]);
+        (*p)++;
+        n++;
+    }
+    return n;
+}
+
+/* Every step stops at the line's NUL: a line may end anywhere (no newline, cut short). */
 int can_log_parse(const char *line, can_wire_frame_t *f)
 {
     memset(f, 0, sizeof *f);
+    if (line[0] != '(') {
+        return -1;
+    }
     const char *p = strchr(line, ')');
-    p = p != NULL ? strchr(p + 2, ' ') : NULL; /* after "(time) ifname" */
+    if (p == NULL || p[1] != ' ' || p[2] == ' ' || p[2] == '\0') {
+        return -1;
+    }
+    p = strchr(p + 2, ' '); /* after "(time) ifname" */
     if (p == NULL) {
         return -1;
     }
-    char *end = NULL;
-    unsigned long id = strtoul(p + 1, &end, 16);
-    if (end == p + 1 || *end != '#' || id > 0x7FFu) {
+    p++;
+    unsigned long id;
+    if (parse_hex(&p, 3u, &id) == 0u || *p != '#' || id > 0x7FFu) {
         return -1;
     }
     f->can_id = (uint32_t)id;
-    p = end + 1;
+    p++;
     if (*p == '#') {
         f->fd = true;
         if (slcan_hex_value(p[1]) < 0) {
@@ -70,7 +89,7 @@ int can_log_parse(const char *line, can_wire_frame_t *f)
         p += 2;
     }
     size_t n = 0u;
-    while (slcan_hex_value(p[0]) >= 0 && slcan_hex_value(p[1]) >= 0 && n < CAN_FRAME_DATA_MAX) {
+    while (n < CAN_FRAME_DATA_MAX && slcan_hex_value(p[0]) >= 0 && slcan_hex_value(p[1]) >= 0) {
         f->data[n++] = (uint8_t)(slcan_hex_value(p[0]) << 4 | slcan_hex_value(p[1]));
         p += 2;
     }

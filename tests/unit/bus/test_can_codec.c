@@ -12,6 +12,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
@@ -52,7 +53,7 @@ static void test_catalogue_plan(void **state)
     (void)state;
     size_t n;
     const can_message_t *c = can_catalogue(&n);
-    assert_int_equal(n, 8u);
+    assert_int_equal(n, BUS_MSG_CHANNELS);
     for (size_t i = 0u; i < n; i++) {
         assert_true(c[i].base_id + CAN_ID_STRIDE - 1u <= 0x7FFu); /* 11-bit */
         assert_int_equal(c[i].base_id % CAN_ID_STRIDE, 0u);
@@ -278,6 +279,46 @@ static void test_log_lines(void **state)
     assert_int_equal(can_log_parse("(1.0) vcan0 G00#00", &g), -1);
 }
 
+/* A line may end anywhere, with no newline: every prefix of a log line, each in a heap buffer of
+ * exactly its size (so AddressSanitizer sees one byte read past it), parses or is refused
+ * without reading beyond its NUL. "(1)" used to make the parser look two bytes past the ')'. */
+static void test_log_line_cut_anywhere(void **state)
+{
+    (void)state;
+    const char *full = "(1700000000.000001) vcan0 181##1A0A1A2A3";
+    size_t n = strlen(full);
+    int parsed = 0;
+    for (size_t cut = 0u; cut <= n; cut++) {
+        char *line = malloc(cut + 1u);
+        assert_non_null(line);
+        memcpy(line, full, cut);
+        line[cut] = '\0';
+        can_wire_frame_t g;
+        if (can_log_parse(line, &g) == 0) {
+            parsed++;
+            assert_true(g.can_id == 0x181u && g.len == (g.fd ? (cut - (n - 8u)) / 2u : 0u));
+        }
+        free(line);
+    }
+    /* the cuts that are lines: "181#" (classic, no data), "181##1" (FD, no data), then each
+     * whole data byte up to the full line */
+    assert_int_equal(parsed, 6);
+    const char *shorts[] = {"(1)", "(1) ", "(1) vcan0", "(1) vcan0 ", "(1) vcan0 080", ")", "("};
+    for (size_t i = 0u; i < sizeof shorts / sizeof shorts[0]; i++) {
+        size_t len = strlen(shorts[i]);
+        char *line = malloc(len + 1u);
+        assert_non_null(line);
+        memcpy(line, shorts[i], len + 1u);
+        can_wire_frame_t g;
+        assert_int_equal(can_log_parse(line, &g), -1);
+        free(line);
+    }
+    can_wire_frame_t g;
+    assert_int_equal(can_log_parse("(1) vcan0 080#", &g), 0); /* a frame with no data */
+    assert_true(g.can_id == 0x080u && g.len == 0u && !g.fd);
+    assert_int_equal(can_log_parse("(1) vcan0 800#00", &g), -1); /* beyond 11 bits */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -289,6 +330,7 @@ int main(void)
         cmocka_unit_test(test_rejects_counted_and_recovered),
         cmocka_unit_test(test_bus_time),
         cmocka_unit_test(test_log_lines),
+        cmocka_unit_test(test_log_line_cut_anywhere),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
