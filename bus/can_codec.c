@@ -42,16 +42,21 @@ size_t can_transfer_frames(const can_message_t *m, bool fd, uint8_t *last_len)
 size_t can_segment(const can_message_t *m, const bus_msg_t *msg, bool fd, uint8_t counter,
                    can_wire_frame_t *frames, size_t cap)
 {
-    uint8_t transfer[CAN_TRANSFER_MAX];
-    size_t len = can_payload_encode(m, msg, transfer);
-    uint32_t crc = crc32_compute(transfer, len);
-    for (int i = 0; i < 4; i++) {
-        transfer[len++] = (uint8_t)(crc >> (8 * i));
+    /* Everything is checked before a byte is written: a message that does not fit the transfer
+     * buffer, the caller's frames or the identifiers of one message is refused untouched. */
+    if (can_payload_bytes(m) + 4u > CAN_TRANSFER_MAX) {
+        return 0u;
     }
     uint8_t last_len;
     size_t n = can_transfer_frames(m, fd, &last_len), each = per_frame(fd);
     if (n > cap || n > CAN_ID_STRIDE) {
         return 0u;
+    }
+    uint8_t transfer[CAN_TRANSFER_MAX];
+    size_t len = can_payload_encode(m, msg, transfer);
+    uint32_t crc = crc32_compute(transfer, len);
+    for (int i = 0; i < 4; i++) {
+        transfer[len++] = (uint8_t)(crc >> (8 * i));
     }
     for (size_t i = 0u; i < n; i++) {
         can_wire_frame_t *f = &frames[i];
@@ -107,7 +112,12 @@ int can_reassemble(can_reassembler_t *r, const can_wire_frame_t *f, bus_msg_t *o
         r->counters.unknown_id++;
         return 0;
     }
-    can_rx_slot_t *s = &r->slot[m - cat];
+    size_t channel = (size_t)(m - cat);
+    if (channel >= n_cat || channel >= BUS_MSG_CHANNELS) {
+        r->counters.unknown_id++; /* cannot happen with the generated catalogue (can_codec.h) */
+        return 0;
+    }
+    can_rx_slot_t *s = &r->slot[channel];
     uint8_t last_len;
     size_t n = can_transfer_frames(m, r->fd, &last_len), each = per_frame(r->fd);
     uint32_t index = f->can_id - m->base_id;

@@ -61,7 +61,9 @@ typedef struct {
 typedef struct {
     bus_role_t peer; /* accept only messages this role sends */
     bool fd;
-    can_rx_slot_t slot[BUS_MSG_CHANNELS]; /* one per catalogue entry */
+    /* one per catalogue entry: BUS_MSG_CHANNELS is generated with the catalogue, and the
+     * generated edl_msg_desc.c asserts at compile time that it is the catalogue's length */
+    can_rx_slot_t slot[BUS_MSG_CHANNELS];
     can_rx_counters_t counters;
 } can_reassembler_t;
 

@@ -775,6 +775,10 @@ def gen_msg_desc_c(structs, messages, core, mods):
                  f"{len(flat[s.name])}u, sizeof({s.c_type})}},")
     o.append("};\n")
     o.append(f"const size_t EDL_N_MSG_CHANNELS = {len(chans)}u;\n")
+    o.append("/* Arrays sized per channel (the CAN reassembler's slots, the per-entry counters) use\n"
+             " * BUS_MSG_CHANNELS: it must be the catalogue's real length. */")
+    o.append("_Static_assert(sizeof EDL_MSG_CHANNELS / sizeof EDL_MSG_CHANNELS[0] == BUS_MSG_CHANNELS,\n"
+             "               \"BUS_MSG_CHANNELS is not the number of catalogue entries\");\n")
     return "\n".join(o), chans, flat
 
 

@@ -279,6 +279,34 @@ static void test_log_lines(void **state)
     assert_int_equal(can_log_parse("(1.0) vcan0 G00#00", &g), -1);
 }
 
+/* can_segment checks before it writes anything: a message too large for the transfer buffer
+ * (six 200-byte U8 fields: 1216 payload bytes against CAN_TRANSFER_MAX = 1028) or for the
+ * caller's frames is refused with the frames untouched. The first used to be encoded into the
+ * 1028-byte stack buffer before the frame count was checked (AddressSanitizer: stack overflow). */
+static void test_segment_checks_first(void **state)
+{
+    (void)state;
+    static const edl_msg_field_t big_fields[] = {
+        {"a", 0u, EDL_T_U8, 200u}, {"b", 0u, EDL_T_U8, 200u}, {"c", 0u, EDL_T_U8, 200u},
+        {"d", 0u, EDL_T_U8, 200u}, {"e", 0u, EDL_T_U8, 200u}, {"f", 0u, EDL_T_U8, 200u},
+    };
+    const can_message_t big = {BUS_MSG_TELEMETRY, BUS_ROLE_FSW, "Big", "big", 0x400u,
+                               big_fields,        6u,           200u};
+    assert_true(can_payload_bytes(&big) + 4u > CAN_TRANSFER_MAX);
+    bus_msg_t msg;
+    memset(&msg, 0x5A, sizeof msg);
+    can_wire_frame_t frames[CAN_ID_STRIDE];
+    memset(frames, 0xEE, sizeof frames);
+    assert_int_equal(can_segment(&big, &msg, true, 0u, frames, CAN_ID_STRIDE), 0u);
+    assert_int_equal(frames[0].data[0], 0xEEu);
+    /* a real message and too few frames: refused, nothing written */
+    const can_message_t *s = can_catalogue_find(BUS_MSG_SENSORS, BUS_ROLE_PLANT);
+    assert_int_equal(can_segment(s, &msg, false, 7u, frames, 22u), 0u); /* it needs 23 */
+    assert_int_equal(frames[0].can_id, 0xEEEEEEEEu);
+    assert_int_equal(can_segment(s, &msg, false, 7u, frames, 23u), 23u);
+    assert_int_equal(frames[0].can_id, s->base_id);
+}
+
 /* A line may end anywhere, with no newline: every prefix of a log line, each in a heap buffer of
  * exactly its size (so AddressSanitizer sees one byte read past it), parses or is refused
  * without reading beyond its NUL. "(1)" used to make the parser look two bytes past the ')'. */
@@ -331,6 +359,7 @@ int main(void)
         cmocka_unit_test(test_bus_time),
         cmocka_unit_test(test_log_lines),
         cmocka_unit_test(test_log_line_cut_anywhere),
+        cmocka_unit_test(test_segment_checks_first),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
