@@ -25,6 +25,10 @@ option(EDL_WITH_DDS "Build the Cyclone DDS transport (Debian: cyclonedds-dev, cy
 option(EDL_WITH_CAN "Build the SocketCAN transport (Linux; Debian: libsocketcan-dev)" ON)
 set(EDL_TARGET "host" CACHE STRING "flight target of this build: host, m7 or aarch64 (cmake/toolchains)")
 option(EDL_BUILD_TESTS "Build the cmocka unit and integration tests" ON)
+# The libFuzzer harnesses of tests/fuzz (docs/testing.md#fuzzing): clang only, every library
+# instrumented for coverage with ASan+UBSan; this build has only them (no tools, other tests or
+# cross-builds).
+option(EDL_FUZZ "Build only the libFuzzer harnesses (tests/fuzz; CMAKE_C_COMPILER=clang)" OFF)
 
 # -ffp-contract=off: no fused multiply-add anywhere, so that a target with FMA instructions
 # rounds as the host does (ISO C mode already implies it for GCC; said here for every compiler).
@@ -35,6 +39,18 @@ add_link_options(${EDL_TARGET_LINK_OPTIONS})
 if(EDL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(EDL_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang" OR EDL_SANITIZE OR EDL_SANITIZE_THREAD OR EDL_FSW_ONLY)
+    message(FATAL_ERROR "EDL_FUZZ needs CMAKE_C_COMPILER=clang (libFuzzer), without EDL_SANITIZE, "
+      "EDL_SANITIZE_THREAD or EDL_FSW_ONLY")
+  endif()
+  # fuzzer-no-link: coverage instrumentation everywhere; the harnesses link libFuzzer's main.
+  # -O1 after the build type's flags: several times the executions per second of -O0.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g -O1)
+  add_link_options(-fsanitize=address,undefined)
+  set(EDL_CROSS OFF CACHE BOOL "Cross-builds (off in a fuzz build)" FORCE)
 endif()
 if(EDL_SANITIZE_THREAD)
   if(EDL_SANITIZE)
@@ -89,6 +105,11 @@ if(EDL_FSW_ONLY)
 endif()
 include(cmake/EdlCross.cmake)
 add_subdirectory(plant)
+if(EDL_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(tools)
 
 if(EDL_BUILD_TESTS)

@@ -1,0 +1,60 @@
+# Mars Microprobe (Deep Space 2)-like passive Mars entry on the 45 deg sphere-cone database,
+# dispersed to the high end of the report's Table 5.1.3.1 uncertainties (the values used in the
+# Microprobe flight simulations): IDISP_AERO 1, multipliers +10 % / +2.5 % / +10 % on C_A,
+# +7 % / +4 % / +7 % on C_N, +10 % / +8 % / +9 % on C_m (free molecular / hypersonic /
+# supersonic) and C_mq, C_nr adders +0.15 / +0.15 / +0.14 (the table's free-molecular row says
+# Kn > 0.1; the regimes here are §5.1.6's: Kn >= 1000 free molecular, log10 Kn blend). Otherwise as
+# microprobe_mars_entry.yaml, whose header gives the vehicle and entry sources.
+# Where the numbers come from (Mitcheltree et al., "Aerodynamics of the Mars Microprobe Entry
+# Vehicles", JSR 36(3) 1999, the report's reference 5.1.4; Mars Polar Lander entry state):
+# aeroshell 0.35 m, nose radius 0.0875 m (rn/rb 0.5), entry mass ~3.6 kg, inertial entry
+# ~6.9 km/s at -13.25 deg; cg 0.3 D aft of the nose (the spherical backshell is centred on it).
+# Approximations: representative entry point; the engineering 45 deg database; Mars mean
+# atmosphere; terrain at the reference ellipsoid (stop at altitude 0).
+scenario: microprobe_mars_entry_dispersed
+planet: mars
+rotation: true
+gravity: {model: zonal}
+atmosphere:
+  model: mars
+vehicle:
+  mass_kg: 3.6
+  ref_area_m2: 0.096211        # pi/4 * 0.35^2
+  ref_length_m: 0.35
+  nose_radius_m: 0.0875
+  aero:
+    model: microprobe
+    xcg_m: 0.105
+    dispersions:
+      idisp: 1
+      cat_unc1_mult: 0.10
+      cat_unc2_mult: 0.025
+      cat_unc3_mult: 0.10
+      cnt_unc1_mult: 0.07
+      cnt_unc2_mult: 0.04
+      cnt_unc3_mult: 0.07
+      cmt_unc1_mult: 0.10
+      cmt_unc2_mult: 0.08
+      cmt_unc3_mult: 0.09
+      cmq_cwr_unc1_add: 0.15
+      cmq_cwr_unc2_add: 0.15
+      cmq_cwr_unc3_add: 0.14
+initial:
+  frame: inertial
+  altitude_m: 125000
+  latitude_deg: -75.0
+  longitude_deg: 195.0
+  velocity_mps: 6900
+  fpa_deg: -13.25
+  azimuth_deg: 180
+fsw:
+  frame_hz: 50
+  guidance: {mode: constant_bank, bank_deg: 0}
+  controller: {mode: perfect}
+plant: {dt_s: 0.01}
+stop: {altitude_m: 0, time_s: 2000}
+output: {rate_hz: 10}
+events:
+  - {name: mach_10, mach_below: 10}
+  - {name: mach_5, mach_below: 5}
+  - {name: mach_1, mach_below: 1}
