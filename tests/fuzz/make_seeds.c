@@ -142,8 +142,10 @@ static void message_seeds(const char *tag, const bus_msg_t *msgs, size_t n)
     char name[128];
     size_t rlen[2] = {1u, 1u}; /* reassembly streams: plant's messages, FSW's */
     static uint8_t stream[2][16384];
-    stream[0][0] = 1u; /* FD, peer plant */
-    stream[1][0] = 2u; /* classic, peer FSW */
+    stream[0][0] = 1u;           /* FD, peer plant */
+    stream[1][0] = 2u;           /* classic, peer FSW */
+    static uint8_t proto[16384]; /* lockstep_fsw: the plant's messages but Stop, in order */
+    size_t plen = 0u;
     for (size_t i = 0u; i < n; i++) {
         size_t k;
         const can_message_t *e = entry_of(&msgs[i], &k);
@@ -155,6 +157,10 @@ static void message_seeds(const char *tag, const bus_msg_t *msgs, size_t n)
             write_file("bus_decode", name, buf, len);
         }
         int side = e->sender == BUS_ROLE_PLANT ? 0 : 1;
+        if (side == 0 && msgs[i].type != BUS_MSG_STOP && plen + 1u + len < sizeof proto) {
+            memcpy(&proto[plen], buf, len);
+            plen += len;
+        }
         bool fd = side == 0;
         can_wire_frame_t frames[CAN_ID_STRIDE];
         size_t nf = can_segment(e, &msgs[i], fd, (uint8_t)i, frames, CAN_ID_STRIDE);
@@ -208,6 +214,8 @@ static void message_seeds(const char *tag, const bus_msg_t *msgs, size_t n)
             write_file("bus_decode", name, buf, sl);
         }
     }
+    snprintf(name, sizeof name, "%s-plant", tag);
+    write_file("lockstep_fsw", name, proto, plen);
     snprintf(name, sizeof name, "%s-plant-fd", tag);
     write_file("can_reassembly", name, stream[0], rlen[0]);
     snprintf(name, sizeof name, "%s-fsw-classic", tag);
