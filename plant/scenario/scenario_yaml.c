@@ -495,8 +495,53 @@ static void yaml_problem(scn_ctx_t *c, const yaml_parser_t *p, const unsigned ch
     }
 }
 
+/* libyaml's scanner keeps a possible simple key per open flow collection and revisits all of
+ * them at every token, so its time grows with the square of the flow nesting: 50 kB of "[" took
+ * 8 s, a 1 MiB file would take about an hour (a crafted input run through
+ * tests/fuzz/fuzz_scenario). No scenario or dispersion file nests flow collections more than a few
+ * levels: deeper is refused at its bracket before the document is loaded. The pre-scan stops at the
+ * first scanner error, which yaml_parser_load then reports. */
+#define SCN_FLOW_DEPTH_MAX 32
+
+static bool flow_depth_ok(scn_ctx_t *c, const unsigned char *buf, size_t len)
+{
+    yaml_parser_t p;
+    if (!yaml_parser_initialize(&p)) {
+        return true; /* yaml_parser_load reports it */
+    }
+    yaml_parser_set_input_string(&p, buf, len);
+    int depth = 0;
+    bool ok = true, end = false;
+    while (ok && !end) {
+        yaml_token_t t;
+        if (!yaml_parser_scan(&p, &t)) {
+            break;
+        }
+        if (t.type == YAML_FLOW_SEQUENCE_START_TOKEN || t.type == YAML_FLOW_MAPPING_START_TOKEN) {
+            depth++;
+        } else if (t.type == YAML_FLOW_SEQUENCE_END_TOKEN ||
+                   t.type == YAML_FLOW_MAPPING_END_TOKEN) {
+            depth--;
+        }
+        if (depth > SCN_FLOW_DEPTH_MAX) {
+            scn_error_line(c, (unsigned long)t.start_mark.line + 1,
+                           (unsigned long)t.start_mark.column + 1, "yaml",
+                           "flow collections ([ ], { }) nested deeper than %d levels",
+                           SCN_FLOW_DEPTH_MAX);
+            ok = false;
+        }
+        end = t.type == YAML_STREAM_END_TOKEN;
+        yaml_token_delete(&t);
+    }
+    yaml_parser_delete(&p);
+    return ok;
+}
+
 bool scn_parse_document(scn_ctx_t *c, const unsigned char *buf, size_t len, yaml_document_t *doc)
 {
+    if (!flow_depth_ok(c, buf, len)) {
+        return false;
+    }
     yaml_parser_t parser;
     if (!yaml_parser_initialize(&parser)) {
         scn_error_line(c, 1, 1, "yaml", "cannot initialise the parser");
