@@ -20,7 +20,7 @@ function(edl_fuzzer name)
       ${EDL_FUZZ_SECONDS})
   math(EXPR limit "${EDL_FUZZ_SECONDS} + 120")
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT ${limit})
-  file(GLOB regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
+  file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
   if(regressions)
     # -timeout: a regression input of the slow kind (quadratic time) fails, not just lingers
     add_test(NAME ${target}_regressions COMMAND ${target} -timeout=5 ${regressions})
