@@ -12,6 +12,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
@@ -52,7 +53,7 @@ static void test_catalogue_plan(void **state)
     (void)state;
     size_t n;
     const can_message_t *c = can_catalogue(&n);
-    assert_int_equal(n, 8u);
+    assert_int_equal(n, BUS_MSG_CHANNELS);
     for (size_t i = 0u; i < n; i++) {
         assert_true(c[i].base_id + CAN_ID_STRIDE - 1u <= 0x7FFu); /* 11-bit */
         assert_int_equal(c[i].base_id % CAN_ID_STRIDE, 0u);
@@ -278,6 +279,74 @@ static void test_log_lines(void **state)
     assert_int_equal(can_log_parse("(1.0) vcan0 G00#00", &g), -1);
 }
 
+/* can_segment checks before it writes anything: a message too large for the transfer buffer
+ * (six 200-byte U8 fields: 1216 payload bytes against CAN_TRANSFER_MAX = 1028) or for the
+ * caller's frames is refused with the frames untouched. The first used to be encoded into the
+ * 1028-byte stack buffer before the frame count was checked (AddressSanitizer: stack overflow). */
+static void test_segment_checks_first(void **state)
+{
+    (void)state;
+    static const edl_msg_field_t big_fields[] = {
+        {"a", 0u, EDL_T_U8, 200u}, {"b", 0u, EDL_T_U8, 200u}, {"c", 0u, EDL_T_U8, 200u},
+        {"d", 0u, EDL_T_U8, 200u}, {"e", 0u, EDL_T_U8, 200u}, {"f", 0u, EDL_T_U8, 200u},
+    };
+    const can_message_t big = {BUS_MSG_TELEMETRY, BUS_ROLE_FSW, "Big", "big", 0x400u,
+                               big_fields,        6u,           200u};
+    assert_true(can_payload_bytes(&big) + 4u > CAN_TRANSFER_MAX);
+    bus_msg_t msg;
+    memset(&msg, 0x5A, sizeof msg);
+    can_wire_frame_t frames[CAN_ID_STRIDE];
+    memset(frames, 0xEE, sizeof frames);
+    assert_int_equal(can_segment(&big, &msg, true, 0u, frames, CAN_ID_STRIDE), 0u);
+    assert_int_equal(frames[0].data[0], 0xEEu);
+    /* a real message and too few frames: refused, nothing written */
+    const can_message_t *s = can_catalogue_find(BUS_MSG_SENSORS, BUS_ROLE_PLANT);
+    assert_int_equal(can_segment(s, &msg, false, 7u, frames, 22u), 0u); /* it needs 23 */
+    assert_int_equal(frames[0].can_id, 0xEEEEEEEEu);
+    assert_int_equal(can_segment(s, &msg, false, 7u, frames, 23u), 23u);
+    assert_int_equal(frames[0].can_id, s->base_id);
+}
+
+/* A line may end anywhere, with no newline: every prefix of a log line, each in a heap buffer of
+ * exactly its size (so AddressSanitizer sees one byte read past it), parses or is refused
+ * without reading beyond its NUL. "(1)" used to make the parser look two bytes past the ')'. */
+static void test_log_line_cut_anywhere(void **state)
+{
+    (void)state;
+    const char *full = "(1700000000.000001) vcan0 181##1A0A1A2A3";
+    size_t n = strlen(full);
+    int parsed = 0;
+    for (size_t cut = 0u; cut <= n; cut++) {
+        char *line = malloc(cut + 1u);
+        assert_non_null(line);
+        memcpy(line, full, cut);
+        line[cut] = '\0';
+        can_wire_frame_t g;
+        if (can_log_parse(line, &g) == 0) {
+            parsed++;
+            assert_true(g.can_id == 0x181u && g.len == (g.fd ? (cut - (n - 8u)) / 2u : 0u));
+        }
+        free(line);
+    }
+    /* the cuts that are lines: "181#" (classic, no data), "181##1" (FD, no data), then each
+     * whole data byte up to the full line */
+    assert_int_equal(parsed, 6);
+    const char *shorts[] = {"(1)", "(1) ", "(1) vcan0", "(1) vcan0 ", "(1) vcan0 080", ")", "("};
+    for (size_t i = 0u; i < sizeof shorts / sizeof shorts[0]; i++) {
+        size_t len = strlen(shorts[i]);
+        char *line = malloc(len + 1u);
+        assert_non_null(line);
+        memcpy(line, shorts[i], len + 1u);
+        can_wire_frame_t g;
+        assert_int_equal(can_log_parse(line, &g), -1);
+        free(line);
+    }
+    can_wire_frame_t g;
+    assert_int_equal(can_log_parse("(1) vcan0 080#", &g), 0); /* a frame with no data */
+    assert_true(g.can_id == 0x080u && g.len == 0u && !g.fd);
+    assert_int_equal(can_log_parse("(1) vcan0 800#00", &g), -1); /* beyond 11 bits */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -289,6 +358,8 @@ int main(void)
         cmocka_unit_test(test_rejects_counted_and_recovered),
         cmocka_unit_test(test_bus_time),
         cmocka_unit_test(test_log_lines),
+        cmocka_unit_test(test_log_line_cut_anywhere),
+        cmocka_unit_test(test_segment_checks_first),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
