@@ -45,14 +45,15 @@ complete_csv() { # case file
   awk -F, 'NR==1{n=NF} NF!=n{bad=1} END{exit bad}' "$2"; check "$1: $(basename "$2") rows" $? "ragged"
 }
 hex() { head -c "$1" /dev/urandom | od -An -tx1 | tr -d ' \n'; }
-can_receivers() { # CAN receive filters registered on vcan0 (af_can's /proc/net/can lists)
-  cat /proc/net/can/rcvlist_* 2>/dev/null | grep " vcan0 " | grep -vc "no entry"
+can_receivers() { # [IF]: CAN receive filters registered on IF, vcan0 by default (af_can's
+  # /proc/net/can lists)
+  cat /proc/net/can/rcvlist_* 2>/dev/null | grep " ${1:-vcan0} " | grep -vc "no entry"
 }
-wait_listening() { # baseline: wait (at most 30 s) until a new socket has filters on vcan0, so
+wait_listening() { # BASELINE [IF]: wait (at most 30 s) until a new socket has filters on IF, so
   # injected frames cannot arrive before the process under test reads (the emulated VM can
   # take seconds to start a process)
   k=0
-  while [ "$(can_receivers)" -le "$1" ]; do
+  while [ "$(can_receivers "${2:-vcan0}")" -le "$1" ]; do
     k=$((k + 1)); [ $k -ge 300 ] && return 1; sleep 0.1
   done
 }
@@ -100,9 +101,10 @@ base=$(can_receivers)
 plant=$!
 wait_listening "$base"; check "injection: the plant listens" $? "no receive filters on vcan0"
 bad_commands; bad_commands; bad_commands
+base=$(can_receivers)
 "$bin/edl-fsw" --transport can --can-if vcan0 >"$work/inj.fsw" 2>&1 &
 fsw=$!
-sleep 0.3
+wait_listening "$base"; check "injection: the FSW listens" $? "no new receive filters on vcan0"
 i=0
 while [ $i -lt 8 ]; do
   cansend vcan0 "181##1$(hex 64)"      # to the FSW: a middle frame alone (sequence)
@@ -147,9 +149,10 @@ complete_csv "killed fsw" "$work/kill/fsw.csv"
 section "candump log replay"
 "$candecode" --log "$work/fd.log" >"$work/decoded_log.txt" 2>"$work/decode_log.err"
 check "log decodes" $? "$(cat "$work/decode_log.err")"
+base=$(can_receivers vcan1)
 "$candecode" --if vcan1 --idle-timeout 3 >"$work/decoded_live.txt" 2>"$work/decode_live.err" &
 dec=$!
-sleep 0.3
+wait_listening "$base" vcan1; check "replay: the decoder listens" $? "no receive filters on vcan1"
 canplayer -I "$work/fd.log" vcan1=vcan0
 wait $dec
 n_log=$(wc -l <"$work/decoded_log.txt")
