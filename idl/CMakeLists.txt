@@ -5,7 +5,7 @@
 # slot dispatch (gen/fsw), the DDS IDL, and the ICD tables (gen/docs; docs/generated/ holds the
 # committed copy, checked by a test). Two libraries: edl_idl_core (the table codec, the block
 # descriptors and the message field lists: embedded-safe, in the FSW-only build) and edl_idl_host
-# (names, scenario keys, fsw.csv columns), plus edl_idl (Cyclone DDS types) with DDS.
+# (names, scenario keys, fsw.csv columns), edl_idl_gds (the ground display's field table), plus edl_idl (Cyclone DDS types) with DDS.
 include(${CMAKE_SOURCE_DIR}/fsw/modules.cmake)
 set(EDL_GEN_DIR ${CMAKE_BINARY_DIR}/gen CACHE INTERNAL "generated sources")
 set(gen_args --messages ${CMAKE_CURRENT_SOURCE_DIR}/messages.toml
@@ -22,6 +22,7 @@ set(gen_outputs
   ${EDL_GEN_DIR}/idl/edl_msg.h ${EDL_GEN_DIR}/idl/edl_blocks.h ${EDL_GEN_DIR}/idl/edl_table_desc.c
   ${EDL_GEN_DIR}/idl/edl_host_desc.c ${EDL_GEN_DIR}/idl/edl_msg_desc.c
   ${EDL_GEN_DIR}/idl/edl_host_ids.h ${EDL_GEN_DIR}/idl/edl.idl ${EDL_GEN_DIR}/idl/edl_dds_map.h
+  ${EDL_GEN_DIR}/idl/edl_gds_desc.c ${EDL_GEN_DIR}/idl/dictionary.json
   ${EDL_GEN_DIR}/fsw/fsw_modules.h ${EDL_GEN_DIR}/fsw/fsw_modules.c
   ${EDL_GEN_DIR}/docs/icd-messages.md ${EDL_GEN_DIR}/docs/icd-blocks.md
   ${EDL_GEN_DIR}/docs/telemetry.md)
@@ -47,6 +48,9 @@ add_dependencies(edl_idl_core edl_generated)
 if(EDL_HOST_LIBS)
   add_library(edl_idl_host STATIC ${EDL_GEN_DIR}/idl/edl_host_desc.c)
   target_link_libraries(edl_idl_host PUBLIC edl_idl_core)
+  # The ground display's field table and dictionary (tools/gds), from the same descriptions.
+  add_library(edl_idl_gds STATIC ${EDL_GEN_DIR}/idl/edl_gds_desc.c)
+  target_link_libraries(edl_idl_gds PUBLIC edl_idl_core)
 endif()
 
 if(EDL_WITH_DDS AND EDL_HOST_LIBS)

@@ -13,6 +13,8 @@ the build (never edited by hand):
               edl_msg_desc.c     message field lists, the CAN catalogue's (embedded-safe)
               edl.idl            the DDS IDL (Cyclone idlc)
               edl_dds_map.h      DDS topic table and layout checks for bus/bus_dds.c
+              edl_gds_desc.c     the ground display's field table and dictionary.json
+              dictionary.json    the ground display's telemetry dictionary (tools/gds)
   --fsw-dir   fsw_modules.h/.c   the partition's slot unions and switch dispatch
   --docs-dir  icd-messages.md, icd-blocks.md, telemetry.md (docs/generated/)
 
@@ -1057,6 +1059,122 @@ def gen_docs(constants, structs, messages, core, mods, chans, flat):
     return "\n".join(msg) + "\n", "\n".join(blk) + "\n", "\n".join(tl) + "\n"
 
 
+# ------------------------------------------------------------------------ ground display
+
+# Units of telemetry values, from the name suffix the project's naming rule gives every quantity
+# (docs/style.md); the longest suffix wins.
+SUFFIX_UNITS = [("_radps", "rad/s"), ("_mps2", "m/s^2"), ("_kgm3", "kg/m^3"), ("_mps", "m/s"),
+                ("_rad", "rad"), ("_deg", "deg"), ("_kg", "kg"), ("_pa", "Pa"), ("_ns", "ns"),
+                ("_us", "us"), ("_s", "s"), ("_m", "m"), ("_g", "g"), ("_n", "N")]
+AXES = ("x", "y", "z")
+
+
+def unit_of(name):
+    for suffix, unit in SUFFIX_UNITS:
+        if name.endswith(suffix):
+            return unit
+    return ""
+
+
+def gds_fields(structs, messages, core, mods):
+    """One row per scalar the ground display shows: Sensors, Commands and FswTelemetry, arrays
+    split into elements. Row: key, group, message, member expression, base type, unit, doc,
+    fsw.csv column and scale ("" and 1.0 when the value is not in fsw.csv), range or None."""
+    by_name = {s.name: s for s in messages}
+    n_phases = sum(len(e["values"]) for e in tomllib_cache["msgs"].get("enum", [])
+                   if e["name"] == "fsw_phase_t")
+    rows = []
+
+    def elements(key, member, base, count, names=None):
+        if count == 1:
+            return [(key, member, "")]
+        out = []
+        for i in range(count):
+            suffix = names[i] if names else (AXES[i] if count == 3 else str(i))
+            out.append((f"{key}.{suffix}" if not names else f"{key.rsplit('.', 1)[0]}.{suffix}",
+                        f"{member}[{i}]", i))
+        return out
+
+    def plain(msg, group, prefix):
+        for base, count, n, unit, doc in by_name[msg].fields:
+            if base in structs:
+                for b2, c2, n2, u2, d2 in structs[base].fields:
+                    for key, member, _ in elements(f"{prefix}.{n2}", f"{n}.{n2}", b2, c2):
+                        rows.append((key, group, msg, member, b2, u2, d2, "", 1.0, None))
+            else:
+                for key, member, _ in elements(f"{prefix}.{n}", n, base, count):
+                    rows.append((key, group, msg, member, base, unit, doc, "", 1.0, None))
+
+    plain("Sensors", "sensors", "sensors")
+    plain("Commands", "commands", "commands")
+    tel = [(None, "core", t) for t in core.tlm] + [(m.name, m.name, t) for m in mods for t in m.tlm] + \
+          [(None, "executive", t) for t in core.exec_tlm]
+    for owner, group, t in tel:
+        member = f"{owner}.{t.name}" if owner else t.name
+        prefix = f"fsw.{owner}" if owner else "fsw"
+        cols = t.columns() if group != "executive" else [("", i, 1.0) for i in range(t.count)]
+        for (key, mem, i), (col, _, scale) in zip(
+                elements(f"{prefix}.{t.name}", member, t.base, t.count,
+                         [f"{c[0]}" for c in t.columns()] if t.count > 1 else None), cols):
+            unit = unit_of(col if col else t.name) if t.count > 1 else unit_of(t.name)
+            rng = [0, n_phases - 1] if t.name == "phase" else None
+            rows.append((key, group, "FswTelemetry", mem, t.base, unit, t.doc, col, scale, rng))
+    return rows
+
+
+def gen_gds(structs, messages, core, mods):
+    """edl_gds_desc.c (the bridge's field table, with the dictionary JSON it serves) and
+    dictionary.json (the same bytes, for the docs and the tests)."""
+    import json
+    rows = gds_fields(structs, messages, core, mods)
+    c_types = {"Sensors": ("BUS_MSG_SENSORS", "fsw_sensors_t"),
+               "Commands": ("BUS_MSG_COMMANDS", "bus_commands_t"),
+               "FswTelemetry": ("BUS_MSG_TELEMETRY", "fsw_telemetry_t")}
+    phases = [r[0] for e in tomllib_cache["msgs"].get("enum", []) if e["name"] == "fsw_phase_t"
+              for r in e["values"]]
+    groups = []
+    for r in rows:
+        if r[1] not in groups:
+            groups.append(r[1])
+    titles = {"sensors": "Sensors (plant -> FSW)", "commands": "Commands (FSW -> plant)",
+              "core": "FSW core telemetry", "executive": "FSW rate-group executive"}
+    for m in mods:
+        titles[m.name] = m.title
+    d = {"generated_by": "idl/gen/edlgen.py",
+         "groups": [{"key": g, "name": titles.get(g, g)} for g in groups],
+         "enums": {"fsw_phase_t": [p.replace("FSW_PHASE_", "").lower() for p in phases]},
+         "fields": []}
+    for key, group, msg, member, base, unit, doc, col, scale, rng in rows:
+        f = {"key": key, "group": group, "message": msg, "type": base, "unit": unit, "doc": doc}
+        if col:
+            f["fsw_csv"] = col
+            if scale != 1.0:
+                f["fsw_csv_unit"] = "deg/s" if unit == "rad/s" else "deg"
+        if rng is not None:
+            f["range"] = rng
+        if key.endswith(".phase"):
+            f["enum"] = "fsw_phase_t"
+        d["fields"].append(f)
+    text = json.dumps(d, indent=1) + "\n"
+    o = [header_comment("idl/messages.toml, fsw/core/core.toml and the module descriptions",
+                        "The ground display's field table and telemetry dictionary (tools/gds)."),
+         "#include <stddef.h>\n\n#include \"edl_desc.h\"\n#include \"edl_gds_desc.h\"\n#include \"edl_msg.h\"\n"]
+    o.append("const edl_gds_field_t EDL_GDS_FIELDS[] = {")
+    for key, group, msg, member, base, unit, doc, col, scale, rng in rows:
+        mt, ct = c_types[msg]
+        o.append(f"    {{{c_str(key)}, {c_str(group)}, {mt}, (uint16_t)offsetof({ct}, {member}), {TYPES[base][3]}, "
+                 f"{c_str(col)}, {c_double(scale)}}},")
+    o.append("};\n")
+    o.append(f"const size_t EDL_N_GDS_FIELDS = {len(rows)}u;\n")
+    data = text.encode("utf-8")
+    o.append("/* dictionary.json, NUL-terminated. */\nconst char EDL_GDS_DICTIONARY[] = {")
+    for i in range(0, len(data), 24):
+        o.append("    " + ", ".join(str(b) for b in data[i:i + 24]) + ",")
+    o.append("    0};\n")
+    o.append(f"const size_t EDL_GDS_DICTIONARY_LEN = {len(data)}u;\n")
+    return "\n".join(o), text
+
+
 tomllib_cache = {}
 
 
@@ -1089,6 +1207,9 @@ def main():
         write(os.path.join(args.idl_dir, "edl_host_ids.h"), gen_host_ids_h(mods))
         write(os.path.join(args.idl_dir, "edl.idl"), gen_idl(constants, structs, messages, core, mods))
         write(os.path.join(args.idl_dir, "edl_dds_map.h"), gen_dds_map(messages, chans, flat))
+        gds_c, gds_json = gen_gds(structs, messages, core, mods)
+        write(os.path.join(args.idl_dir, "edl_gds_desc.c"), gds_c)
+        write(os.path.join(args.idl_dir, "dictionary.json"), gds_json)
     if args.fsw_dir:
         os.makedirs(args.fsw_dir, exist_ok=True)
         h, c = gen_fsw_modules(core, mods)

@@ -1,0 +1,91 @@
+/* SPDX-License-Identifier: Apache-2.0
+ *
+ * edl-gds, the ground display's telemetry bridge (docs/gds.md): a passive Cyclone DDS reader of
+ * Sensors, Commands and FswTelemetry, a bounded in-memory history per field, and an HTTP and
+ * WebSocket server (libwebsockets) for the Open MCT application of gds/web. The fields are the
+ * generated table EDL_GDS_FIELDS (idl/gen/edlgen.py); a replayed run adds the columns of its
+ * trajectory.csv. The store is shared by the DDS thread (writer) and the server (readers).
+ */
+#ifndef EDL_GDS_H
+#define EDL_GDS_H
+
+#include <pthread.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#define GDS_EXTRA_FIELDS_MAX  64u    /* trajectory.csv columns of a replayed run */
+#define GDS_STREAM_RING       256u   /* WebSocket messages kept for slow clients */
+#define GDS_HISTORY_MAX_REPLY 50000u /* samples one history query may return */
+
+typedef struct {
+    double t_s;
+    double v;
+} gds_sample_t;
+
+/* One field's history: a ring of the last cap samples in time order. */
+typedef struct {
+    char key[64];
+    char group[32];
+    char unit[16];
+    gds_sample_t *ring;
+    size_t cap, head, count; /* head: index of the next write */
+} gds_series_t;
+
+/* A JSON text for the WebSocket clients, with the time it was made. */
+typedef struct {
+    char *text;
+    size_t len;
+} gds_frame_t;
+
+typedef struct {
+    pthread_mutex_t lock;
+    gds_series_t *series;
+    size_t n_series;  /* EDL_N_GDS_FIELDS, then the extra ones */
+    size_t n_bus;     /* the first n_bus series are EDL_GDS_FIELDS, same order */
+    uint32_t run_id;  /* 0 until the first sample (or --run-id) */
+    uint64_t samples; /* bus samples taken */
+    uint64_t foreign; /* samples of other runs, ignored */
+    gds_frame_t stream[GDS_STREAM_RING];
+    uint64_t stream_head; /* frames ever queued; frame n is stream[n % GDS_STREAM_RING] */
+    char *dictionary;     /* the JSON served as /dictionary.json */
+    size_t dictionary_len;
+    double t_last_s;
+} gds_store_t;
+
+int gds_store_init(gds_store_t *s, size_t history_cap, char *err, size_t err_len);
+void gds_store_free(gds_store_t *s);
+/* Index of a field by key, -1 when unknown. */
+long gds_store_find(const gds_store_t *s, const char *key);
+/* Appends under the caller's lock. */
+void gds_series_push(gds_series_t *f, double t_s, double v);
+/* Queues a WebSocket frame (takes ownership of text); the caller holds the lock. */
+void gds_store_queue(gds_store_t *s, char *text, size_t len);
+/* Rebuilds the dictionary from the generated one plus the extra series. */
+int gds_store_dictionary(gds_store_t *s, const char *mode, char *err, size_t err_len);
+
+/* Loads RUN_DIR/fsw.csv and RUN_DIR/trajectory.csv into the store (history only). */
+int gds_replay_load(gds_store_t *s, const char *run_dir, char *err, size_t err_len);
+
+/* The DDS reader thread. */
+typedef struct gds_dds gds_dds_t;
+typedef void (*gds_wake_fn)(void *ctx);
+int gds_dds_start(gds_store_t *s, uint32_t domain_id, uint32_t run_id, gds_wake_fn wake,
+                  void *wake_ctx, gds_dds_t **out, char *err, size_t err_len);
+void gds_dds_stop(gds_dds_t *d);
+
+/* The HTTP and WebSocket server; runs until *stop is set. */
+typedef struct {
+    const char *addr;
+    int port;
+    const char *web_dir;     /* the static application */
+    const char *openmct_dir; /* served under /openmct/ (node_modules/openmct/dist) */
+} gds_server_options_t;
+typedef struct gds_server gds_server_t;
+int gds_server_create(gds_store_t *s, const gds_server_options_t *opt, gds_server_t **out,
+                      char *err, size_t err_len);
+int gds_server_port(const gds_server_t *srv);
+void gds_server_wake(void *srv); /* thread-safe: new frames are queued */
+int gds_server_run(gds_server_t *srv, volatile int *stop);
+void gds_server_destroy(gds_server_t *srv);
+
+#endif
