@@ -15,7 +15,7 @@
 
 #define GDS_EXTRA_FIELDS_MAX  64u    /* trajectory.csv columns of a replayed run */
 #define GDS_STREAM_RING       256u   /* WebSocket messages kept for slow clients */
-#define GDS_HISTORY_MAX_REPLY 50000u /* samples one history query may return */
+#define GDS_HISTORY_MAX_REPLY 50000u /* default: samples one history query may return */
 
 typedef struct {
     double t_s;
@@ -50,6 +50,7 @@ typedef struct {
     char *dictionary;     /* the JSON served as /dictionary.json */
     size_t dictionary_len;
     double t_last_s;
+    size_t max_reply; /* samples one history query may return (--max-reply) */
 } gds_store_t;
 
 int gds_store_init(gds_store_t *s, size_t history_cap, char *err, size_t err_len);

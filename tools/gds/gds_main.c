@@ -39,16 +39,18 @@ static void on_signal(int sig)
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: edl-gds [--domain N] [--run-id ID] [--listen ADDR:PORT] [--history N]\n"
+            "usage: edl-gds [--domain N] [--run-id ID] [--listen ADDR:PORT] [--history N] "
+            "[--max-reply N]\n"
             "               [--web DIR] [--openmct DIR] [--replay RUN_DIR]\n\n"
             "  --domain N          DDS domain to listen to (default $EDL_DDS_DOMAIN, else 0)\n"
             "  --run-id ID         only this run (default: the first run seen)\n"
             "  --listen ADDR:PORT  HTTP/WebSocket address (default 127.0.0.1:8090; port 0: any)\n"
             "  --history N         samples kept per field (default 20000)\n"
+            "  --max-reply N       samples one history query may return (default %u)\n"
             "  --web DIR           the web application (default %s)\n"
             "  --openmct DIR       Open MCT's dist folder, served as /openmct/\n"
             "  --replay RUN_DIR    serve RUN_DIR/{fsw.csv,trajectory.csv} as history, no DDS\n",
-            EDL_GDS_WEB_DIR);
+            GDS_HISTORY_MAX_REPLY, EDL_GDS_WEB_DIR);
 }
 
 static int parse_u32(const char *s, unsigned long max, uint32_t *out)
@@ -64,7 +66,7 @@ static int parse_u32(const char *s, unsigned long max, uint32_t *out)
 }
 
 typedef struct {
-    uint32_t domain, run_id, history;
+    uint32_t domain, run_id, history, max_reply;
     char addr[64];
     uint32_t port;
     const char *web, *openmct, *replay;
@@ -85,8 +87,11 @@ static int parse_listen(const char *s, options_t *o)
 static int parse_args(int argc, char **argv, options_t *o)
 {
     const char *env = getenv("EDL_DDS_DOMAIN");
-    *o = (options_t){
-        .history = 20000u, .port = 8090u, .web = EDL_GDS_WEB_DIR, .openmct = EDL_GDS_OPENMCT_DIR};
+    *o = (options_t){.history = 20000u,
+                     .max_reply = GDS_HISTORY_MAX_REPLY,
+                     .port = 8090u,
+                     .web = EDL_GDS_WEB_DIR,
+                     .openmct = EDL_GDS_OPENMCT_DIR};
     snprintf(o->addr, sizeof o->addr, "127.0.0.1");
     if (env != NULL && env[0] != '\0' && parse_u32(env, 232ul, &o->domain) != 0) {
         fprintf(stderr, "edl-gds: EDL_DDS_DOMAIN '%s' is not a domain id 0..232\n", env);
@@ -108,6 +113,8 @@ static int parse_args(int argc, char **argv, options_t *o)
             bad = parse_listen(v, o);
         } else if (strcmp(a, "--history") == 0) {
             bad = parse_u32(v, 10000000ul, &o->history) || o->history == 0u;
+        } else if (strcmp(a, "--max-reply") == 0) {
+            bad = parse_u32(v, 100000000ul, &o->max_reply) || o->max_reply == 0u;
         } else if (strcmp(a, "--web") == 0) {
             o->web = v;
         } else if (strcmp(a, "--openmct") == 0) {
@@ -139,7 +146,9 @@ int main(int argc, char **argv)
     gds_server_t *srv = NULL;
     gds_dds_t *dds = NULL;
     int rc = 1;
-    if (gds_store_init(&store, o.replay != NULL ? 1u : o.history, err, sizeof err) != 0 ||
+    int init = gds_store_init(&store, o.replay != NULL ? 1u : o.history, err, sizeof err);
+    store.max_reply = o.max_reply;
+    if (init != 0 ||
         (o.replay != NULL && gds_replay_load(&store, o.replay, err, sizeof err) != 0)) {
         goto out;
     }

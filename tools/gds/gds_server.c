@@ -19,6 +19,7 @@
 
 #define HTTP_CHUNK 32768u
 #define ARG_MAX    128
+#define QUERY_MAX  512 /* bytes of a query string: field, start and end fit in far less */
 
 struct gds_server {
     gds_store_t *store;
@@ -104,6 +105,10 @@ static int history(struct gds_server *srv, struct lws *wsi, text_t *t)
     const char *start = lws_get_urlarg_by_name(wsi, "start=", sbuf, sizeof sbuf);
     const char *end = lws_get_urlarg_by_name(wsi, "end=", ebuf, sizeof ebuf);
     double t0 = -INFINITY, t1 = INFINITY;
+    if (lws_hdr_total_length(wsi, WSI_TOKEN_HTTP_URI_ARGS) > QUERY_MAX) {
+        error_body(t, 414, "query string too long (field keys are short: see /dictionary.json)");
+        return 414;
+    }
     if (field == NULL || field[0] == '\0') {
         error_body(t, 400, "history needs field=KEY (see /dictionary.json)");
         return 400;
@@ -132,12 +137,12 @@ static int history(struct gds_server *srv, struct lws *wsi, text_t *t)
         const gds_sample_t *x = &f->ring[(first + k) % f->cap];
         n += x->t_s >= t0 && x->t_s <= t1;
     }
-    if (n > GDS_HISTORY_MAX_REPLY) {
+    if (n > s->max_reply) {
         pthread_mutex_unlock(&s->lock);
         snprintf(msg, sizeof msg,
-                 "query too large: %zu samples of '%.60s' in the range, at most %u per query "
+                 "query too large: %zu samples of '%.60s' in the range, at most %zu per query "
                  "(narrow start/end)",
-                 n, field, GDS_HISTORY_MAX_REPLY);
+                 n, field, s->max_reply);
         error_body(t, 413, msg);
         return 413;
     }
@@ -282,6 +287,9 @@ static int callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
     session_t *ss = user;
     (void)in;
     (void)len;
+    if (ss == NULL && reason != LWS_CALLBACK_EVENT_WAIT_CANCELLED) {
+        return 0; /* a connection closed before it had a session (not HTTP at all) */
+    }
     switch (reason) {
     case LWS_CALLBACK_HTTP:
         return http_request(srv, wsi, ss);

@@ -21,6 +21,7 @@ int gds_store_init(gds_store_t *s, size_t history_cap, char *err, size_t err_len
         return -1;
     }
     s->n_bus = EDL_N_GDS_FIELDS;
+    s->max_reply = GDS_HISTORY_MAX_REPLY;
     s->series = calloc(EDL_N_GDS_FIELDS + GDS_EXTRA_FIELDS_MAX, sizeof *s->series);
     if (s->series == NULL) {
         snprintf(err, err_len, "out of memory");
