@@ -285,10 +285,9 @@ static int callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
 {
     struct gds_server *srv = lws_context_user(lws_get_context(wsi));
     session_t *ss = user;
-    (void)in;
-    (void)len;
     if (ss == NULL && reason != LWS_CALLBACK_EVENT_WAIT_CANCELLED) {
-        return 0; /* a connection closed before it had a session (not HTTP at all) */
+        /* no session (yet): a connection that never spoke HTTP, or lws's own housekeeping */
+        return lws_callback_http_dummy(wsi, reason, user, in, len);
     }
     switch (reason) {
     case LWS_CALLBACK_HTTP:
@@ -317,7 +316,8 @@ static int callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
         lws_callback_on_writable_all_protocol(lws_get_context(wsi), lws_get_protocol(wsi));
         break;
     default:
-        break;
+        /* lws's defaults: the end of a served file completes the transaction, and so on */
+        return lws_callback_http_dummy(wsi, reason, user, in, len);
     }
     return 0;
 }
