@@ -369,6 +369,18 @@ static void fly_trim(run_t *r, const dyn_aux_t *aux, double alpha_cmd_rad)
     r->controls.beta_rad = r->trim_beta_rad;
 }
 
+/* --pace: waits until the wall clock since the start reaches the simulated time / pace. The
+ * lockstep protocol is untouched, so a paced run's outputs are the unpaced run's. */
+static void pace_wait(const run_t *r)
+{
+    double target_s = r->wall_start_s + (double)r->t_ns * 1e-9 / r->opt->pace;
+    double left_s = target_s - wall_now_s();
+    if (left_s > 0.0) {
+        struct timespec ts = {(time_t)left_s, (long)((left_s - (double)(time_t)left_s) * 1e9)};
+        nanosleep(&ts, NULL);
+    }
+}
+
 /* One lockstep exchange at t_k; returns 0 or -1 (failure recorded). *start receives the
  * state it evaluated. */
 static int exchange(run_t *r, uint32_t frame, frame_start_t *start)
@@ -386,6 +398,9 @@ static int exchange(run_t *r, uint32_t frame, frame_start_t *start)
     fsw_telemetry_t tlm;
     bool have_tlm = false;
     make_sensors(r, aux_p, &sensors);
+    if (r->opt->pace > 0.0 && r->opt->realtime == NULL) {
+        pace_wait(r);
+    }
     double sent_s = wall_now_s();
     lockstep_status_t ls =
         r->opt->realtime != NULL

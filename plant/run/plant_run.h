@@ -25,6 +25,8 @@ typedef struct {
     bool progress;                            /* print progress to stderr (a terminal) */
     const volatile sig_atomic_t *interrupted; /* set by a signal handler: stop cleanly (or NULL) */
     lockstep_rt_t *realtime; /* real-time mode: paced frames, stats kept here; NULL: lockstep */
+    double pace; /* lockstep only: > 0 holds frame k until k * period / pace of wall time has
+                    passed (--pace, so a ground display can be watched); 0: as fast as possible */
 } plant_run_options_t;
 
 typedef struct {

@@ -20,7 +20,7 @@ import gds_client as g  # noqa: E402
 
 build, src, work, domain = sys.argv[1:5]
 edl = os.path.join(build, "tools/edl/edl")
-gds = os.path.join(build, "tools/gds/edl-gds")
+gds = os.path.join(build, "tools/edl/edl-gds")
 scenario = os.path.join(src, "scenarios/mer_ballistic.yaml")
 failures = []
 

@@ -19,7 +19,7 @@ import gds_client as g  # noqa: E402
 
 build, src, work = sys.argv[1:4]
 edl = os.path.join(build, "tools/edl/edl")
-gds = os.path.join(build, "tools/gds/edl-gds")
+gds = os.path.join(build, "tools/edl/edl-gds")
 failures = []
 
 

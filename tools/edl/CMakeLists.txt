@@ -4,7 +4,7 @@
 # edl-fsw is built by fsw/app. All three land in this build folder: edl starts the other two
 # from its own.
 add_executable(edl edl_main.c edl_atmos.c edl_aero.c edl_mc.c edl_mc_cli.c edl_mc_slurm.c edl_corridor.c edl_report.c
-  two_process_run.c)
+  two_process_run.c gds_child.c)
 target_link_libraries(edl PRIVATE edl_plant_run edl_mc)
 target_compile_definitions(edl PRIVATE EDL_PLOT_DIR="${CMAKE_SOURCE_DIR}/tools/plot")
 # --transport pil-m7 boots this build's Cortex-M7 image (cmake/EdlCross.cmake, built with `all`)
@@ -12,7 +12,7 @@ target_compile_definitions(edl PRIVATE EDL_PLOT_DIR="${CMAKE_SOURCE_DIR}/tools/p
 target_compile_definitions(edl PRIVATE EDL_M7_IMAGE_DEFAULT="${EDL_M7_IMAGE}")
 
 if(EDL_WITH_DDS OR EDL_WITH_CAN)
-  add_executable(edl-plant edl_plant_main.c)
+  add_executable(edl-plant edl_plant_main.c gds_child.c)
   target_link_libraries(edl-plant PRIVATE edl_plant_run)
   add_dependencies(edl edl-plant edl-fsw)
 endif()

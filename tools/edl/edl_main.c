@@ -26,6 +26,7 @@
 #include "cli_rt.h"
 #include "run_common.h"
 #include "run_realtime.h"
+#include "gds_child.h"
 #include "two_process_run.h"
 
 #ifdef EDL_HAVE_DDS
@@ -38,7 +39,7 @@ static void usage(FILE *f)
 {
     fputs("usage: edl run SCENARIO [--out DIR] [--transport dds|can|serial|pil-m7|inproc]\n"
           "                [--domain N] [--can-if IF] [--can-classic] [--can-log FILE]\n"
-          "                [--serial PATH] [--quiet]\n"
+          "                [--serial PATH] [--quiet] [--pace X] [--gds]\n"
           "                [--realtime [--rt-priority P] [--rt-cpu N] [--rt-catch-up N]\n"
           "                [--rt-strict]]\n"
           "       edl validate SCENARIO\n"
@@ -63,7 +64,11 @@ static void usage(FILE *f)
           f);
     fputs(CLI_BUS_USAGE, f);
     fputs(CLI_RT_USAGE, f);
-    fputs("  --quiet                no progress line\n\n"
+    fputs("  --quiet                no progress line\n"
+          "  --pace X               lockstep paced at X times real time, to watch it (same\n"
+          "                         outputs; not with --realtime)\n"
+          "  --gds                  the ground display: start edl-gds on the run's DDS domain\n"
+          "                         and print its URL (docs/gds.md; dds transport)\n\n"
           "Environment: EDL_DATA_DIR  data folder (default: the source tree's data/)\n"
           "             CYCLONEDDS_URI  replaces the built-in loopback-only DDS configuration\n"
           "             EDL_M7_IMAGE  the Cortex-M7 PIL image (default: this build's)\n"
@@ -111,6 +116,8 @@ typedef struct {
     bool quiet;
     cli_rt_t rt;
     const char *m7_image; /* pil-m7 */
+    double pace;          /* --pace X, 0: none */
+    bool gds;             /* --gds */
 } run_cli_t;
 
 /* --transport pil-m7: the image (EDL_M7_IMAGE, else this build's), a fresh folder for the
@@ -147,6 +154,14 @@ static int cmd_run(const char *path, run_cli_t *cli)
     bool inproc = strcmp(cli->bus.transport, "inproc") == 0;
     bool pil_m7 = strcmp(cli->bus.transport, "pil-m7") == 0;
     char err[256], pil_dir[32] = "", sock[64] = "";
+    if (cli->gds && strcmp(cli->bus.transport, "dds") != 0) {
+        fprintf(stderr, "edl: --gds listens to Cyclone DDS: it needs --transport dds\n");
+        return EXIT_BAD_INPUT;
+    }
+    if (cli->pace > 0.0 && cli->rt.realtime) {
+        fprintf(stderr, "edl: --pace paces lockstep; --realtime already runs at real time\n");
+        return EXIT_BAD_INPUT;
+    }
     if (pil_m7 &&
         pil_m7_prepare(cli, pil_dir, sizeof pil_dir, sock, sizeof sock, err, sizeof err) != 0) {
         fprintf(stderr, "edl: %s\n", err);
@@ -175,15 +190,19 @@ static int cmd_run(const char *path, run_cli_t *cli)
                                      run_new_id(),
                                      progress,
                                      &cli->rt,
-                                     pil_m7 ? cli->m7_image : NULL};
+                                     pil_m7 ? cli->m7_image : NULL,
+                                     cli->pace};
+        pid_t gds = cli->gds ? gds_child_start(cli->bus.domain_id, two.run_id, NULL) : 0;
         rc = two_process_run(&two);
+        gds_child_finish(gds, isatty(STDIN_FILENO) && rc != EXIT_RUN_FAILED);
     } else {
         run_files_t files;
         plant_run_options_t opt = {.sink = run_sink_files(&files, out_dir),
                                    .transport_name = "inproc",
                                    .run_id = run_new_id(),
                                    .timing = run_default_timing(),
-                                   .progress = progress};
+                                   .progress = progress,
+                                   .pace = cli->pace};
         rc = run_inproc(&l->ps, &opt, out_dir, &cli->rt);
     }
     free(l);
@@ -204,10 +223,12 @@ int main(int argc, char **argv)
                                              {"version", no_argument, NULL, 'V'},
                                              {"out", required_argument, NULL, 'o'},
                                              {"quiet", no_argument, NULL, 'q'},
+                                             {"pace", required_argument, NULL, 'P'},
+                                             {"gds", no_argument, NULL, 'G'},
                                              CLI_BUS_LONGOPTS,
                                              CLI_RT_LONGOPTS,
                                              {NULL, 0, NULL, 0}};
-    run_cli_t cli = {NULL, {0}, false, {0}, NULL};
+    run_cli_t cli = {NULL, {0}, false, {0}, NULL, 0.0, false};
     cli_bus_defaults(&cli.bus, DEFAULT_TRANSPORT);
     cli_rt_defaults(&cli.rt);
     char err[160] = "";
@@ -240,6 +261,15 @@ int main(int argc, char **argv)
             break;
         case 'q':
             cli.quiet = true;
+            break;
+        case 'P':
+            if (gds_parse_pace(optarg, &cli.pace, err, sizeof err) != 0) {
+                fprintf(stderr, "edl: %s\n", err);
+                return EXIT_BAD_INPUT;
+            }
+            break;
+        case 'G':
+            cli.gds = true;
             break;
         default:
             if (cli_rt_option(&cli.rt, c, optarg, err, sizeof err) != 1 &&

@@ -14,11 +14,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "bus.h"
 #include "cli_args.h"
 #include "cli_bus.h"
 #include "cli_rt.h"
+#include "gds_child.h"
 #include "run_common.h"
 #include "run_files.h"
 #include "run_realtime.h"
@@ -27,7 +29,7 @@ static void usage(FILE *f)
 {
     fputs("usage: edl-plant SCENARIO [--out DIR] [--transport dds|can] [--domain N] [--can-if IF]\n"
           "                 [--can-classic] [--can-log FILE] [--run-id N] [--startup-timeout S]\n"
-          "                 [--reply-timeout S] [--quiet | --progress]\n"
+          "                 [--reply-timeout S] [--quiet | --progress] [--pace X] [--gds]\n"
           "                 [--realtime [--rt-priority P] [--rt-cpu N] [--rt-strict]]\n\n"
           "  --out DIR              output folder (default out/<scenario>)\n",
           f);
@@ -36,7 +38,9 @@ static void usage(FILE *f)
     fputs("  --run-id N             this run's id (default: a fresh one)\n"
           "  --startup-timeout S    wait this long for the FSW process (default 30)\n"
           "  --reply-timeout S      per attempt, 3 attempts a frame (default 2)\n"
-          "  --quiet | --progress   no progress line | a progress line even off a terminal\n\n"
+          "  --quiet | --progress   no progress line | a progress line even off a terminal\n"
+          "  --pace X               lockstep paced at X times real time (same outputs)\n"
+          "  --gds                  start the ground display's bridge (edl-gds) on this run\n\n"
           "Environment: EDL_DATA_DIR data folder; CYCLONEDDS_URI replaces the built-in\n"
           "loopback-only DDS configuration\n"
           "Exit status: 0 success, 1 run failed, 2 bad input\n",
@@ -50,6 +54,8 @@ typedef struct {
     lockstep_timing_t timing;
     bool quiet, progress;
     cli_rt_t rt;
+    double pace; /* --pace X, 0: none */
+    bool gds;    /* --gds */
 } plant_cli_t;
 
 /* 0 to run, 1 after --help, 2 on bad usage. */
@@ -63,6 +69,8 @@ static int parse(int argc, char **argv, plant_cli_t *cli)
                                              {"reply-timeout", required_argument, NULL, 'R'},
                                              {"quiet", no_argument, NULL, 'q'},
                                              {"progress", no_argument, NULL, 'p'},
+                                             {"pace", required_argument, NULL, 'P'},
+                                             {"gds", no_argument, NULL, 'G'},
                                              CLI_RT_LONGOPTS,
                                              {NULL, 0, NULL, 0}};
     char err[160] = "";
@@ -91,6 +99,12 @@ static int parse(int argc, char **argv, plant_cli_t *cli)
             break;
         case 'p':
             cli->progress = true;
+            break;
+        case 'P':
+            rc = gds_parse_pace(optarg, &cli->pace, err, sizeof err);
+            break;
+        case 'G':
+            cli->gds = true;
             break;
         default: {
             int b = cli_rt_option(&cli->rt, c, optarg, err, sizeof err);
@@ -138,10 +152,13 @@ static int fly(const plant_cli_t *cli, const run_loaded_t *l, lockstep_rt_t *rt)
                                cli->timing,
                                cli->progress || run_progress_wanted(cli->quiet),
                                interrupted,
-                               cli->rt.realtime ? rt : NULL};
+                               cli->rt.realtime ? rt : NULL,
+                               cli->pace};
+    pid_t gds = cli->gds ? gds_child_start(cli->bus.domain_id, opt.run_id, NULL) : 0;
     plant_result_t res;
     plant_run(&l->ps, bus, &opt, &res);
     bus_close(bus);
+    gds_child_finish(gds, isatty(STDIN_FILENO) && !*interrupted);
     if (cli->rt.realtime && run_write_plant_timing(out_dir, &knobs, rt) != 0) {
         fprintf(stderr, "edl-plant: cannot write %s/%s\n", out_dir, RUN_TIMING_PLANT_FILE);
         res.exit_code = EXIT_RUN_FAILED;
@@ -152,7 +169,7 @@ static int fly(const plant_cli_t *cli, const run_loaded_t *l, lockstep_rt_t *rt)
 
 int main(int argc, char **argv)
 {
-    plant_cli_t cli = {NULL, NULL, {0}, 0u, run_default_timing(), false, false, {0}};
+    plant_cli_t cli = {NULL, NULL, {0}, 0u, run_default_timing(), false, false, {0}, 0.0, false};
     cli_bus_defaults(&cli.bus, "dds");
     cli_rt_defaults(&cli.rt);
     int rc = parse(argc, argv, &cli);

@@ -275,6 +275,12 @@ int two_process_run(const two_process_options_t *opt)
         fsw_argv[fn++] = "--timing-json";
         fsw_argv[fn++] = timing;
     }
+    char pace[32];
+    if (opt->pace > 0.0) {
+        snprintf(pace, sizeof pace, "%.17g", opt->pace);
+        plant_argv[pn++] = "--pace";
+        plant_argv[pn++] = pace;
+    }
     plant_argv[pn] = NULL;
     fsw_argv[fn] = NULL;
     if (opt->m7_image != NULL) {

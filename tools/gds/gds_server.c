@@ -294,6 +294,9 @@ static int callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
         return http_request(srv, wsi, ss);
     case LWS_CALLBACK_HTTP_WRITEABLE:
         return http_writeable(wsi, ss);
+    case LWS_CALLBACK_HTTP_BODY:
+    case LWS_CALLBACK_HTTP_BODY_COMPLETION:
+        return 0; /* a request body (POST) is ignored: the 405 is already on its way */
     case LWS_CALLBACK_CLOSED_HTTP:
         free(ss->body);
         ss->body = NULL;
