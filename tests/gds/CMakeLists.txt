@@ -14,3 +14,13 @@ add_test(NAME gds_live
     ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/live 150)
 set_tests_properties(gds_replay gds_live PROPERTIES LABELS gds TIMEOUT 300
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+# The page in headless Chromium (Debian chromium, playwright-core from gds/web/node_modules,
+# installed by scripts/bootstrap); screenshots in the build folder, tests/gds/page/.
+find_program(EDL_NODE node)
+if(EDL_NODE)
+  add_test(NAME gds_page
+    COMMAND ${EDL_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/test_gds_page.js ${CMAKE_BINARY_DIR}
+      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/page 151)
+  set_tests_properties(gds_page PROPERTIES LABELS gds TIMEOUT 300
+    ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+endif()

@@ -31,11 +31,17 @@ typedef struct {
     size_t cap, head, count; /* head: index of the next write */
 } gds_series_t;
 
-/* A JSON text for the WebSocket clients, with the time it was made. */
+/* A JSON text for the WebSocket clients and the message it came from. */
 typedef struct {
     char *text;
     size_t len;
+    unsigned kind; /* GDS_KIND_* bit of its message */
 } gds_frame_t;
+
+/* Message kinds a WebSocket client may ask for (/stream?msg=sensors,commands,fsw). */
+#define GDS_KIND_SENSORS  1u
+#define GDS_KIND_COMMANDS 2u
+#define GDS_KIND_FSW      4u
 
 typedef struct {
     pthread_mutex_t lock;
@@ -60,7 +66,7 @@ long gds_store_find(const gds_store_t *s, const char *key);
 /* Appends under the caller's lock. */
 void gds_series_push(gds_series_t *f, double t_s, double v);
 /* Queues a WebSocket frame (takes ownership of text); the caller holds the lock. */
-void gds_store_queue(gds_store_t *s, char *text, size_t len);
+void gds_store_queue(gds_store_t *s, char *text, size_t len, unsigned kind);
 /* Rebuilds the dictionary from the generated one plus the extra series. */
 int gds_store_dictionary(gds_store_t *s, const char *mode, char *err, size_t err_len);
 

@@ -135,7 +135,10 @@ static void ingest(struct gds_dds *d, const dds_channel_t *ch, const void *sampl
     }
     if (text != NULL) {
         n += (size_t)snprintf(text + n, FRAME_MAX - n, "}}");
-        gds_store_queue(s, text, n);
+        gds_store_queue(s, text, n,
+                        ch->type == BUS_MSG_SENSORS    ? GDS_KIND_SENSORS
+                        : ch->type == BUS_MSG_COMMANDS ? GDS_KIND_COMMANDS
+                                                       : GDS_KIND_FSW);
     }
     pthread_mutex_unlock(&s->lock);
     if (d->wake != NULL) {

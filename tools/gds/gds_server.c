@@ -36,6 +36,7 @@ typedef struct {
     size_t len, off;
     /* WebSocket */
     uint64_t cursor;
+    unsigned kinds; /* GDS_KIND_* wanted (?msg=), all by default */
     unsigned char *frame;
     size_t frame_cap;
 } session_t;
@@ -252,6 +253,10 @@ static int ws_writeable(struct gds_server *srv, struct lws *wsi, session_t *ss)
         srv->dropped += s->stream_head - GDS_STREAM_RING - ss->cursor;
         ss->cursor = s->stream_head - GDS_STREAM_RING;
     }
+    while (ss->cursor != s->stream_head &&
+           (s->stream[ss->cursor % GDS_STREAM_RING].kind & ss->kinds) == 0u) {
+        ss->cursor++; /* a message this client did not ask for */
+    }
     if (ss->cursor == s->stream_head) {
         pthread_mutex_unlock(&s->lock);
         return 0;
@@ -280,6 +285,21 @@ static int ws_writeable(struct gds_server *srv, struct lws *wsi, session_t *ss)
     return 0;
 }
 
+/* ?msg=sensors,commands,fsw on the WebSocket's URL: the messages the client wants; every
+ * message when absent (or when it names none of them). */
+static unsigned stream_kinds(struct lws *wsi)
+{
+    char buf[ARG_MAX];
+    const char *v = lws_get_urlarg_by_name(wsi, "msg=", buf, sizeof buf);
+    unsigned k = 0u;
+    if (v != NULL) {
+        k |= strstr(v, "sensors") != NULL ? GDS_KIND_SENSORS : 0u;
+        k |= strstr(v, "commands") != NULL ? GDS_KIND_COMMANDS : 0u;
+        k |= strstr(v, "fsw") != NULL ? GDS_KIND_FSW : 0u;
+    }
+    return k != 0u ? k : GDS_KIND_SENSORS | GDS_KIND_COMMANDS | GDS_KIND_FSW;
+}
+
 static int callback(struct lws *wsi, enum lws_callback_reasons reason, void *user, void *in,
                     size_t len)
 {
@@ -303,6 +323,7 @@ static int callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
         break;
     case LWS_CALLBACK_ESTABLISHED:
         ss->is_ws = 1;
+        ss->kinds = stream_kinds(wsi);
         pthread_mutex_lock(&srv->store->lock);
         ss->cursor = srv->store->stream_head;
         pthread_mutex_unlock(&srv->store->lock);

@@ -80,12 +80,13 @@ void gds_series_push(gds_series_t *f, double t_s, double v)
     }
 }
 
-void gds_store_queue(gds_store_t *s, char *text, size_t len)
+void gds_store_queue(gds_store_t *s, char *text, size_t len, unsigned kind)
 {
     gds_frame_t *slot = &s->stream[s->stream_head % GDS_STREAM_RING];
     free(slot->text);
     slot->text = text;
     slot->len = len;
+    slot->kind = kind;
     s->stream_head++;
 }
 

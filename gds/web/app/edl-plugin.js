@@ -3,7 +3,7 @@
 // The EDL-HIL plugin for NASA Open MCT (docs/gds.md). Reads the bridge's /dictionary.json (generated
 // from the one description of the messages, idl/gen/edlgen.py) and builds: an object tree grouped
 // by module, a simulated-time time system with a clock driven by the samples, a historical
-// telemetry provider (GET /history) and a real-time one (one shared WebSocket), and a default
+// telemetry provider (GET /history) and a real-time one (a WebSocket per message), and a default
 // display layout (altitude, velocity, g-load, dynamic pressure when replayed, bank command
 // against bank, guidance phase). Plain browser JavaScript, no build step.
 'use strict';
@@ -57,20 +57,24 @@
     }
   }
 
-  // One WebSocket for every subscription; frames are {t, msg, values: {key: value}}.
+  // One WebSocket per message (sensors, commands, fsw), opened by its first subscription and
+  // asking the bridge for that message only (/stream?msg=); frames are {t, msg, values}.
   class Stream {
-    constructor(clock) {
+    constructor(clock, kind) {
       this.clock = clock;
+      this.kind = kind;
       this.subs = new Map();
       this.connect();
     }
     connect() {
-      const url = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/stream`;
+      const scheme = location.protocol === 'https:' ? 'wss' : 'ws';
+      const url = `${scheme}://${location.host}/stream?msg=${this.kind}`;
       this.ws = new WebSocket(url, 'gds');
       this.ws.onmessage = (ev) => this.frame(JSON.parse(ev.data));
       this.ws.onclose = () => setTimeout(() => this.connect(), 1000);
     }
     frame(f) {
+      window.edlGds.frames += 1;
       this.clock.tick(f.t);
       for (const [key, v] of Object.entries(f.values)) {
         const fns = this.subs.get(key);
@@ -79,16 +83,16 @@
         }
       }
     }
-    subscribe(key, fn) {
+    subscribe(key, callback) {
       // window.edlGds counts what reached each subscriber (the plots): the Chromium test reads it
-      const counted = (datum) => {
+      const fn = (datum) => {
         const c = window.edlGds.delivered[key] || { n: 0, last: null };
         c.n += 1;
         c.last = datum;
         window.edlGds.delivered[key] = c;
-        fn(datum);
+        callback(datum);
       };
-      fn = counted;
+      window.edlGds.subscribed.push(key);
       if (!this.subs.has(key)) {
         this.subs.set(key, new Set());
       }
@@ -210,7 +214,13 @@
   function plugin(dict, clock) {
     return function install(openmct) {
       const objects = buildObjects(dict);
-      const stream = dict.mode === 'replay' ? null : new Stream(clock);
+      const live = dict.mode !== 'replay';
+      const streams = {};
+      const streamOf = (key) => {
+        const kind = key.startsWith('sensors.') ? 'sensors' : key.startsWith('commands.') ? 'commands' : 'fsw';
+        streams[kind] = streams[kind] || new Stream(clock, kind);
+        return streams[kind];
+      };
       openmct.objects.addRoot(id('root'));
       // In-memory persistence: the plots keep their settings (series colours, axes) for the
       // page's life; nothing is stored on the bridge.
@@ -257,15 +267,15 @@
           }
           return samples.map(([t, v]) => ({ [TIME_KEY]: t, value: v }));
         },
-        supportsSubscribe: (d) => stream !== null && d.type === 'edl.telemetry',
-        subscribe: (d, callback) => stream.subscribe(d.identifier.key, callback)
+        supportsSubscribe: (d) => live && d.type === 'edl.telemetry',
+        subscribe: (d, callback) => streamOf(d.identifier.key).subscribe(d.identifier.key, callback)
       });
     };
   }
 
   // Boots Open MCT for this bridge: live (the sample clock, the last two minutes) or replay
   // (fixed bounds over the whole run).
-  window.edlGds = { delivered: {}, started: false };
+  window.edlGds = { delivered: {}, subscribed: [], frames: 0, started: false };
   window.edlGdsStart = async function (openmct) {
     const [dict, status] = await Promise.all([fetchJson('/dictionary.json'), fetchJson('/status')]);
     const clock = new SimClock();

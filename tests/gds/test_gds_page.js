@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: Apache-2.0
+//
+// gds_page: the Open MCT ground display in headless Chromium (docs/gds.md). Debian's chromium,
+// driven by playwright-core from gds/web/node_modules (no browser download), loads the page from
+// edl-gds during a paced lockstep run over DDS. Checks: no console error and no page error; the
+// object tree lists the fields; the altitude plot's subscription gains points during the run;
+// its latest point is the run's last fsw.csv row (same frame, same value). Saves screenshots.
+// usage: node test_gds_page.js BUILD_DIR SOURCE_DIR WORK_DIR DOMAIN
+'use strict';
+const { spawn, spawnSync } = require('child_process');
+const fs = require('fs');
+const path = require('path');
+
+const [build, src, work, domain] = process.argv.slice(2);
+const web = path.join(src, 'gds/web');
+let chromium;
+try {
+  ({ chromium } = require(path.join(web, 'node_modules/playwright-core')));
+} catch (e) {
+  console.log('FAIL playwright-core is not installed in gds/web (run scripts/bootstrap: npm ci)');
+  process.exit(1);
+}
+const edlDir = path.join(build, 'tools/edl');
+const failures = [];
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures.push(what);
+}
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+function startBridge() {
+  return new Promise((resolve, reject) => {
+    const p = spawn(path.join(edlDir, 'edl-gds'), ['--domain', domain, '--listen', '127.0.0.1:0'],
+      { stdio: ['ignore', 'pipe', 'inherit'] });
+    let out = '';
+    p.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/(http:\/\/[0-9.]+:[0-9]+)\//);
+      if (m) resolve({ p, base: m[1] });
+    });
+    p.on('exit', (code) => reject(new Error(`edl-gds exited (${code}) before printing its URL`)));
+  });
+}
+
+function lastRow(csv) {
+  const lines = fs.readFileSync(csv, 'utf8').trim().split('\n');
+  const head = lines[0].split(',');
+  const row = lines[lines.length - 1].split(',').map(Number);
+  return Object.fromEntries(head.map((h, i) => [h, row[i]]));
+}
+
+(async () => {
+  fs.mkdirSync(work, { recursive: true });
+  const { p: bridge, base } = await startBridge();
+  const profile = fs.mkdtempSync(path.join(work, 'profile-'));
+  const ctx = await chromium.launchPersistentContext(profile, {
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    viewport: { width: 1600, height: 1000 },
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run']
+  });
+  const errors = [];
+  const offsite = [];
+  let run = null;
+  try {
+    const page = await ctx.newPage();
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(e.message));
+    page.on('request', (r) => { if (!r.url().startsWith(base) && !r.url().startsWith('ws://127.0.0.1')) offsite.push(r.url()); });
+    await page.goto(`${base}/#/browse/edl:root/edl:display`, { waitUntil: 'load' });
+    await page.waitForFunction(() => window.edlGds && window.edlGds.started, null, { timeout: 30000 });
+    await page.waitForSelector('.c-tree__item:has-text("EDL-HIL")', { timeout: 30000 });
+    // the tree: EDL-HIL, then its FSW core folder, which lists the core telemetry fields
+    await page.click('.c-tree__item:has-text("EDL-HIL") .c-disclosure-triangle');
+    await page.waitForSelector('.c-tree__item:has-text("FSW core telemetry")', { timeout: 20000 });
+    await page.click('.c-tree__item:has-text("FSW core telemetry") .c-disclosure-triangle');
+    await page.waitForSelector('.c-tree__item:has-text("fsw.nav_altitude_m")', { timeout: 20000 });
+    const names = await page.$$eval('.c-tree__item', (els) => els.map((e) => e.textContent.trim()));
+    const want = ['Sensors (plant -> FSW)', 'Commands (FSW -> plant)', 'FSW core telemetry',
+      'EDL overview', 'fsw.nav_altitude_m', 'fsw.nav_velocity_mps', 'fsw.phase'];
+    check(want.every((w) => names.some((n) => n.includes(w))),
+      `the tree lists the groups and the fields (${names.length} items)`);
+    await page.waitForSelector('.c-plot, .gl-plot', { timeout: 20000 });
+
+    // a paced run: 238 s simulated at 20x real time
+    const out = path.join(work, 'run');
+    run = spawn(path.join(edlDir, 'edl'), ['run', path.join(src, 'scenarios/mer_ballistic.yaml'),
+      '--domain', domain, '--out', out, '--pace', '20', '--quiet'], { stdio: 'inherit' });
+    const done = new Promise((r) => run.on('exit', r));
+    const count = () => page.evaluate(() => (window.edlGds.delivered['fsw.nav_altitude_m'] || { n: 0 }).n);
+    await sleep(4000);
+    const n1 = await count();
+    await sleep(3000);
+    const n2 = await count();
+    check(n1 > 0 && n2 > n1, `the altitude plot gains points during the run (${n1}, then ${n2})`);
+    await page.screenshot({ path: path.join(work, 'gds-display-live.png') });
+    const rc = await done;
+    run = null;
+    check(rc === 0, `the paced run completed (${rc})`);
+    // the page may still be drawing what the socket holds: wait until the latest point settles
+    const latest = () => page.evaluate(() => window.edlGds.delivered['fsw.nav_altitude_m'].last);
+    let last = await latest();
+    for (let i = 0; i < 20; i++) {
+      await sleep(500);
+      const now = await latest();
+      if (now.sim === last.sim && i > 1) break;
+      last = now;
+    }
+    const st = await page.evaluate(() => fetch('/status').then((r) => r.json()));
+    console.log(`bridge: ${st.samples} samples, ${st.dropped_frames} frames dropped for slow clients`);
+    const row = lastRow(path.join(out, 'fsw.csv'));
+    const rel = Math.abs(last.value - row.nav_altitude_m) / Math.abs(row.nav_altitude_m);
+    // same frame: the telemetry period is 0.1 s here, so equal times within 1e-6 s; the value to
+    // the 10 digits fsw.csv holds
+    check(Math.abs(last.sim - row.time_s) < 1e-6 && rel < 1e-9,
+      `latest plotted altitude ${last.value} m at ${last.sim} s = fsw.csv's last row ${row.nav_altitude_m} m at ${row.time_s} s`);
+    await page.screenshot({ path: path.join(work, 'gds-display.png') });
+    check(errors.length === 0, `no console errors (${errors.slice(0, 3).join(' | ')})`);
+    check(offsite.length === 0, `every request stays on the bridge (${offsite.slice(0, 3).join(' ')})`);
+  } catch (e) {
+    check(false, `page test: ${e.message}`);
+  } finally {
+    if (run) run.kill('SIGTERM');
+    await ctx.close();
+    bridge.kill('SIGTERM');
+    fs.rmSync(profile, { recursive: true, force: true });
+  }
+  console.log(`screenshot: ${path.join(work, 'gds-display.png')}`);
+  console.log(`${failures.length} failure(s)`);
+  process.exit(failures.length ? 1 : 0);
+})();
