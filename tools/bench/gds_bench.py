@@ -1,0 +1,80 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+"""Ground display bridge benchmark (docs/gds.md, docs/performance.md): figures, not assertions.
+
+(a) Idle overhead: wall time of a lockstep DDS run (edl run, mer_ballistic) without and with an
+    idle edl-gds on the domain, ROUNDS interleaved rounds, medians and the ratio (goal <= 2 %).
+(b) Latency: a 20 s run paced at real time with Sensors, Commands and FswTelemetry all at 50 Hz
+    (tools/bench/dds_light.yaml at 50 Hz), 4 WebSocket clients taking every message; latency =
+    the client's receive time - the sample's DDS source timestamp (the plant's or the FSW's
+    publish), so it bounds publish -> WebSocket send from above (goal <= 100 ms).
+usage: tools/bench/gds_bench.py [BUILD_DIR (default build)] [ROUNDS (default 5)]"""
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(src, "tests/gds"))
+import gds_client as g  # noqa: E402
+
+build = sys.argv[1] if len(sys.argv) > 1 else os.path.join(src, "build")
+rounds = int(sys.argv[2]) if len(sys.argv) > 2 else 5
+edl = os.path.join(build, "tools/edl/edl")
+gds = os.path.join(build, "tools/edl/edl-gds")
+domain = os.environ.get("EDL_BENCH_DOMAIN", "202")
+work = tempfile.mkdtemp(prefix="gds-bench-")
+
+
+def wall_of_run(scenario, *extra):
+    out = os.path.join(work, "run")
+    subprocess.run([edl, "run", scenario, "--domain", domain, "--out", out, "--quiet", *extra],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)["run"]["wall_time_s"]
+
+
+# (a) idle overhead
+mer = os.path.join(src, "scenarios/mer_ballistic.yaml")
+without, with_ = [], []
+for _ in range(rounds):
+    without.append(wall_of_run(mer))
+    p, base = g.start_bridge(gds, "--domain", domain)
+    time.sleep(0.3)
+    with_.append(wall_of_run(mer))
+    g.stop_bridge(p)
+m0, m1 = statistics.median(without), statistics.median(with_)
+print(f"(a) lockstep DDS run, mer_ballistic (11926 frames), {rounds} interleaved rounds:")
+print(f"    without the bridge: median {m0:.3f} s wall  (runs: {', '.join(f'{x:.3f}' for x in without)})")
+print(f"    with an idle bridge: median {m1:.3f} s wall  (runs: {', '.join(f'{x:.3f}' for x in with_)})")
+print(f"    overhead {100.0 * (m1 - m0) / m0:+.1f} % (goal <= 2 %)")
+
+# (b) latency, 4 clients, every message at 50 Hz, paced at real time
+light = open(os.path.join(src, "tools/bench/dds_light.yaml")).read()
+light = light.replace("frame_hz: 100", "frame_hz: 50").replace("stop: {time_s: 100}", "stop: {time_s: 20}")
+light = light.replace("output: {rate_hz: 1}", "output: {rate_hz: 50}")
+scn = os.path.join(work, "gds_50hz.yaml")
+open(scn, "w").write(light)
+p, base = g.start_bridge(gds, "--domain", domain)
+clients = [g.Collector(base) for _ in range(4)]
+for c in clients:
+    c.start()
+time.sleep(0.3)
+wall = wall_of_run(scn, "--pace", "1")
+time.sleep(0.5)
+st, status, _ = g.get(base, "/status")
+g.stop_bridge(p)
+print(f"(b) 20 s run paced at real time, Sensors + Commands + FswTelemetry each at 50 Hz "
+      f"({wall:.1f} s wall), 4 WebSocket clients:")
+for n, c in enumerate(clients):
+    lat = sorted((t - f["src_ns"]) / 1e6 for t, f in c.frames)
+    kinds = {k: sum(1 for _, f in c.frames if f["msg"] == k) for k in ("sensors", "commands", "fsw")}
+    q = lambda x: lat[min(len(lat) - 1, int(x * len(lat)))]  # noqa: E731
+    print(f"    client {n}: {len(lat)} frames ({kinds}), latency p50 {q(0.5):.2f} ms, "
+          f"p99 {q(0.99):.2f} ms, max {lat[-1]:.2f} ms (goal <= 100 ms)")
+print(f"    bridge: {status['samples']} samples taken, {status['dropped_frames']} frames dropped "
+      "for slow clients")
