@@ -56,7 +56,8 @@ typedef struct {
     char *dictionary;     /* the JSON served as /dictionary.json */
     size_t dictionary_len;
     double t_last_s;
-    size_t max_reply; /* samples one history query may return (--max-reply) */
+    size_t max_reply;    /* samples one history query may return (--max-reply) */
+    unsigned ws_clients; /* WebSocket clients connected: frames are built only when > 0 */
 } gds_store_t;
 
 int gds_store_init(gds_store_t *s, size_t history_cap, char *err, size_t err_len);

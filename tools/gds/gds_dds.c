@@ -98,7 +98,10 @@ static void ingest(struct gds_dds *d, const dds_channel_t *ch, const void *sampl
     memcpy(&h, sample, sizeof h);
     const unsigned char *body = (const unsigned char *)sample + sizeof h;
     gds_store_t *s = d->store;
-    char *text = malloc(FRAME_MAX);
+    pthread_mutex_lock(&s->lock);
+    bool listened = s->ws_clients > 0u; /* nobody watching: history only, no JSON */
+    pthread_mutex_unlock(&s->lock);
+    char *text = listened ? malloc(FRAME_MAX) : NULL;
     size_t n = 0u;
     double t_s = (double)h.t_ns * 1.0e-9;
     if (text != NULL) {
@@ -141,7 +144,7 @@ static void ingest(struct gds_dds *d, const dds_channel_t *ch, const void *sampl
                                                        : GDS_KIND_FSW);
     }
     pthread_mutex_unlock(&s->lock);
-    if (d->wake != NULL) {
+    if (listened && d->wake != NULL) {
         d->wake(d->wake_ctx);
     }
 }

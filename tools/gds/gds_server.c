@@ -326,6 +326,7 @@ static int callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
         ss->kinds = stream_kinds(wsi);
         pthread_mutex_lock(&srv->store->lock);
         ss->cursor = srv->store->stream_head;
+        srv->store->ws_clients++;
         pthread_mutex_unlock(&srv->store->lock);
         srv->clients++;
         break;
@@ -334,6 +335,9 @@ static int callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
     case LWS_CALLBACK_CLOSED:
         free(ss->frame);
         ss->frame = NULL;
+        pthread_mutex_lock(&srv->store->lock);
+        srv->store->ws_clients--;
+        pthread_mutex_unlock(&srv->store->lock);
         srv->clients--;
         break;
     case LWS_CALLBACK_EVENT_WAIT_CANCELLED:
