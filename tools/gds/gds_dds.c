@@ -177,7 +177,7 @@ static dds_qos_t *passive_qos(void)
 {
     dds_qos_t *q = dds_create_qos();
     dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
-    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 256);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 4096);
     dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
     return q;
 }
