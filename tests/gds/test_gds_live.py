@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: Apache-2.0
 """gds_live: edl-gds attached to a lockstep run over Cyclone DDS (docs/gds.md). The scenario is
-flown twice on one domain, without and then with the bridge and two WebSocket clients. Checks:
+flown twice on one domain, without, then with the bridge, two WebSocket clients and --pace 20.
+Checks:
 the two runs' trajectory.csv and fsw.csv are byte-identical (the bridge never publishes and
 never slows the lockstep into another result); every FswTelemetry frame received over the
 WebSocket equals its fsw.csv row (every column), Sensors.mass_kg equals trajectory.csv at the
@@ -31,9 +32,9 @@ def check(cond, what):
         failures.append(what)
 
 
-def fly(out):
-    subprocess.run([edl, "run", scenario, "--domain", domain, "--out", out, "--quiet"], check=True,
-                   stdout=subprocess.DEVNULL)
+def fly(out, *extra):
+    subprocess.run([edl, "run", scenario, "--domain", domain, "--out", out, "--quiet", *extra],
+                   check=True, stdout=subprocess.DEVNULL)
 
 
 ref, live = os.path.join(work, "without"), os.path.join(work, "with")
@@ -43,7 +44,9 @@ try:
     clients = [g.Collector(base), g.Collector(base)]
     for c in clients:
         c.start()
-    fly(live)
+    # paced (20x: ~2200 frames/s) so that two Python clients keep up on a loaded machine; the
+    # run with the bridge and --pace must still equal the plain one byte for byte
+    fly(live, "--pace", "20")
     time.sleep(1.0)
     for name in ("trajectory.csv", "fsw.csv"):
         check(filecmp.cmp(os.path.join(ref, name), os.path.join(live, name), shallow=False),

@@ -30,28 +30,40 @@ domain = os.environ.get("EDL_BENCH_DOMAIN", "202")
 work = tempfile.mkdtemp(prefix="gds-bench-")
 
 
-def wall_of_run(scenario, *extra):
+def run_figures(scenario, *extra):
+    """(wall time s, frame round trip p50 us) of one run."""
     out = os.path.join(work, "run")
     subprocess.run([edl, "run", scenario, "--domain", domain, "--out", out, "--quiet", *extra],
                    check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)["run"]["wall_time_s"]
+        s = json.load(f)
+    return s["run"]["wall_time_s"], s["lockstep"]["frame_round_trip_us"]["p50"]
+
+
+def wall_of_run(scenario, *extra):
+    return run_figures(scenario, *extra)[0]
 
 
 # (a) idle overhead
 mer = os.path.join(src, "scenarios/mer_ballistic.yaml")
-without, with_ = [], []
+without, with_, rt0, rt1 = [], [], [], []
 for _ in range(rounds):
-    without.append(wall_of_run(mer))
+    w, r = run_figures(mer)
+    without.append(w)
+    rt0.append(r)
     p, base = g.start_bridge(gds, "--domain", domain)
     time.sleep(0.3)
-    with_.append(wall_of_run(mer))
+    w, r = run_figures(mer)
+    with_.append(w)
+    rt1.append(r)
     g.stop_bridge(p)
 m0, m1 = statistics.median(without), statistics.median(with_)
 print(f"(a) lockstep DDS run, mer_ballistic (11926 frames), {rounds} interleaved rounds:")
 print(f"    without the bridge: median {m0:.3f} s wall  (runs: {', '.join(f'{x:.3f}' for x in without)})")
 print(f"    with an idle bridge: median {m1:.3f} s wall  (runs: {', '.join(f'{x:.3f}' for x in with_)})")
-print(f"    overhead {100.0 * (m1 - m0) / m0:+.1f} % (goal <= 2 %)")
+print(f"    overhead {100.0 * (m1 - m0) / m0:+.1f} % (goal <= 2 %); frame round trip p50 "
+      f"{statistics.median(rt0):.1f} us without, {statistics.median(rt1):.1f} us with")
+print(f"    (load average while measuring: {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs)")
 
 # (b) latency, 4 clients, every message at 50 Hz, paced at real time
 light = open(os.path.join(src, "tools/bench/dds_light.yaml")).read()

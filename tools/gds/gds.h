@@ -14,7 +14,7 @@
 #include <stdint.h>
 
 #define GDS_EXTRA_FIELDS_MAX  64u    /* trajectory.csv columns of a replayed run */
-#define GDS_STREAM_RING       256u   /* WebSocket messages kept for slow clients */
+#define GDS_STREAM_RING       4096u  /* WebSocket messages kept for slow clients */
 #define GDS_HISTORY_MAX_REPLY 50000u /* default: samples one history query may return */
 
 typedef struct {

@@ -37,6 +37,7 @@ static const dds_channel_t CHANNELS[] = {EDL_DDS_CHANNELS_INIT};
 #define N_CHANNELS (sizeof CHANNELS / sizeof CHANNELS[0])
 #define N_READERS  3u
 #define FRAME_MAX  16384u
+#define POLL_MS    10 /* the reader's period: adds at most this to the display's latency */
 
 struct gds_dds {
     gds_store_t *store;
@@ -168,7 +169,9 @@ static void *reader_thread(void *arg)
                 }
             }
         }
-        (void)dds_waitset_wait(d->waitset, NULL, 0, DDS_MSECS(200));
+        /* Batches of POLL_MS instead of a wake-up per sample: the lockstep pair keeps the
+         * cores without this thread preempting it three times a frame. */
+        dds_sleepfor(DDS_MSECS(POLL_MS));
     }
     return NULL;
 }
