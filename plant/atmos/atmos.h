@@ -39,8 +39,8 @@ typedef enum {
 } atmos_kind_t;
 
 /* Density modes, numbered as the report's IATMFL3. The Mars-only COSPAR modes (4, 7) have no
- * COSPAR tables here: 4 behaves as 0 and 7 as 1 (docs/models.md). In every mode but 0 temperature and
- * pressure stay mean and the speed of sound is sqrt(gamma P_mean / rho). */
+ * COSPAR tables here: 4 behaves as 0 and 7 as 1 (docs/models.md). In every mode but 0 temperature
+ * and pressure stay mean and the speed of sound is sqrt(gamma P_mean / rho). */
 typedef enum {
     ATMOS_MODE_MEAN = 0,
     ATMOS_MODE_PERTURBED = 1,
