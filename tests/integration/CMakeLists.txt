@@ -95,6 +95,12 @@ add_test(NAME integration_mc_campaigns
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_mc_campaigns PROPERTIES LABELS mc
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
+# HYPAS on held-out cases: 20 Venus trials of scenarios/campaigns/hypas_heldout.yaml, exact counts.
+add_test(NAME integration_hypas_heldout
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas_heldout.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(integration_hypas_heldout PROPERTIES LABELS mc
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
 # The HTML reports of tools/plot (mc_report.py, run_report.py) on four small campaigns and three
 # runs, each page loaded in headless Chromium (images decoded, console silent); label report.
 add_test(NAME integration_reports
