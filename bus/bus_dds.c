@@ -25,14 +25,6 @@
 #include "dds_loopback_config.h"
 #include "edl.h"
 
-typedef struct {
-    bus_msg_type_t type;
-    bus_role_t sender;
-    const char *topic;
-    const dds_topic_descriptor_t *desc;
-    size_t body_size;
-} dds_channel_t;
-
 /* The topics and the layout checks are generated from idl/messages.toml with the IDL itself. */
 #include "edl_dds_map.h"
 

@@ -12,7 +12,7 @@ the build (never edited by hand):
               edl_host_desc.c    scenario keys, names, fsw.csv columns
               edl_msg_desc.c     message field lists, the CAN catalogue's (embedded-safe)
               edl.idl            the DDS IDL (Cyclone idlc)
-              edl_dds_map.h      DDS topic table and layout checks for bus/bus_dds.c
+              edl_dds_map.h      DDS topic table, its row type and layout checks (bus/bus_dds.c, tools/gds)
               edl_gds_desc.c     the ground display's field table and dictionary.json
               dictionary.json    the ground display's telemetry dictionary (tools/gds)
   --fsw-dir   fsw_modules.h/.c   the partition's slot unions and switch dispatch
@@ -838,7 +838,7 @@ def gen_idl(constants, structs, messages, core, mods):
 
 
 def gen_dds_map(messages, chans, flat):
-    o = [header_comment("idl/messages.toml", "DDS topics and the layout checks of bus/bus_dds.c."),
+    o = [header_comment("idl/messages.toml", "DDS topics, their row type and the layout checks of bus/bus_dds.c and tools/gds."),
          "#ifndef EDL_DDS_MAP_H\n#define EDL_DDS_MAP_H\n",
          "/* Each DDS sample is the Header, then the C body at the same offsets: the backend copies",
          " * both whole. Every member is checked here, so the two cannot drift. */"]
@@ -854,6 +854,9 @@ def gen_dds_map(messages, chans, flat):
         for n in tops:
             o.append(f"_Static_assert(offsetof(edl_{s.name}, {n}) == sizeof(bus_header_t) + offsetof({s.c_type}, {n}), "
                      f"\"{s.name}.{n} does not mirror {s.c_type}\");")
+    o.append("\n/* One topic: its message, the role that writes it, its name, its type and the body size. */")
+    o.append("typedef struct {\n    bus_msg_type_t type;\n    bus_role_t sender;\n    const char *topic;\n"
+             "    const dds_topic_descriptor_t *desc;\n    size_t body_size;\n} dds_channel_t;")
     o.append("\n#define EDL_DDS_CHANNELS_INIT \\")
     rows = []
     for base, s, snd in chans:

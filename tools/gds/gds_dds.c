@@ -23,14 +23,6 @@
 #include "edl_gds_desc.h"
 #include "gds.h"
 
-typedef struct {
-    bus_msg_type_t type;
-    bus_role_t sender;
-    const char *topic;
-    const dds_topic_descriptor_t *desc;
-    size_t body_size;
-} dds_channel_t;
-
 #include "edl_dds_map.h"
 
 static const dds_channel_t CHANNELS[] = {EDL_DDS_CHANNELS_INIT};
