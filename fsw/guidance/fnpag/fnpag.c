@@ -325,6 +325,16 @@ static double energy_floor(const fnpag_models_t *m)
     return -m->cfg.gm_m3s2 / (m->cfg.target_apo_radius_m + m->ell.eq_radius_m);
 }
 
+/* The bank reserve of the final phase's prediction at the bank x: none up to
+ * final_reserve_knee, growing linearly to final_reserve_deg at sigma_d (fnpag.h). */
+static double final_reserve_rad(const fnpag_config_t *c, double x_rad)
+{
+    double span = c->bank_d_rad - c->final_reserve_knee_rad;
+    return span > 0.0
+               ? c->final_reserve_rad * clampd((x_rad - c->final_reserve_knee_rad) / span, 0.0, 1.0)
+               : 0.0;
+}
+
 /* One corrector call: phase 1 solves the switch energy of the profile sigma_0 -> sigma_plan
  * (unknown *x in [lo, hi], first step *step), the final phase the constant bank (E_s = +inf:
  * switched); *x and *step are updated for the next call (trust: the step without a bracket). */
@@ -335,6 +345,14 @@ static fnpag_prediction_t solve(fnpag_state_t *st, vec3_t r, vec3_t v, bool fina
     fnpag_profile_t p = {INFINITY,     c->bank_0_rad, c->bank_plan_rad, st->bank_model_rad,
                          st->rev.sign, st->k_rho,     st->k_bias,       st->lift_drag};
     double *unknown = final ? &p.bank_d_rad : &p.e_switch_jpkg;
+    /* the final phase's reserve: the bank x for the first final_reserve_frac of the energy
+     * still to lose (to that of the target orbit), x less the reserve after it (fnpag.h) */
+    bool reserve = final && c->final_reserve_rad > 0.0;
+    if (reserve) {
+        double e_now = fnpag_energy(c, r, v);
+        p.e_switch_jpkg = e_now - c->final_reserve_frac * (e_now - energy_floor(&st->mod));
+        unknown = &p.bank_0_rad;
+    }
     fnpag_solver_t s;
     fnpag_solver_start(&s, *x, lo, hi, *step, c->tol, final ? 0.0 : c->switch_tol_jpkg,
                        c->iter_max);
@@ -342,6 +360,9 @@ static fnpag_prediction_t solve(fnpag_state_t *st, vec3_t r, vec3_t v, bool fina
     bool more = true;
     while (more) {
         *unknown = fnpag_solver_x(&s);
+        if (reserve) {
+            p.bank_d_rad = fmax(*unknown - final_reserve_rad(c, *unknown), c->bank_0_rad);
+        }
         pr = fnpag_predict(&st->mod, r, v, &p);
         more = fnpag_solver_feed(&s, pr.f);
     }

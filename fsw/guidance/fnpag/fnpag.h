@@ -52,6 +52,16 @@
  *   predicted time, k_b a slow factor (the first k_meas, then k_b += density_bias_gain
  *   (k_meas - k_b): the persistent part, e.g. a ballistic-coefficient error or a 3-sigma
  *   atmosphere); density_memory_s = 0 holds k.
+ * Final-phase reserve (ours): near sigma_d a density fall late in the pass saturates the constant
+ *   bank, and the remaining authority is small there. The final phase's prediction therefore
+ *   flies the unknown bank x for the first final_reserve_fraction of the energy still to lose
+ *   (down to E_lo, about that of the target orbit, below) and x - R(x) after it, R(x) =
+ *   final_reserve_deg (x - knee) / (sigma_d - knee) clamped to [0, final_reserve_deg]
+ *   (knee = final_reserve_knee_deg; x - R >= sigma_0): a solution that nears sigma_d banks
+ *   down harder now, while the bank has authority, and keeps R of lift-down in reserve for
+ *   the end of the pass; x - R(x) grows with x (R' <= 1 for final_reserve_deg <= sigma_d -
+ *   knee), so f still grows with x; below the knee the profile is the constant bank, and the
+ *   reserve's energy window shrinks with what is left to lose, so it fades towards the exit.
  * L/D estimate (Lu et al.'s phase 2 uses one): (L/D)_meas = |a_s + D_s v_rel^| / D_s, the
  *   sensed lift over the sensed drag, clamped to [1/2, 2] x the nominal lift_drag and filtered
  *   with lift_drag_filter_gain (0: the nominal); the predictor flies the estimate.

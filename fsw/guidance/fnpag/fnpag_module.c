@@ -70,5 +70,9 @@ int32_t fnpag_config_check(const fnpag_config_t *cfg, const fsw_core_config_t *c
     if (cfg->iter_max > FNPAG_ITER_MAX) {
         return (int32_t)FNPAG_F_ITER_MAX;
     }
+    if (cfg->final_reserve_rad > 0.0 &&
+        !(cfg->final_reserve_rad <= cfg->bank_d_rad - cfg->final_reserve_knee_rad)) {
+        return (int32_t)FNPAG_F_FINAL_RESERVE_RAD;
+    }
     return lut_axis_increasing(cfg->atm_alt_m, cfg->n_atmos) ? -1 : (int32_t)FNPAG_F_ATM_ALT_M;
 }

@@ -5,8 +5,8 @@
  * oblate ellipsoid, J2 gravity, rotation, exponential atmosphere, constant aero:
  * plant/dynamics/dynamics.c), the corrector on a synthetic apoapsis function with a known root, the
  * density scale factor from a sensed drag (its slow bias part and its fading memory in the
- * predictor), the L/D estimate from the sensed lift and drag, and the table's range checks
- * (fnpag_config_check).
+ * predictor), the L/D estimate from the sensed lift and drag, the density spread and the
+ * final-phase reserve it scales, and the table's range checks (fnpag_config_check).
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -336,6 +336,57 @@ static void test_density_memory(void **state)
     assert_true(fnpag_predict(&m, r0, v0, &more_lift).apo_radius_m > apo_held + 10e3);
 }
 
+/* Final-phase bank solved from the entry state (start of the final phase, the density factor
+ * 1), after at most five guidance calls; its corrector function in *err. */
+static double final_bank(const planet_t *p, const fnpag_config_t *c, double *err)
+{
+    ellipsoid_t ell = planet_ellipsoid(p);
+    fnpag_state_t st;
+    assert_int_equal(fnpag_init(&st, c, &ell, p->omega_radps, 1.0), 0);
+    st.phase = (uint32_t)FNPAG_PHASE_FINAL;
+    st.k_valid = true;
+    st.bank_final_rad = 100.0 * DYN_TEST_DEG2RAD;
+    st.bank_model_rad = st.bank_final_rad;
+    vec3_t r0, v0, no_drag = {0.0, 0.0, 0.0};
+    assert_int_equal(initial_state_build(&ell, p->omega_radps, &ENTRY, &r0, &v0), 0);
+    fnpag_output_t o = {0};
+    for (int i = 0; i < 5 && !(fabs(o.pred_err) < c->tol && i > 0); i++) {
+        fnpag_step(&st, r0, v0, no_drag, EXIT_M, &o);
+        assert_int_equal(o.phase, FNPAG_PHASE_FINAL);
+    }
+    *err = o.pred_err;
+    return st.bank_final_rad;
+}
+
+/* The final-phase reserve: the bank solved to the target (|f| < tol) with the profile x, then
+ * x - R(x) for the second half of the energy left. With the knee at 0 (R = 30 deg x / 165 deg)
+ * it lies above the constant bank's solution (less lift down later: more now), by less than R;
+ * with the knee above every bank the corrector tries it is the constant bank's solution bit for
+ * bit; a reserve steeper than the bank (R' > 1) is refused by the check. */
+static void test_final_reserve(void **state)
+{
+    (void)state;
+    planet_t p;
+    edl_test_load_planet("mars", &p);
+    fnpag_config_t c = table_of(&p);
+    double err = 1.0;
+    double x_const = final_bank(&p, &c, &err);
+    assert_true(fabs(err) < c.tol);
+    c.final_reserve_rad = 30.0 * DYN_TEST_DEG2RAD;
+    c.final_reserve_frac = 0.5;
+    double x_res = final_bank(&p, &c, &err);
+    assert_true(fabs(err) < c.tol);
+    /* measured 50.9 deg constant, 52.7 with the reserve */
+    assert_true(x_res > x_const + 0.9 * DYN_TEST_DEG2RAD);
+    assert_true(x_res < x_const + 3.6 * DYN_TEST_DEG2RAD); /* R(x_res) itself is 9.6 deg */
+    c.final_reserve_knee_rad = c.bank_d_rad - c.final_reserve_rad - 1e-6;
+    assert_true(final_bank(&p, &c, &err) == x_const);
+    fsw_core_config_t core = {100000000, 10u, 10u, p.eq_radius_m, p.polar_radius_m, 0.0, 9.80665};
+    assert_int_equal(fnpag_config_check(&c, &core), -1);
+    c.final_reserve_knee_rad += 2e-6;
+    assert_int_equal(fnpag_config_check(&c, &core), FNPAG_F_FINAL_RESERVE_RAD);
+}
+
 static void test_config_check(void **state)
 {
     (void)state;
@@ -367,6 +418,7 @@ int main(void)
         cmocka_unit_test(test_density_factor),
         cmocka_unit_test(test_bias_and_lift_drag),
         cmocka_unit_test(test_density_memory),
+        cmocka_unit_test(test_final_reserve),
         cmocka_unit_test(test_config_check),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
