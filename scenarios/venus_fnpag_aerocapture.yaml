@@ -37,6 +37,9 @@ fsw:
       switch_tol_jpkg: 1.0e5
       density_memory_s: 60
       density_bias_gain: 0.02
+      final_reserve_deg: 30
+      final_reserve_fraction: 0.5
+      final_reserve_knee_deg: 125
       corridor_deg: -0.6
       corridor_deg_per_kmps: 0.1
       exit_altitude_m: 150000
