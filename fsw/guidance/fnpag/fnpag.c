@@ -30,12 +30,14 @@ double fnpag_energy(const fnpag_config_t *c, vec3_t r_m, vec3_t v_mps)
 
 /* Point mass + J2..J4, in the Legendre form of plant/gravity/gravity.c: with u = z/r, the
  * gradient of -GM J_n R^n r^-(n+1) P_n(u) is GM J_n R^n / r^(n+2) [((n+1) P_n + u P_n') r^ -
- * P_n' z^], P_2..P_4 and their derivatives in closed form. */
-static vec3_t gravity(const fnpag_models_t *m, vec3_t r_m)
+ * P_n' z^], P_2..P_4 and their derivatives in closed form. *r_hat gets r^ (the lift geometry
+ * needs it too). */
+static vec3_t gravity(const fnpag_models_t *m, vec3_t r_m, vec3_t *r_hat_out)
 {
     const fnpag_config_t *c = &m->cfg;
     double r = vec3_norm(r_m);
     vec3_t r_hat = vec3_scale(r_m, 1.0 / r);
+    *r_hat_out = r_hat;
     double u = r_hat.z, u2 = u * u;
     double mu_r2 = c->gm_m3s2 / (r * r);
     double q = m->ell.eq_radius_m / r;
@@ -51,44 +53,71 @@ static vec3_t gravity(const fnpag_models_t *m, vec3_t r_m)
     return a;
 }
 
-vec3_t fnpag_accel(const fnpag_models_t *m, vec3_t r_m, vec3_t v_mps, double bank_rad, double k_rho,
-                   double lift_drag, double *drag_mps2)
+/* The aerodynamic settings of one step: the bank held over it (its cosine and sine), the
+ * density factor and L/D. */
+typedef struct {
+    double cos_bank, sin_bank, k_rho, lift_drag;
+} aero_t;
+
+/* What an evaluation leaves behind: the table interval it used (the next look-up searches from
+ * there), and at its point the altitude (and whether geodesy found one) and the drag. */
+typedef struct {
+    uint32_t row;
+    double alt_m, drag_mps2;
+    bool alt_ok;
+} eval_t;
+
+static aero_t aero_of(double bank_rad, double k_rho, double lift_drag)
+{
+    aero_t ae = {cos(bank_rad), sin(bank_rad), k_rho, lift_drag};
+    return ae;
+}
+
+/* fnpag_accel's models; ev carries the table interval in and the altitude and drag out. */
+static vec3_t accel(const fnpag_models_t *m, vec3_t r_m, vec3_t v_mps, aero_t ae, eval_t *ev)
 {
     const fnpag_config_t *c = &m->cfg;
-    vec3_t a = gravity(m, r_m);
-    double alt_m = 0.0;
+    vec3_t r_hat;
+    vec3_t a = gravity(m, r_m, &r_hat);
+    ev->alt_m = 0.0;
     /* the ellipsoid is one of revolution: the altitude of the inertial position is that of the
      * planet-fixed one */
-    (void)geodesy_altitude_m(&m->ell, r_m, &alt_m);
+    ev->alt_ok = geodesy_altitude_m(&m->ell, r_m, &ev->alt_m) == GEODESY_OK;
     vec3_t v_rel = frames_relative_velocity(r_m, v_mps, m->omega_radps);
     double v2 = vec3_dot(v_rel, v_rel);
-    double drag = k_rho * fnpag_density(c, alt_m) * v2 / (2.0 * c->beta_kgm2);
-    if (drag_mps2 != NULL) {
-        *drag_mps2 = drag;
-    }
+    double rho = exp(
+        lut_interp_extrap_hi_from(c->atm_alt_m, c->atm_ln_rho, c->n_atmos, ev->alt_m, &ev->row));
+    double drag = ae.k_rho * rho * v2 / (2.0 * c->beta_kgm2);
+    ev->drag_mps2 = drag;
     if (!(v2 > 0.0)) {
         return a;
     }
     vec3_t v_hat = vec3_scale(v_rel, 1.0 / sqrt(v2));
-    vec3_t r_hat = vec3_unit(r_m);
     vec3_t up = vec3_unit(vec3_sub(r_hat, vec3_scale(v_hat, vec3_dot(r_hat, v_hat))));
     vec3_t right = vec3_cross(v_hat, up);
-    vec3_t lift_dir = vec3_add(vec3_scale(up, cos(bank_rad)), vec3_scale(right, sin(bank_rad)));
+    vec3_t lift_dir = vec3_add(vec3_scale(up, ae.cos_bank), vec3_scale(right, ae.sin_bank));
     a = vec3_add(a, vec3_scale(v_hat, -drag));
-    return vec3_add(a, vec3_scale(lift_dir, lift_drag * drag));
+    return vec3_add(a, vec3_scale(lift_dir, ae.lift_drag * drag));
+}
+
+vec3_t fnpag_accel(const fnpag_models_t *m, vec3_t r_m, vec3_t v_mps, double bank_rad, double k_rho,
+                   double lift_drag, double *drag_mps2)
+{
+    eval_t ev = {0u, 0.0, 0.0, false};
+    vec3_t a = accel(m, r_m, v_mps, aero_of(bank_rad, k_rho, lift_drag), &ev);
+    if (drag_mps2 != NULL) {
+        *drag_mps2 = ev.drag_mps2;
+    }
+    return a;
 }
 
 typedef struct {
     vec3_t r, v;
 } pv_t;
 
-typedef struct {
-    double bank_rad, k_rho, lift_drag;
-} aero_t;
-
-static pv_t deriv(const fnpag_models_t *m, pv_t x, aero_t ae)
+static pv_t deriv(const fnpag_models_t *m, pv_t x, aero_t ae, eval_t *ev)
 {
-    pv_t d = {x.v, fnpag_accel(m, x.r, x.v, ae.bank_rad, ae.k_rho, ae.lift_drag, NULL)};
+    pv_t d = {x.v, accel(m, x.r, x.v, ae, ev)};
     return d;
 }
 
@@ -98,12 +127,12 @@ static pv_t add_scaled(pv_t x, pv_t d, double h)
     return y;
 }
 
-static pv_t rk4(const fnpag_models_t *m, pv_t x, aero_t ae, double h)
+/* One RK4 step from x, whose derivative k1 the caller has (evaluated with ae). */
+static pv_t rk4(const fnpag_models_t *m, pv_t x, pv_t k1, aero_t ae, double h, eval_t *ev)
 {
-    pv_t k1 = deriv(m, x, ae);
-    pv_t k2 = deriv(m, add_scaled(x, k1, 0.5 * h), ae);
-    pv_t k3 = deriv(m, add_scaled(x, k2, 0.5 * h), ae);
-    pv_t k4 = deriv(m, add_scaled(x, k3, h), ae);
+    pv_t k2 = deriv(m, add_scaled(x, k1, 0.5 * h), ae, ev);
+    pv_t k3 = deriv(m, add_scaled(x, k2, 0.5 * h), ae, ev);
+    pv_t k4 = deriv(m, add_scaled(x, k3, h), ae, ev);
     pv_t s = {vec3_add(vec3_add(k1.r, k4.r), vec3_scale(vec3_add(k2.r, k3.r), 2.0)),
               vec3_add(vec3_add(k1.v, k4.v), vec3_scale(vec3_add(k2.v, k3.v), 2.0))};
     return add_scaled(x, s, h / 6.0);
@@ -116,6 +145,25 @@ double fnpag_apoapsis_error(const fnpag_config_t *c, double eq_radius_m, uint32_
         return c->target_apo_radius_m / eq_radius_m - 1.0;
     }
     return c->target_apo_radius_m / apo_radius_m - 1.0;
+}
+
+/* The end of a prediction (fnpag.h): its state, time and the apoapsis of the exit orbit. */
+static void predict_end(const fnpag_models_t *m, pv_t x, uint32_t n, fnpag_prediction_t *out)
+{
+    const fnpag_config_t *c = &m->cfg;
+    out->r_m = x.r;
+    out->v_mps = x.v;
+    out->steps = n;
+    out->time_s = (double)n * c->step_s;
+    out->apo_radius_m = 0.0;
+    if (out->end == (uint32_t)FNPAG_END_EXIT) {
+        orbit_elements_t o;
+        /* a (1 + e): negative for an open orbit, so that f is continuous across e = 1 */
+        out->apo_radius_m = orbit_from_state(c->gm_m3s2, x.r, x.v, &o) == 0
+                                ? o.semi_major_axis_m * (1.0 + o.eccentricity)
+                                : INFINITY;
+    }
+    out->f = fnpag_apoapsis_error(c, m->ell.eq_radius_m, out->end, out->apo_radius_m);
 }
 
 fnpag_prediction_t fnpag_predict(const fnpag_models_t *m, vec3_t r_m, vec3_t v_mps,
@@ -136,47 +184,38 @@ fnpag_prediction_t fnpag_predict(const fnpag_models_t *m, vec3_t r_m, vec3_t v_m
     /* the fast part of the density factor fades by this each step (fnpag.h) */
     double fade = c->density_memory_s > 0.0 ? exp(-c->step_s / c->density_memory_s) : 1.0;
     double k_fast = p->k_rho - p->k_bias;
+    /* a step's first derivative is evaluated at the end of the step before: it gives that
+     * step's end tests their altitude and drag (the drag does not depend on the bank) */
+    eval_t ev = {0u, 0.0, 0.0, false};
+    aero_t ae = aero_of(p->sign * mag, p->k_bias + k_fast, p->lift_drag);
+    pv_t k1 = deriv(m, x, ae, &ev);
+    double energy = fnpag_energy(c, x.r, x.v);
     while (n < n_max) {
-        bool before = fnpag_energy(c, x.r, x.v) > p->e_switch_jpkg;
+        bool before = energy > p->e_switch_jpkg;
         if (!before && out.switch_time_s < 0.0) {
             out.switch_time_s = (double)n * c->step_s;
         }
         double want = before ? p->bank_0_rad : p->bank_d_rad;
-        aero_t ae = {p->sign * mag, p->k_bias + k_fast, p->lift_drag};
         mag = clampd(want, mag - max_move, mag + max_move); /* for the next step */
         k_fast *= fade;
-        x = rk4(m, x, ae, c->step_s);
+        x = rk4(m, x, k1, ae, c->step_s, &ev);
         n++;
-        double alt_m = 0.0;
-        bool alt_ok = geodesy_altitude_m(&m->ell, x.r, &alt_m) == GEODESY_OK;
-        vec3_t v_rel = frames_relative_velocity(x.r, x.v, m->omega_radps);
-        double drag = (p->k_bias + k_fast) * fnpag_density(c, alt_m) * vec3_dot(v_rel, v_rel) /
-                      (2.0 * c->beta_kgm2); /* fnpag_accel's, without the rest of it */
+        ae = aero_of(p->sign * mag, p->k_bias + k_fast, p->lift_drag);
+        k1 = deriv(m, x, ae, &ev);
+        energy = fnpag_energy(c, x.r, x.v);
         bool climbing = vec3_dot(x.r, x.v) > 0.0;
-        if (climbing && (alt_m >= c->exit_alt_m || drag < exit_drag)) {
+        if (climbing && (ev.alt_m >= c->exit_alt_m || ev.drag_mps2 < exit_drag)) {
             out.end = (uint32_t)FNPAG_END_EXIT;
             break;
         }
         /* drag only lowers the energy: below that of rest at the exit altitude (above the
          * equator) the vehicle never leaves */
-        if (!alt_ok || alt_m < floor_m || fnpag_energy(c, x.r, x.v) < e_exit) {
+        if (!ev.alt_ok || ev.alt_m < floor_m || energy < e_exit) {
             out.end = (uint32_t)FNPAG_END_IMPACT;
             break;
         }
     }
-    out.r_m = x.r;
-    out.v_mps = x.v;
-    out.steps = n;
-    out.time_s = (double)n * c->step_s;
-    out.apo_radius_m = 0.0;
-    if (out.end == (uint32_t)FNPAG_END_EXIT) {
-        orbit_elements_t o;
-        /* a (1 + e): negative for an open orbit, so that f is continuous across e = 1 */
-        out.apo_radius_m = orbit_from_state(c->gm_m3s2, x.r, x.v, &o) == 0
-                               ? o.semi_major_axis_m * (1.0 + o.eccentricity)
-                               : INFINITY;
-    }
-    out.f = fnpag_apoapsis_error(c, m->ell.eq_radius_m, out.end, out.apo_radius_m);
+    predict_end(m, x, n, &out);
     return out;
 }
 
