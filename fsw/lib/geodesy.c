@@ -144,6 +144,30 @@ int geodesy_from_pcpf(const ellipsoid_t *e, vec3_t r_pcpf_m, geodetic_t *out)
     return GEODESY_OK;
 }
 
+int geodesy_altitude_fast_m(const ellipsoid_t *e, vec3_t r_pcpf_m, double *alt_m)
+{
+    double a = e->eq_radius_m;
+    double b = e->polar_radius_m;
+    double b_a = b / a;
+    double e2 = 1.0 - b_a * b_a;   /* e^2 */
+    double ep2 = e2 / (b_a * b_a); /* e'^2 = e^2 / (1 - e^2) */
+    double p = sqrt(r_pcpf_m.x * r_pcpf_m.x + r_pcpf_m.y * r_pcpf_m.y);
+    double z = r_pcpf_m.z;
+    double s = a * z, c = b * p; /* along sin, cos of the parametric latitude theta */
+    double n = sqrt(s * s + c * c);
+    double st = s / n, ct = c / n;
+    double num = z + ep2 * b * st * st * st;
+    double den = p - e2 * a * ct * ct * ct;
+    double nn = sqrt(num * num + den * den);
+    /* den > 0 outside the evolute (all of flight); NaN (a non-finite input) fails it too */
+    if (!(b > 0.0 && b <= a && den > 0.0 && nn > 0.0 && n > 0.0)) {
+        return geodesy_altitude_m(e, r_pcpf_m, alt_m);
+    }
+    double sin_lat = num / nn, cos_lat = den / nn;
+    *alt_m = p * cos_lat + z * sin_lat - a * sqrt(1.0 - e2 * sin_lat * sin_lat);
+    return GEODESY_OK;
+}
+
 double geodesy_geocentric_lat_rad(vec3_t r)
 {
     double p = sqrt(r.x * r.x + r.y * r.y);

@@ -47,6 +47,16 @@ int geodesy_from_pcpf(const ellipsoid_t *e, vec3_t r_pcpf_m, geodetic_t *out);
  * (two atan2 fewer): for evaluations that need only the height. GEODESY_OK or an error. */
 int geodesy_altitude_m(const ellipsoid_t *e, vec3_t r_pcpf_m, double *alt_m);
 
+/* The altitude by Bowring's formula with one iteration (B. R. Bowring, "Transformation from
+ * spatial to geographical coordinates", Survey Review 23(181), 1976): tan(theta) = a z / (b p),
+ * tan(lat) = (z + e'^2 b sin^3 theta) / (p - e^2 a cos^3 theta), h = p cos(lat) + z sin(lat) -
+ * a sqrt(1 - e^2 sin^2 lat); four square roots, no trigonometry, no cube root. Within 3e-8 m of
+ * geodesy_altitude_m from -10 to 1000 km on Mars, Earth and Neptune, 1e-5 m on Saturn
+ * (tests/unit/geodesy/test_geodesy.c): for predictors that evaluate the height thousands of
+ * times. Where the formula does not hold (near the centre, a bad ellipsoid or input) it returns
+ * geodesy_altitude_m's result and status. */
+int geodesy_altitude_fast_m(const ellipsoid_t *e, vec3_t r_pcpf_m, double *alt_m);
+
 /* Geocentric latitude atan2(z, sqrt(x^2 + y^2)) [rad]; 0 for the zero vector. */
 double geodesy_geocentric_lat_rad(vec3_t r);
 

@@ -82,7 +82,7 @@ static vec3_t accel(const fnpag_models_t *m, vec3_t r_m, vec3_t v_mps, aero_t ae
     ev->alt_m = 0.0;
     /* the ellipsoid is one of revolution: the altitude of the inertial position is that of the
      * planet-fixed one */
-    ev->alt_ok = geodesy_altitude_m(&m->ell, r_m, &ev->alt_m) == GEODESY_OK;
+    ev->alt_ok = geodesy_altitude_fast_m(&m->ell, r_m, &ev->alt_m) == GEODESY_OK;
     vec3_t v_rel = frames_relative_velocity(r_m, v_mps, m->omega_radps);
     double v2 = vec3_dot(v_rel, v_rel);
     double rho = exp(

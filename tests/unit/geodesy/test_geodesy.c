@@ -173,6 +173,47 @@ static void test_altitude_only_is_the_same(void **state)
     assert_int_equal(geodesy_altitude_m(&MARS, bad, &alt), GEODESY_EINVAL);
 }
 
+/* Bowring's one-iteration height against the exact one (Vermeille's closed form) on a grid of
+ * geodetic latitudes (every degree, poles included), longitudes and heights from -10 to 1000 km
+ * (the predictors' range: the highest exit altitude shipped is 1000 km). Measured largest
+ * differences: Mars 2.6e-9 m, Earth 4.1e-9 m, Neptune 1.5e-8 m, Saturn 6.6e-6 m (its flattening,
+ * 0.098, the largest of data/planets.txt: the one iteration's error grows as e^4); the bounds
+ * are about twice that. Near the centre it is the exact function's result, bit for bit. */
+static void test_altitude_fast(void **state)
+{
+    (void)state;
+    static const ellipsoid_t NEPTUNE = {24764000.0, 24341000.0};
+    static const ellipsoid_t SATURN = {60268000.0, 54364000.0};
+    const ellipsoid_t *bodies[] = {&MARS, &WGS84, &NEPTUNE, &SATURN};
+    const double bound_m[] = {5e-9, 8e-9, 3e-8, 1.5e-5};
+    for (int b = 0; b < 4; b++) {
+        double worst_m = 0.0;
+        for (int i = -90; i <= 90; i++) {
+            for (int k = 0; k <= 50; k++) {
+                geodetic_t g = {i * DEG2RAD, (i + k) * 0.37, -10e3 + k * 20.2e3};
+                vec3_t r = geodesy_to_pcpf(bodies[b], &g);
+                double exact_m = 0.0, fast_m = 0.0;
+                assert_int_equal(geodesy_altitude_m(bodies[b], r, &exact_m), GEODESY_OK);
+                assert_int_equal(geodesy_altitude_fast_m(bodies[b], r, &fast_m), GEODESY_OK);
+                worst_m = fmax(worst_m, fabs(fast_m - exact_m));
+            }
+        }
+        print_message("ellipsoid %d: fast - exact altitude at most %.2e m\n", b, worst_m);
+        assert_true(worst_m < bound_m[b]);
+        vec3_t centre = {1000.0, 2000.0, 500.0};
+        double exact_m = 0.0, fast_m = 1.0;
+        assert_int_equal(geodesy_altitude_m(bodies[b], centre, &exact_m), GEODESY_OK);
+        assert_int_equal(geodesy_altitude_fast_m(bodies[b], centre, &fast_m), GEODESY_OK);
+        assert_memory_equal(&fast_m, &exact_m, sizeof fast_m);
+    }
+    double alt = 0.0;
+    vec3_t bad = {NAN, 0.0, 0.0};
+    assert_int_equal(geodesy_altitude_fast_m(&MARS, bad, &alt), GEODESY_EINVAL);
+    ellipsoid_t prolate = {1000.0, 2000.0};
+    assert_int_equal(geodesy_altitude_fast_m(&prolate, vec3_make(3000.0, 0.0, 0.0), &alt),
+                     GEODESY_EINVAL);
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -196,6 +237,7 @@ int main(void)
         cmocka_unit_test(test_geocentric_latitude),
         cmocka_unit_test(test_degenerate_positions),
         cmocka_unit_test(test_altitude_only_is_the_same),
+        cmocka_unit_test(test_altitude_fast),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
