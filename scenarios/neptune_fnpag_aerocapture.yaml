@@ -41,6 +41,7 @@ fsw:
       exit_altitude_m: 1000000
       max_time_s: 3000
       step_s: 2
+      coarse_step_factor: 1 # its 430,000 km apoapsis is too sensitive: 4 moves it by 41 km
       target: {apoapsis_alt_m: 430000000, periapsis_alt_m: 3000000, inclination_deg: 20}
   controller: {mode: bank_pc, max_rate_dps: 30, max_accel_dps2: 10}
 plant: {dt_s: 0.01}

@@ -23,3 +23,6 @@ target_link_libraries(edl-gravity-bench PRIVATE edl_gravity)
 # edl-nav-bench: ns per frame of the FSW strapdown and navigation EKF, and per radar beam update.
 add_executable(edl-nav-bench nav_bench.c)
 target_link_libraries(edl-nav-bench PRIVATE edl_fsw edl_planet)
+# edl-fnpag-bench: us per FNPAG prediction, RK4 steps, apoapsis error against a finer step.
+add_executable(edl-fnpag-bench fnpag_bench.c)
+target_link_libraries(edl-fnpag-bench PRIVATE edl_plant_run)

@@ -41,15 +41,21 @@ static vec3_t gravity(const fnpag_models_t *m, vec3_t r_m, vec3_t *r_hat_out)
     double u = r_hat.z, u2 = u * u;
     double mu_r2 = c->gm_m3s2 / (r * r);
     double q = m->ell.eq_radius_m / r;
-    double k2 = mu_r2 * c->j2 * q * q, k3 = mu_r2 * c->j3 * q * q * q;
-    double k4 = mu_r2 * c->j4 * q * q * q * q;
+    double k2 = mu_r2 * c->j2 * q * q;
     double p2 = 0.5 * (3.0 * u2 - 1.0), dp2 = 3.0 * u;
-    double p3 = 0.5 * (5.0 * u2 - 3.0) * u, dp3 = 0.5 * (15.0 * u2 - 3.0);
-    double p4 = (35.0 * u2 * u2 - 30.0 * u2 + 3.0) / 8.0, dp4 = 0.5 * (35.0 * u2 - 15.0) * u;
-    double radial =
-        -mu_r2 + k2 * (3.0 * p2 + u * dp2) + k3 * (4.0 * p3 + u * dp3) + k4 * (5.0 * p4 + u * dp4);
+    double radial = -mu_r2 + k2 * (3.0 * p2 + u * dp2);
+    double axial = k2 * dp2;
+    if (c->j3 != 0.0 || c->j4 != 0.0) { /* J3, J4 only with the zonal field (module.toml) */
+        double k3 = mu_r2 * c->j3 * q * q * q, k4 = mu_r2 * c->j4 * q * q * q * q;
+        double p3 = 0.5 * (5.0 * u2 - 3.0) * u, dp3 = 0.5 * (15.0 * u2 - 3.0);
+        double p4 = (35.0 * u2 * u2 - 30.0 * u2 + 3.0) / 8.0, dp4 = 0.5 * (35.0 * u2 - 15.0) * u;
+        radial += k3 * (4.0 * p3 + u * dp3); /* the sums in the order of the full form */
+        radial += k4 * (5.0 * p4 + u * dp4);
+        axial += k3 * dp3;
+        axial += k4 * dp4;
+    }
     vec3_t a = vec3_scale(r_hat, radial);
-    a.z -= k2 * dp2 + k3 * dp3 + k4 * dp4;
+    a.z -= axial;
     return a;
 }
 
@@ -127,15 +133,35 @@ static pv_t add_scaled(pv_t x, pv_t d, double h)
     return y;
 }
 
-/* One RK4 step from x, whose derivative k1 the caller has (evaluated with ae). */
-static pv_t rk4(const fnpag_models_t *m, pv_t x, pv_t k1, aero_t ae, double h, eval_t *ev)
+/* A step's length and what follows from it, computed once a prediction: RK4's h, h/2, h/6, the
+ * bank's largest move over it, the density memory's fade over it (fnpag.h), its length in
+ * step_s. */
+typedef struct {
+    double h_s, half_s, sixth_s, max_move_rad, fade;
+    uint32_t units;
+} step_t;
+
+static step_t step_of(const fnpag_config_t *c, uint32_t units)
 {
-    pv_t k2 = deriv(m, add_scaled(x, k1, 0.5 * h), ae, ev);
-    pv_t k3 = deriv(m, add_scaled(x, k2, 0.5 * h), ae, ev);
-    pv_t k4 = deriv(m, add_scaled(x, k3, h), ae, ev);
+    double h_s = (double)units * c->step_s;
+    step_t st = {h_s,
+                 0.5 * h_s,
+                 h_s / 6.0,
+                 c->bank_rate_radps * h_s,
+                 c->density_memory_s > 0.0 ? exp(-h_s / c->density_memory_s) : 1.0,
+                 units};
+    return st;
+}
+
+/* One RK4 step from x, whose derivative k1 the caller has (evaluated with ae). */
+static pv_t rk4(const fnpag_models_t *m, pv_t x, pv_t k1, aero_t ae, const step_t *st, eval_t *ev)
+{
+    pv_t k2 = deriv(m, add_scaled(x, k1, st->half_s), ae, ev);
+    pv_t k3 = deriv(m, add_scaled(x, k2, st->half_s), ae, ev);
+    pv_t k4 = deriv(m, add_scaled(x, k3, st->h_s), ae, ev);
     pv_t s = {vec3_add(vec3_add(k1.r, k4.r), vec3_scale(vec3_add(k2.r, k3.r), 2.0)),
               vec3_add(vec3_add(k1.v, k4.v), vec3_scale(vec3_add(k2.v, k3.v), 2.0))};
-    return add_scaled(x, s, h / 6.0);
+    return add_scaled(x, s, st->sixth_s);
 }
 
 double fnpag_apoapsis_error(const fnpag_config_t *c, double eq_radius_m, uint32_t end,
@@ -148,13 +174,14 @@ double fnpag_apoapsis_error(const fnpag_config_t *c, double eq_radius_m, uint32_
 }
 
 /* The end of a prediction (fnpag.h): its state, time and the apoapsis of the exit orbit. */
-static void predict_end(const fnpag_models_t *m, pv_t x, uint32_t n, fnpag_prediction_t *out)
+static void predict_end(const fnpag_models_t *m, pv_t x, uint32_t n, uint32_t units,
+                        fnpag_prediction_t *out)
 {
     const fnpag_config_t *c = &m->cfg;
     out->r_m = x.r;
     out->v_mps = x.v;
     out->steps = n;
-    out->time_s = (double)n * c->step_s;
+    out->time_s = (double)units * c->step_s;
     out->apo_radius_m = 0.0;
     if (out->end == (uint32_t)FNPAG_END_EXIT) {
         orbit_elements_t o;
@@ -166,6 +193,36 @@ static void predict_end(const fnpag_models_t *m, pv_t x, uint32_t n, fnpag_predi
     out->f = fnpag_apoapsis_error(c, m->ell.eq_radius_m, out->end, out->apo_radius_m);
 }
 
+/* The limits of the end tests (fnpag.h), once a prediction. */
+typedef struct {
+    double exit_drag_mps2, floor_m, exit_energy_jpkg;
+} end_limits_t;
+
+static end_limits_t end_limits(const fnpag_models_t *m)
+{
+    const fnpag_config_t *c = &m->cfg;
+    end_limits_t l = {FNPAG_EXIT_DRAG_FRAC * c->start_decel_mps2, (double)c->atm_alt_m[0],
+                      -c->gm_m3s2 / (m->ell.eq_radius_m + c->exit_alt_m)};
+    return l;
+}
+
+/* The end tests after a step at the state x whose energy, altitude and drag the next step's
+ * first evaluation gave: FNPAG_END_LIMIT to go on. */
+static uint32_t end_test(const fnpag_config_t *c, const end_limits_t *l, pv_t x, double energy,
+                         const eval_t *ev)
+{
+    bool climbing = vec3_dot(x.r, x.v) > 0.0;
+    if (climbing && (ev->alt_m >= c->exit_alt_m || ev->drag_mps2 < l->exit_drag_mps2)) {
+        return (uint32_t)FNPAG_END_EXIT;
+    }
+    /* drag only lowers the energy: below that of rest at the exit altitude (above the
+     * equator) the vehicle never leaves */
+    if (!ev->alt_ok || ev->alt_m < l->floor_m || energy < l->exit_energy_jpkg) {
+        return (uint32_t)FNPAG_END_IMPACT;
+    }
+    return (uint32_t)FNPAG_END_LIMIT;
+}
+
 fnpag_prediction_t fnpag_predict(const fnpag_models_t *m, vec3_t r_m, vec3_t v_mps,
                                  const fnpag_profile_t *p)
 {
@@ -174,48 +231,41 @@ fnpag_prediction_t fnpag_predict(const fnpag_models_t *m, vec3_t r_m, vec3_t v_m
     out.switch_time_s = -1.0;
     out.end = (uint32_t)FNPAG_END_LIMIT;
     pv_t x = {r_m, v_mps};
-    double exit_drag = FNPAG_EXIT_DRAG_FRAC * c->start_decel_mps2;
-    double floor_m = (double)c->atm_alt_m[0];
-    double e_exit = -c->gm_m3s2 / (m->ell.eq_radius_m + c->exit_alt_m);
-    uint32_t n_max = (uint32_t)fmin((double)FNPAG_STEPS_MAX, ceil(c->max_time_s / c->step_s));
-    uint32_t n = 0u;
+    /* time counts in step_s: a step is 1 of them, or coarse where the drag is low (fnpag.h) */
+    step_t fine = step_of(c, 1u);
+    step_t coarse = step_of(c, c->coarse_step_factor > 1u ? c->coarse_step_factor : 1u);
+    uint32_t units_max = (uint32_t)fmin((double)FNPAG_STEPS_MAX, ceil(c->max_time_s / c->step_s));
+    uint32_t n = 0u, units = 0u;
     double mag = p->bank_now_rad;
-    double max_move = c->bank_rate_radps * c->step_s;
-    /* the fast part of the density factor fades by this each step (fnpag.h) */
-    double fade = c->density_memory_s > 0.0 ? exp(-c->step_s / c->density_memory_s) : 1.0;
-    double k_fast = p->k_rho - p->k_bias;
+    double k_fast = p->k_rho - p->k_bias; /* fades over density_memory_s (fnpag.h) */
+    end_limits_t lim = end_limits(m);
     /* a step's first derivative is evaluated at the end of the step before: it gives that
      * step's end tests their altitude and drag (the drag does not depend on the bank) */
     eval_t ev = {0u, 0.0, 0.0, false};
     aero_t ae = aero_of(p->sign * mag, p->k_bias + k_fast, p->lift_drag);
     pv_t k1 = deriv(m, x, ae, &ev);
     double energy = fnpag_energy(c, x.r, x.v);
-    while (n < n_max) {
+    while (n < FNPAG_STEPS_MAX && units < units_max) {
         bool before = energy > p->e_switch_jpkg;
         if (!before && out.switch_time_s < 0.0) {
-            out.switch_time_s = (double)n * c->step_s;
+            out.switch_time_s = (double)units * c->step_s;
         }
+        const step_t *st = ev.drag_mps2 < c->coarse_decel_mps2 ? &coarse : &fine;
         double want = before ? p->bank_0_rad : p->bank_d_rad;
-        mag = clampd(want, mag - max_move, mag + max_move); /* for the next step */
-        k_fast *= fade;
-        x = rk4(m, x, k1, ae, c->step_s, &ev);
+        mag = clampd(want, mag - st->max_move_rad, mag + st->max_move_rad); /* the next step's */
+        k_fast *= st->fade;
+        x = rk4(m, x, k1, ae, st, &ev);
         n++;
+        units += st->units;
         ae = aero_of(p->sign * mag, p->k_bias + k_fast, p->lift_drag);
         k1 = deriv(m, x, ae, &ev);
         energy = fnpag_energy(c, x.r, x.v);
-        bool climbing = vec3_dot(x.r, x.v) > 0.0;
-        if (climbing && (ev.alt_m >= c->exit_alt_m || ev.drag_mps2 < exit_drag)) {
-            out.end = (uint32_t)FNPAG_END_EXIT;
-            break;
-        }
-        /* drag only lowers the energy: below that of rest at the exit altitude (above the
-         * equator) the vehicle never leaves */
-        if (!ev.alt_ok || ev.alt_m < floor_m || energy < e_exit) {
-            out.end = (uint32_t)FNPAG_END_IMPACT;
+        out.end = end_test(c, &lim, x, energy, &ev);
+        if (out.end != (uint32_t)FNPAG_END_LIMIT) {
             break;
         }
     }
-    predict_end(m, x, n, &out);
+    predict_end(m, x, n, units, &out);
     return out;
 }
 
