@@ -26,14 +26,15 @@
 #include "initial_state.h"
 #include "orbit.h"
 
-#define RHO0   0.0158  /* Mars-like surface density, kg/m^3 */
-#define H_M    11100.0 /* scale height */
-#define CD     1.45
-#define CL     0.348
-#define AREA   15.588
-#define MASS   3300.0
-#define EXIT_M 125000.0
-#define ROWS   (sizeof((fnpag_config_t *)0)->atm_alt_m / sizeof(float))
+#define RHO0    0.0158  /* Mars-like surface density, kg/m^3 */
+#define H_M     11100.0 /* scale height */
+#define CD      1.45
+#define CL      0.348
+#define AREA    15.588
+#define MASS    3300.0
+#define EXIT_M  125000.0
+#define G0_MPS2 9.80665 /* the unit of the g keys (module.toml) */
+#define ROWS    (sizeof((fnpag_config_t *)0)->atm_alt_m / sizeof(float))
 
 /* Block whose models equal the plant of plant_env() on planet p. */
 static fnpag_config_t table_of(const planet_t *p)
@@ -72,8 +73,9 @@ static const initial_conditions_t ENTRY = {
     60.0 * DYN_TEST_DEG2RAD};
 
 /* The plant flown at constant bank (10 ms RK4) from ENTRY until it climbs back through
- * EXIT_M: the PCI state there (interpolated), the time; false if it never does. */
-static bool plant_fly(const planet_t *p, double bank_rad, vec3_t *r, vec3_t *v, double *t_s)
+ * exit_alt_m: the PCI state there (interpolated), the time; false if it never does. */
+static bool plant_fly(const planet_t *p, double bank_rad, double exit_alt_m, vec3_t *r, vec3_t *v,
+                      double *t_s)
 {
     atmos_model_t atmos;
     aero_model_t aero;
@@ -87,13 +89,18 @@ static bool plant_fly(const planet_t *p, double bank_rad, vec3_t *r, vec3_t *v, 
     assert_int_equal(initial_state_build(&env.ellipsoid, env.omega_radps, &ENTRY, &s.r_m, &s.v_mps),
                      0);
     const dyn_controls_t u = {.bank_rad = bank_rad};
-    return dyn_test_fly_to_exit(&env, NULL, &u, s, EXIT_M, INFINITY, 0.0, r, v, t_s);
+    return dyn_test_fly_to_exit(&env, NULL, &u, s, exit_alt_m, INFINITY, 0.0, r, v, t_s);
 }
 
-/* Predictor == plant (same models): the apoapsis of the exit orbit and the exit time, lift up
- * and 60 deg right, both leave; at 150 deg left, both stay in. Measured (1-s predictor step
- * against the plant's 10 ms): apoapsis 6 m and 28 m apart (of 3448 and 1390 km), the exit
- * within the predictor's step; the bound is about twice that. */
+/* Predictor == plant (same models): lift up and 60 deg right, both leave; at 150 deg left, both
+ * stay in. The plant is flown to the altitude where the prediction ended (its first step end
+ * above EXIT_M: up to a step later, where the drag still acts, 0.02 m/s^2 at 125 km, worth
+ * 130 m of apoapsis over a 4-s step), and compared there: the apoapsis of the orbit and the
+ * time. With the fine step alone and with module.toml's coarse step (4 x step_s below 0.1 g:
+ * here above ~79 km on the way down and ~72 km on the way up). Measured (1-s predictor step
+ * against the plant's 10 ms): the apoapsis 0.9 m and 0.5 m apart (of 3448 and 1390 km) with
+ * either step, the time 2.5e-5 s (the plant's interpolation between its steps); the bounds are
+ * about twice that. And the prediction ends within the step after the plant's EXIT_M. */
 static void test_predictor_reproduces_plant(void **state)
 {
     (void)state;
@@ -103,32 +110,43 @@ static void test_predictor_reproduces_plant(void **state)
     vec3_t r0, v0;
     assert_int_equal(initial_state_build(&m.ell, m.omega_radps, &ENTRY, &r0, &v0), 0);
     const double banks[] = {0.0, 60.0 * DYN_TEST_DEG2RAD, -150.0 * DYN_TEST_DEG2RAD};
-    for (int k = 0; k < 3; k++) {
-        double mag = fabs(banks[k]);
-        fnpag_profile_t prof = {
-            INFINITY, mag, mag, mag, banks[k] < 0.0 ? -1.0 : 1.0, 1.0, 1.0, m.cfg.lift_drag};
-        /* the plant's exit is at EXIT_M exactly; the predictor's exit criterion alone here */
-        m.cfg.start_decel_mps2 = 1e-12;
-        fnpag_prediction_t pr = fnpag_predict(&m, r0, v0, &prof);
-        vec3_t r, v;
-        double t_s;
-        bool left = plant_fly(&p, banks[k], &r, &v, &t_s);
-        if (!left) {
-            print_message("bank %6.1f deg: plant stays in, predictor end %u\n",
-                          banks[k] / DYN_TEST_DEG2RAD, pr.end);
-            assert_int_equal(pr.end, FNPAG_END_IMPACT);
-            continue;
+    for (uint32_t coarse = 1u; coarse <= 4u; coarse += 3u) {
+        m.cfg.coarse_step_factor = coarse;
+        m.cfg.coarse_decel_mps2 = 0.1 * G0_MPS2;
+        for (int k = 0; k < 3; k++) {
+            double mag = fabs(banks[k]);
+            fnpag_profile_t prof = {
+                INFINITY, mag, mag, mag, banks[k] < 0.0 ? -1.0 : 1.0, 1.0, 1.0, m.cfg.lift_drag};
+            /* the plant's exit is at EXIT_M exactly; the predictor's exit criterion alone here */
+            m.cfg.start_decel_mps2 = 1e-12;
+            fnpag_prediction_t pr = fnpag_predict(&m, r0, v0, &prof);
+            double end_alt_m = EXIT_M;
+            if (pr.end == FNPAG_END_EXIT) {
+                assert_int_equal(geodesy_altitude_m(&m.ell, pr.r_m, &end_alt_m), GEODESY_OK);
+            }
+            vec3_t r, v;
+            double t_s;
+            bool left = plant_fly(&p, banks[k], end_alt_m, &r, &v, &t_s);
+            if (!left) {
+                print_message("bank %6.1f deg: plant stays in, predictor end %u\n",
+                              banks[k] / DYN_TEST_DEG2RAD, pr.end);
+                assert_int_equal(pr.end, FNPAG_END_IMPACT);
+                continue;
+            }
+            orbit_elements_t o;
+            assert_int_equal(orbit_from_state(p.gm_m3s2, r, v, &o), 0);
+            double ra_plant = o.semi_major_axis_m * (1.0 + o.eccentricity);
+            print_message("coarse x%u, bank %6.1f deg: apoapsis plant %.1f km, predictor - plant "
+                          "%.1f m; at %.1f m, time %.2f s, predictor - plant %.2e s, %u steps\n",
+                          coarse, banks[k] / DYN_TEST_DEG2RAD, (ra_plant - p.eq_radius_m) * 1e-3,
+                          pr.apo_radius_m - ra_plant, end_alt_m, t_s, pr.time_s - t_s, pr.steps);
+            assert_int_equal(pr.end, FNPAG_END_EXIT);
+            assert_true(fabs(pr.apo_radius_m - ra_plant) < 2.0);
+            assert_true(fabs(pr.time_s - t_s) < 5e-5);
+            /* the prediction ends within the step after the plant's climb through EXIT_M */
+            assert_true(plant_fly(&p, banks[k], EXIT_M, &r, &v, &t_s));
+            assert_true(pr.time_s - t_s >= 0.0 && pr.time_s - t_s <= coarse * m.cfg.step_s);
         }
-        orbit_elements_t o;
-        assert_int_equal(orbit_from_state(p.gm_m3s2, r, v, &o), 0);
-        double ra_plant = o.semi_major_axis_m * (1.0 + o.eccentricity);
-        print_message("bank %6.1f deg: apoapsis plant %.1f km, predictor - plant %.3f km; exit "
-                      "time %.2f s, predictor - plant %.2f s, %u steps\n",
-                      banks[k] / DYN_TEST_DEG2RAD, (ra_plant - p.eq_radius_m) * 1e-3,
-                      (pr.apo_radius_m - ra_plant) * 1e-3, t_s, pr.time_s - t_s, pr.steps);
-        assert_int_equal(pr.end, FNPAG_END_EXIT);
-        assert_true(fabs(pr.apo_radius_m - ra_plant) < 60.0);
-        assert_true(pr.time_s - t_s >= 0.0 && pr.time_s - t_s <= 1.0);
     }
 }
 
