@@ -2,12 +2,13 @@
  *
  * edl-fnpag-bench: the cost and the integration error of the FNPAG predictor (fnpag_predict,
  * fsw/guidance/fnpag/fnpag.h; docs/guidance/fnpag.md#cost) on a scenario's own FSW table and
- * initial state. Cases: the initial state and the states 30 and 60 s on along lift up (sigma_0),
- * each under 8 profiles: constant banks of 15, 60, 90, 122 and 165 deg, and the first phase's
- * sigma_0 -> bank_plan_deg with the switch 20, 40 and 60 s into the prediction. Prints thread
- * CPU ns per prediction (median of 11 passes over the cases), RK4 steps and model evaluations
- * per prediction, and the largest apoapsis difference from a reference prediction at step_s / 8
- * without the coarse step (the integrator's own error; the models are the same).
+ * initial state. Cases: the states of a flight of the predictor's own models (k = 1) guided
+ * by FNPAG's law every 20 s, from the scenario's initial state to the exit, each with the
+ * law's solution there (the switch energy, then the final bank), solved on a reference
+ * predictor at step_s / 2 without the coarse step (RK4's error falls 16-fold: the difference is
+ * 15/16 of the setting's own). Prints thread CPU us per prediction of the solutions (median of
+ * 11 passes over the cases), RK4 steps per prediction, and the final phase's integration error
+ * in the corrector's function f.
  * usage: edl-fnpag-bench [SCENARIO] [--step S] [--coarse K] [--coarse-decel-g G]
  *   SCENARIO: default tests/pil/fixtures/fnpag_short.yaml (the PIL cost fixture, Venus, in the
  *   pass); the options replace the table's step_s, coarse_step_factor and coarse_decel_g.
@@ -132,25 +133,27 @@ static int parse(int argc, char **argv, options_t *o)
     return (isnan(o->step_s) || o->step_s > 0.0) && o->coarse >= 0 ? 0 : -1;
 }
 
-/* The integrator's error: at each case the prediction of the reference's solution against the
- * reference's, |f - f_ref| (f = r_a,target / r_a - 1: 1e-7 is 0.6 m of Venus's target radius);
- * its median and largest value in each phase. Next to the switch's knife edge (docs/guidance/
- * fnpag.md) the least difference of the trajectory moves the apoapsis by kilometres: the first
- * phase's figures and the largest of the final phase's (its first cycles) say so. */
+/* The integrator's error in the final phase: at each of its cases the prediction of the
+ * reference's solution against the reference's, |f - f_ref| (f = r_a,target / r_a - 1: 1e-7 is
+ * 0.6 m of Venus's target radius); its median and largest value; *n_first the first phase's
+ * cases, not scored: they sit on the switch's knife edge (docs/guidance/fnpag.md), where the
+ * least difference of the trajectory turns an exit into an impact. */
 static void prediction_error(const fnpag_models_t *m, const bench_case_t *cases, int n,
-                             double median[2], double worst[2])
+                             double *median, double *worst, int *n_first)
 {
-    static double d[2][N_CASES];
-    size_t k[2] = {0u, 0u};
+    static double d[N_CASES];
+    size_t k = 0u;
+    *n_first = 0;
     for (int i = 0; i < n; i++) {
-        int final = isinf(cases[i].p.e_switch_jpkg) ? 1 : 0;
+        if (!isinf(cases[i].p.e_switch_jpkg)) {
+            (*n_first)++;
+            continue;
+        }
         fnpag_prediction_t a = fnpag_predict(m, cases[i].r_m, cases[i].v_mps, &cases[i].p);
-        d[final][k[final]++] = fabs(a.f - cases[i].f_ref);
+        d[k++] = fabs(a.f - cases[i].f_ref);
     }
-    for (int p = 0; p < 2; p++) {
-        median[p] = k[p] > 0u ? bench_median(d[p], k[p]) : NAN;
-        worst[p] = k[p] > 0u ? d[p][k[p] - 1u] : NAN;
-    }
+    *median = k > 0u ? bench_median(d, k) : NAN;
+    *worst = k > 0u ? d[k - 1u] : NAN;
 }
 
 int main(int argc, char **argv)
@@ -189,17 +192,18 @@ int main(int argc, char **argv)
     for (int k = 0; k < N_PASSES; k++) {
         ns[k] = one_pass(&m, cases, n, &steps);
     }
-    double median[2], worst[2];
-    prediction_error(&m, cases, n, median, worst);
+    double median, worst;
+    int n_first;
+    prediction_error(&m, cases, n, &median, &worst, &n_first);
     printf("edl-fnpag-bench: %s, %d predictions x %d passes (thread CPU time)\n", o.path, n,
            N_PASSES);
     printf("  step_s %.3g s, coarse_step_factor %u below %.3g g\n", m.cfg.step_s,
            m.cfg.coarse_step_factor, m.cfg.coarse_decel_mps2 / G0_MPS2);
     printf("  per prediction: median %.1f us, %.0f RK4 steps\n", bench_median(ns, N_PASSES) * 1e-3,
            steps / (N_PASSES * n));
-    printf("  |f - f(step_s / 2)| (apoapsis_tol %.1e): final phase median %.1e, max %.1e; first "
-           "phase median %.1e, max %.1e\n",
-           m.cfg.tol, median[1], worst[1], median[0], worst[0]);
+    printf("  final phase, |f - f(step_s / 2)|: median %.1e, max %.1e (apoapsis_tol %.1e; %d "
+           "first-phase cases not scored)\n",
+           median, worst, m.cfg.tol, n_first);
     free(l);
     return 0;
 }
