@@ -25,20 +25,25 @@
  *   the bracket the last call ended with (the solution moves little between calls). The switch
  *   corrector also stops once its bracket is narrower than switch_tol_jpkg: across the knife
  *   edge of the switch (open orbit on one side, impact on the other) |f| < tol is rarely met.
- * Predictor: RK4 at step_s of the inertial 3-DoF equations, in planet-centred inertial axes,
- *   r'' = g(r) + a_aero,   g: point mass + J2 (referred to R_eq; plant/gravity/gravity.c's
- *   Legendre form for n = 2),
+ * Predictor: RK4 of the inertial 3-DoF equations, in planet-centred inertial axes,
+ *   r'' = g(r) + a_aero,   g: point mass + J2..J4 (referred to R_eq; plant/gravity/gravity.c's
+ *   Legendre form),
  *   a_aero = D (-v_rel^) + (L/D) D l^,  D = k rho_tab(h) V_rel^2 / (2 beta),
- *   v_rel = v - omega x r, h the geodetic altitude on the navigation ellipsoid, l^ the lift
+ *   v_rel = v - omega x r, h the geodetic altitude on the navigation ellipsoid (Bowring's
+ *   one-iteration formula, geodesy_altitude_fast_m: within 1.5e-8 m of the exact one), l^ the lift
  *   direction of the plant (plant/dynamics/dynamics.c): cos(sigma) up + sin(sigma) right, "up"
  *   the part of r^ normal to v_rel; rho_tab the on-board table of ln(mean density) (fsw/lib/lut.h,
  *   the top interval's scale height above it), k the density scale factor; the bank magnitude
  *   moves from the modelled current one towards the profile's at bank_rate_dps (the switch takes
  *   (sigma_d - sigma_0) / rate: seconds that matter at the bottom of the pass) and is held over
- *   each step at its value at the step's start. The first phase plans with sigma_d =
- *   bank_plan_deg (default bank_max_deg): below bank_max_deg, the final phase keeps authority
- *   to bank further down (ours; Lu et al. plan with the limit). It ends at atmospheric exit
- *   [climbing and above exit_altitude_m, or climbing with the drag below
+ *   each step at its value at the step's start. The step is step_s, or coarse_step_factor x
+ *   step_s while the drag at the step's start is below coarse_decel (the thin air at both ends
+ *   of the pass, where the drag changes the orbit little per step: docs/guidance/fnpag.md#cost);
+ *   a step's first evaluation is made at the end of the step before and gives that step's end
+ *   tests their altitude and drag (RK4's k1 there: the drag does not depend on the bank). The first
+ * phase plans with sigma_d = bank_plan_deg (default bank_max_deg): below bank_max_deg, the final
+ * phase keeps authority to bank further down (ours; Lu et al. plan with the limit). It ends at
+ * atmospheric exit [climbing and above exit_altitude_m, or climbing with the drag below
  *   FNPAG_EXIT_DRAG_FRAC x start_decel: the rest of the climb is Keplerian to well below the
  *   apoapsis tolerance], at impact (h < the
  *   table's first altitude, or E below -mu / (R_eq + exit_altitude_m): drag only lowers E, so
