@@ -26,15 +26,14 @@
 #include "initial_state.h"
 #include "orbit.h"
 
-#define RHO0    0.0158  /* Mars-like surface density, kg/m^3 */
-#define H_M     11100.0 /* scale height */
-#define CD      1.45
-#define CL      0.348
-#define AREA    15.588
-#define MASS    3300.0
-#define EXIT_M  125000.0
-#define G0_MPS2 9.80665 /* the unit of the g keys (module.toml) */
-#define ROWS    (sizeof((fnpag_config_t *)0)->atm_alt_m / sizeof(float))
+#define RHO0   0.0158  /* Mars-like surface density, kg/m^3 */
+#define H_M    11100.0 /* scale height */
+#define CD     1.45
+#define CL     0.348
+#define AREA   15.588
+#define MASS   3300.0
+#define EXIT_M 125000.0
+#define ROWS   (sizeof((fnpag_config_t *)0)->atm_alt_m / sizeof(float))
 
 /* Block whose models equal the plant of plant_env() on planet p. */
 static fnpag_config_t table_of(const planet_t *p)
@@ -112,7 +111,7 @@ static void test_predictor_reproduces_plant(void **state)
     const double banks[] = {0.0, 60.0 * DYN_TEST_DEG2RAD, -150.0 * DYN_TEST_DEG2RAD};
     for (uint32_t coarse = 1u; coarse <= 4u; coarse += 3u) {
         m.cfg.coarse_step_factor = coarse;
-        m.cfg.coarse_decel_mps2 = 0.1 * G0_MPS2;
+        m.cfg.coarse_decel_mps2 = 0.1 * 9.80665; /* 0.1 g (the unit of the g keys) */
         for (int k = 0; k < 3; k++) {
             double mag = fabs(banks[k]);
             fnpag_profile_t prof = {
