@@ -1,17 +1,18 @@
 # Human-class Mars entry (EDL-SA / DRA 5.0 class, report §5.2.2) flown by the numerical
-# predictor-corrector through all four segments: guided entry to PC_DALT = 2.5 km, then
-# segment 4 (terminal descent) with the engines started by the NPC at PC_ENG_START and flown
-# by the plant until the vehicle has slowed to 20 m/s (or reaches the ground).
+# predictor-corrector toward its target, then a powered descent to touchdown on that target by
+# E-guidance (fsw/guidance/powered_descent/, docs/guidance/powered-descent.md: Cherry 1964, time
+# to go after D'Souza 1997).
 # Where the numbers come from: mars_human_npc_entry.yaml (vehicle, entry state, target,
-#   guidance settings) and the propulsion of mars_human_entry_to_touchdown.yaml (8 LOX/CH4
-#   engines of 250 kN, Isp 360 s, 12 t of propellant: PC_GTVAC 2 MN, PC_GISPV 360 s).
-# Engineering choices (not published values): PC_ENG_START 3 km of range to go, PC_ENG_MULT
-#   0.6 (thrust/weight ~5 at ignition), PC_GALPHA 5 deg over PC_RNG_RES 200 m; thrust along
-#   -V_rel (no terminal targeting: the NPC's segment 4 is a heading/range alignment with the
-#   engines on, not a soft-landing law; the gravity turn of mars_human_entry_to_touchdown
-#   flies a touchdown).
-# Approximations: constant C_L/C_D (so the alpha command of segment 4 does not change the
-#   aerodynamics of this vehicle); Mars mean atmosphere; no winds; perfect navigation.
+#   NPC settings), mars_human_npc_segment4.yaml (the 8 x 250 kN, Isp 360 s LOX/CH4 propulsion of
+#   mars_human_entry_to_touchdown.yaml).
+# The report's segment 4 as it is (engines along -V_rel, no touchdown targeting):
+#   mars_human_npc_segment4.yaml.
+# Engineering choices (not published values): PC_ENG_START 0 (the NPC never lights the
+#   engines: the terminal slot does, when the thrust E-guidance asks for reaches
+#   ignition_fraction of the maximum, tested below 10 km), touchdown at 0.75 m/s straight down on
+#   the target; the law's defaults otherwise (time weight 100 m^2/s^4, ignition at 70 %).
+# Approximations: constant C_L/C_D; Mars mean atmosphere; no winds; perfect navigation; the
+#   plant's ground is the ellipsoid (altitude 0).
 scenario: mars_human_npc_terminal
 planet: mars
 rotation: true
@@ -47,7 +48,7 @@ fsw:
       target_latc_deg: 0.3
       target_lon_deg: 22.4
       dalt_m: 2500
-      eng_start_m: 3000
+      eng_start_m: 0
       bank_nominal_deg: 50
       rng_res_m: 200
       delzt_deg: 1.0
@@ -60,8 +61,14 @@ fsw:
       gaexit_m2: 8.0
       eng_mult: 0.6
       galpha_deg: 5
+  terminal_guidance:
+    mode: e_guidance
+    target_latc_deg: 0.3
+    target_lon_deg: 22.4
+    final_descent_mps: 0.75
+    arm_altitude_m: 10000
   controller: {mode: bank_pc, max_accel_dps2: 5, max_rate_dps: 20, dt_s: 0.01,
                overshoot: normal, direction: shortest}
 plant: {dt_s: 0.01}
-stop: {altitude_m: 0, velocity_below_mps: 20, time_s: 2000}
+stop: {altitude_m: 0, time_s: 2000}
 output: {rate_hz: 10}

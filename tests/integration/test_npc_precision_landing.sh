@@ -10,7 +10,7 @@
 #    estimate k_rho within 0.002 of its measured value, the L/D estimate within 0.01 of 1 +- 0.1;
 #  * the outer loop on (outer_gain 0.3): the nominal still within 310 m (the loop's code path
 #    flies); both misses printed (on held-out cases it does not help: docs/guidance/npc.md);
-#  * segment 4 flown (scenarios/mars_human_npc_terminal.yaml): the engines start once PC_TRANGE
+#  * segment 4 flown (scenarios/mars_human_npc_segment4.yaml): the engines start once PC_TRANGE
 #    <= PC_ENG_START, thrust = PC_ENG_MULT x 2 MN along -V_rel, the propellant bookkeeping
 #    holds (mass lost = propellant used = integral of T/(g0 Isp)), the miss is reported;
 #  * every run: |CTRL_BNKDOT| <= 20 deg/s, at least one reversal, the NPC predictions per cycle
@@ -43,7 +43,7 @@ for c in nominal density_low3 density_high3 ld_plus10 ld_minus10 outer_on; do
   "$edl" run "$work/$c.yaml" --out "$work/$c" --quiet >"$work/$c.log" 2>&1 ||
     { echo "FAIL: $c run exited $?"; cat "$work/$c.log"; exit 1; }
 done
-cp "$src/scenarios/mars_human_npc_terminal.yaml" "$work/terminal.yaml"
+cp "$src/scenarios/mars_human_npc_segment4.yaml" "$work/terminal.yaml"
 "$edl" run "$work/terminal.yaml" --out "$work/terminal" --quiet >"$work/terminal.log" 2>&1 ||
   { echo "FAIL: terminal run exited $?"; cat "$work/terminal.log"; exit 1; }
 /usr/bin/python3 - "$work" <<'PY'

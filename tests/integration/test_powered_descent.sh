@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # E-guidance powered descent to the target (fsw/guidance/powered_descent/,
 # docs/guidance/powered-descent.md) through the real CLI, from the runs' own outputs:
-#  * mars_human_npc_powered (NPC entry, then E-guidance from ignition to touchdown) in-process
+#  * mars_human_npc_terminal (NPC entry, then E-guidance from ignition to touchdown) in-process
 #    and over DDS: byte-identical trajectory.csv and fsw.csv;
 #  * its touchdown within 0.2 m of the target (measured 0.09 m; goal 100 m), at 0.3-1.2 m/s
 #    down (measured 0.56; goal <= 3) and <= 0.15 m/s horizontal (measured 0.075; goal <= 1);
@@ -27,7 +27,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$src/tests/integration/check_lib.sh"
 for t in inproc dds; do
-  "$edl" run "$src/scenarios/mars_human_npc_powered.yaml" --out "$work/$t" --transport $t --quiet \
+  "$edl" run "$src/scenarios/mars_human_npc_terminal.yaml" --out "$work/$t" --transport $t --quiet \
     >"$work/$t.log" 2>&1
   check "run over $t" $? "$(tail -5 "$work/$t.log")"
 done

@@ -28,7 +28,7 @@
 #define G0      9.80665   /* m/s^2, the Isp reference */
 #define MARS_A  3396190.0 /* m, Mars equatorial radius (IAU 2015) */
 #define MARS_B  3376200.0 /* m, polar */
-#define T_MAX_N 2.0e6     /* 8 x 250 kN (scenarios/mars_human_npc_powered.yaml) */
+#define T_MAX_N 2.0e6     /* 8 x 250 kN (scenarios/mars_human_npc_terminal.yaml) */
 #define ISP_S   360.0
 
 static vec3_t state_at(vec3_t r, vec3_t v, pd_profile_t p, vec3_t g, double t, vec3_t *v_out)
