@@ -18,9 +18,16 @@ static double clampd(double v, double lo, double hi)
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
+/* The table's density at alt_m, the search from the interval *row (lut_bracket_from). */
+static double table_density(const fnpag_config_t *c, double alt_m, uint32_t *row)
+{
+    return exp(lut_interp_extrap_hi_from(c->atm_alt_m, c->atm_ln_rho, c->n_atmos, alt_m, row));
+}
+
 double fnpag_density(const fnpag_config_t *c, double alt_m)
 {
-    return exp(lut_interp_extrap_hi(c->atm_alt_m, c->atm_ln_rho, c->n_atmos, alt_m));
+    uint32_t row = 0u; /* from the bottom row */
+    return table_density(c, alt_m, &row);
 }
 
 double fnpag_energy(const fnpag_config_t *c, vec3_t r_m, vec3_t v_mps)
@@ -91,9 +98,7 @@ static vec3_t accel(const fnpag_models_t *m, vec3_t r_m, vec3_t v_mps, aero_t ae
     ev->alt_ok = geodesy_altitude_fast_m(&m->ell, r_m, &ev->alt_m) == GEODESY_OK;
     vec3_t v_rel = frames_relative_velocity(r_m, v_mps, m->omega_radps);
     double v2 = vec3_dot(v_rel, v_rel);
-    double rho = exp(
-        lut_interp_extrap_hi_from(c->atm_alt_m, c->atm_ln_rho, c->n_atmos, ev->alt_m, &ev->row));
-    double drag = ae.k_rho * rho * v2 / (2.0 * c->beta_kgm2);
+    double drag = ae.k_rho * table_density(c, ev->alt_m, &ev->row) * v2 / (2.0 * c->beta_kgm2);
     ev->drag_mps2 = drag;
     if (!(v2 > 0.0)) {
         return a;
