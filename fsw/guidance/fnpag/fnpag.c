@@ -18,9 +18,16 @@ static double clampd(double v, double lo, double hi)
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
+/* The table's density at alt_m, the search from the interval *row (lut_bracket_from). */
+static double table_density(const fnpag_config_t *c, double alt_m, uint32_t *row)
+{
+    return exp(lut_interp_extrap_hi_from(c->atm_alt_m, c->atm_ln_rho, c->n_atmos, alt_m, row));
+}
+
 double fnpag_density(const fnpag_config_t *c, double alt_m)
 {
-    return exp(lut_interp_extrap_hi(c->atm_alt_m, c->atm_ln_rho, c->n_atmos, alt_m));
+    uint32_t row = 0u; /* from the bottom row */
+    return table_density(c, alt_m, &row);
 }
 
 double fnpag_energy(const fnpag_config_t *c, vec3_t r_m, vec3_t v_mps)
@@ -30,65 +37,98 @@ double fnpag_energy(const fnpag_config_t *c, vec3_t r_m, vec3_t v_mps)
 
 /* Point mass + J2..J4, in the Legendre form of plant/gravity/gravity.c: with u = z/r, the
  * gradient of -GM J_n R^n r^-(n+1) P_n(u) is GM J_n R^n / r^(n+2) [((n+1) P_n + u P_n') r^ -
- * P_n' z^], P_2..P_4 and their derivatives in closed form. */
-static vec3_t gravity(const fnpag_models_t *m, vec3_t r_m)
+ * P_n' z^], P_2..P_4 and their derivatives in closed form. *r_hat gets r^ (the lift geometry
+ * needs it too). */
+static vec3_t gravity(const fnpag_models_t *m, vec3_t r_m, vec3_t *r_hat_out)
 {
     const fnpag_config_t *c = &m->cfg;
     double r = vec3_norm(r_m);
     vec3_t r_hat = vec3_scale(r_m, 1.0 / r);
+    *r_hat_out = r_hat;
     double u = r_hat.z, u2 = u * u;
     double mu_r2 = c->gm_m3s2 / (r * r);
     double q = m->ell.eq_radius_m / r;
-    double k2 = mu_r2 * c->j2 * q * q, k3 = mu_r2 * c->j3 * q * q * q;
-    double k4 = mu_r2 * c->j4 * q * q * q * q;
+    double k2 = mu_r2 * c->j2 * q * q;
     double p2 = 0.5 * (3.0 * u2 - 1.0), dp2 = 3.0 * u;
-    double p3 = 0.5 * (5.0 * u2 - 3.0) * u, dp3 = 0.5 * (15.0 * u2 - 3.0);
-    double p4 = (35.0 * u2 * u2 - 30.0 * u2 + 3.0) / 8.0, dp4 = 0.5 * (35.0 * u2 - 15.0) * u;
-    double radial =
-        -mu_r2 + k2 * (3.0 * p2 + u * dp2) + k3 * (4.0 * p3 + u * dp3) + k4 * (5.0 * p4 + u * dp4);
+    double radial = -mu_r2 + k2 * (3.0 * p2 + u * dp2);
+    double axial = k2 * dp2;
+    if (c->j3 != 0.0 || c->j4 != 0.0) { /* J3, J4 only with the zonal field (module.toml) */
+        double k3 = mu_r2 * c->j3 * q * q * q, k4 = mu_r2 * c->j4 * q * q * q * q;
+        double p3 = 0.5 * (5.0 * u2 - 3.0) * u, dp3 = 0.5 * (15.0 * u2 - 3.0);
+        double p4 = (35.0 * u2 * u2 - 30.0 * u2 + 3.0) / 8.0, dp4 = 0.5 * (35.0 * u2 - 15.0) * u;
+        radial += k3 * (4.0 * p3 + u * dp3); /* the sums in the order of the full form */
+        radial += k4 * (5.0 * p4 + u * dp4);
+        axial += k3 * dp3;
+        axial += k4 * dp4;
+    }
     vec3_t a = vec3_scale(r_hat, radial);
-    a.z -= k2 * dp2 + k3 * dp3 + k4 * dp4;
+    a.z -= axial;
     return a;
+}
+
+/* The aerodynamic settings of one step: the bank held over it (its cosine and sine), the
+ * density factor and L/D. */
+typedef struct {
+    double cos_bank, sin_bank, k_rho, lift_drag;
+} aero_t;
+
+/* What an evaluation leaves behind: the table interval it used (the next look-up searches from
+ * there), and at its point the altitude (and whether geodesy found one) and the drag. */
+typedef struct {
+    uint32_t row;
+    double alt_m, drag_mps2;
+    bool alt_ok;
+} eval_t;
+
+static aero_t aero_of(double bank_rad, double k_rho, double lift_drag)
+{
+    aero_t ae = {cos(bank_rad), sin(bank_rad), k_rho, lift_drag};
+    return ae;
+}
+
+/* fnpag_accel's models; ev carries the table interval in and the altitude and drag out. */
+static vec3_t accel(const fnpag_models_t *m, vec3_t r_m, vec3_t v_mps, aero_t ae, eval_t *ev)
+{
+    const fnpag_config_t *c = &m->cfg;
+    vec3_t r_hat;
+    vec3_t a = gravity(m, r_m, &r_hat);
+    ev->alt_m = 0.0;
+    /* the ellipsoid is one of revolution: the altitude of the inertial position is that of the
+     * planet-fixed one */
+    ev->alt_ok = geodesy_altitude_fast_m(&m->ell, r_m, &ev->alt_m) == GEODESY_OK;
+    vec3_t v_rel = frames_relative_velocity(r_m, v_mps, m->omega_radps);
+    double v2 = vec3_dot(v_rel, v_rel);
+    double drag = ae.k_rho * table_density(c, ev->alt_m, &ev->row) * v2 / (2.0 * c->beta_kgm2);
+    ev->drag_mps2 = drag;
+    if (!(v2 > 0.0)) {
+        return a;
+    }
+    vec3_t v_hat = vec3_scale(v_rel, 1.0 / sqrt(v2));
+    vec3_t up = vec3_unit(vec3_sub(r_hat, vec3_scale(v_hat, vec3_dot(r_hat, v_hat))));
+    vec3_t right = vec3_cross(v_hat, up);
+    vec3_t lift_dir = vec3_add(vec3_scale(up, ae.cos_bank), vec3_scale(right, ae.sin_bank));
+    a = vec3_add(a, vec3_scale(v_hat, -drag));
+    return vec3_add(a, vec3_scale(lift_dir, ae.lift_drag * drag));
 }
 
 vec3_t fnpag_accel(const fnpag_models_t *m, vec3_t r_m, vec3_t v_mps, double bank_rad, double k_rho,
                    double lift_drag, double *drag_mps2)
 {
-    const fnpag_config_t *c = &m->cfg;
-    vec3_t a = gravity(m, r_m);
-    double alt_m = 0.0;
-    /* the ellipsoid is one of revolution: the altitude of the inertial position is that of the
-     * planet-fixed one */
-    (void)geodesy_altitude_m(&m->ell, r_m, &alt_m);
-    vec3_t v_rel = frames_relative_velocity(r_m, v_mps, m->omega_radps);
-    double v2 = vec3_dot(v_rel, v_rel);
-    double drag = k_rho * fnpag_density(c, alt_m) * v2 / (2.0 * c->beta_kgm2);
+    eval_t ev = {0u, 0.0, 0.0, false};
+    vec3_t a = accel(m, r_m, v_mps, aero_of(bank_rad, k_rho, lift_drag), &ev);
     if (drag_mps2 != NULL) {
-        *drag_mps2 = drag;
+        *drag_mps2 = ev.drag_mps2;
     }
-    if (!(v2 > 0.0)) {
-        return a;
-    }
-    vec3_t v_hat = vec3_scale(v_rel, 1.0 / sqrt(v2));
-    vec3_t r_hat = vec3_unit(r_m);
-    vec3_t up = vec3_unit(vec3_sub(r_hat, vec3_scale(v_hat, vec3_dot(r_hat, v_hat))));
-    vec3_t right = vec3_cross(v_hat, up);
-    vec3_t lift_dir = vec3_add(vec3_scale(up, cos(bank_rad)), vec3_scale(right, sin(bank_rad)));
-    a = vec3_add(a, vec3_scale(v_hat, -drag));
-    return vec3_add(a, vec3_scale(lift_dir, lift_drag * drag));
+    return a;
 }
 
 typedef struct {
     vec3_t r, v;
 } pv_t;
 
-typedef struct {
-    double bank_rad, k_rho, lift_drag;
-} aero_t;
-
-static pv_t deriv(const fnpag_models_t *m, pv_t x, aero_t ae)
+static pv_t deriv(const fnpag_models_t *m, pv_t x, aero_t ae, eval_t *ev)
 {
-    pv_t d = {x.v, fnpag_accel(m, x.r, x.v, ae.bank_rad, ae.k_rho, ae.lift_drag, NULL)};
+    pv_t d = {x.v, accel(m, x.r, x.v, ae, ev)};
     return d;
 }
 
@@ -98,15 +138,35 @@ static pv_t add_scaled(pv_t x, pv_t d, double h)
     return y;
 }
 
-static pv_t rk4(const fnpag_models_t *m, pv_t x, aero_t ae, double h)
+/* A step's length and what follows from it, computed once a prediction: RK4's h, h/2, h/6, the
+ * bank's largest move over it, the density memory's fade over it (fnpag.h), its length in
+ * step_s. */
+typedef struct {
+    double h_s, half_s, sixth_s, max_move_rad, fade;
+    uint32_t units;
+} step_t;
+
+static step_t step_of(const fnpag_config_t *c, uint32_t units)
 {
-    pv_t k1 = deriv(m, x, ae);
-    pv_t k2 = deriv(m, add_scaled(x, k1, 0.5 * h), ae);
-    pv_t k3 = deriv(m, add_scaled(x, k2, 0.5 * h), ae);
-    pv_t k4 = deriv(m, add_scaled(x, k3, h), ae);
+    double h_s = (double)units * c->step_s;
+    step_t st = {h_s,
+                 0.5 * h_s,
+                 h_s / 6.0,
+                 c->bank_rate_radps * h_s,
+                 c->density_memory_s > 0.0 ? exp(-h_s / c->density_memory_s) : 1.0,
+                 units};
+    return st;
+}
+
+/* One RK4 step from x, whose derivative k1 the caller has (evaluated with ae). */
+static pv_t rk4(const fnpag_models_t *m, pv_t x, pv_t k1, aero_t ae, const step_t *st, eval_t *ev)
+{
+    pv_t k2 = deriv(m, add_scaled(x, k1, st->half_s), ae, ev);
+    pv_t k3 = deriv(m, add_scaled(x, k2, st->half_s), ae, ev);
+    pv_t k4 = deriv(m, add_scaled(x, k3, st->h_s), ae, ev);
     pv_t s = {vec3_add(vec3_add(k1.r, k4.r), vec3_scale(vec3_add(k2.r, k3.r), 2.0)),
               vec3_add(vec3_add(k1.v, k4.v), vec3_scale(vec3_add(k2.v, k3.v), 2.0))};
-    return add_scaled(x, s, h / 6.0);
+    return add_scaled(x, s, st->sixth_s);
 }
 
 double fnpag_apoapsis_error(const fnpag_config_t *c, double eq_radius_m, uint32_t end,
@@ -118,6 +178,56 @@ double fnpag_apoapsis_error(const fnpag_config_t *c, double eq_radius_m, uint32_
     return c->target_apo_radius_m / apo_radius_m - 1.0;
 }
 
+/* The end of a prediction (fnpag.h): its state, time and the apoapsis of the exit orbit. */
+static void predict_end(const fnpag_models_t *m, pv_t x, uint32_t n, uint32_t units,
+                        fnpag_prediction_t *out)
+{
+    const fnpag_config_t *c = &m->cfg;
+    out->r_m = x.r;
+    out->v_mps = x.v;
+    out->steps = n;
+    out->time_s = (double)units * c->step_s;
+    out->apo_radius_m = 0.0;
+    if (out->end == (uint32_t)FNPAG_END_EXIT) {
+        orbit_elements_t o;
+        /* a (1 + e): negative for an open orbit, so that f is continuous across e = 1 */
+        out->apo_radius_m = orbit_from_state(c->gm_m3s2, x.r, x.v, &o) == 0
+                                ? o.semi_major_axis_m * (1.0 + o.eccentricity)
+                                : INFINITY;
+    }
+    out->f = fnpag_apoapsis_error(c, m->ell.eq_radius_m, out->end, out->apo_radius_m);
+}
+
+/* The limits of the end tests (fnpag.h), once a prediction. */
+typedef struct {
+    double exit_drag_mps2, floor_m, exit_energy_jpkg;
+} end_limits_t;
+
+static end_limits_t end_limits(const fnpag_models_t *m)
+{
+    const fnpag_config_t *c = &m->cfg;
+    end_limits_t l = {FNPAG_EXIT_DRAG_FRAC * c->start_decel_mps2, (double)c->atm_alt_m[0],
+                      -c->gm_m3s2 / (m->ell.eq_radius_m + c->exit_alt_m)};
+    return l;
+}
+
+/* The end tests after a step at the state x whose energy, altitude and drag the next step's
+ * first evaluation gave: FNPAG_END_LIMIT to go on. */
+static uint32_t end_test(const fnpag_config_t *c, const end_limits_t *l, pv_t x, double energy,
+                         const eval_t *ev)
+{
+    bool climbing = vec3_dot(x.r, x.v) > 0.0;
+    if (climbing && (ev->alt_m >= c->exit_alt_m || ev->drag_mps2 < l->exit_drag_mps2)) {
+        return (uint32_t)FNPAG_END_EXIT;
+    }
+    /* drag only lowers the energy: below that of rest at the exit altitude (above the
+     * equator) the vehicle never leaves */
+    if (!ev->alt_ok || ev->alt_m < l->floor_m || energy < l->exit_energy_jpkg) {
+        return (uint32_t)FNPAG_END_IMPACT;
+    }
+    return (uint32_t)FNPAG_END_LIMIT;
+}
+
 fnpag_prediction_t fnpag_predict(const fnpag_models_t *m, vec3_t r_m, vec3_t v_mps,
                                  const fnpag_profile_t *p)
 {
@@ -126,57 +236,41 @@ fnpag_prediction_t fnpag_predict(const fnpag_models_t *m, vec3_t r_m, vec3_t v_m
     out.switch_time_s = -1.0;
     out.end = (uint32_t)FNPAG_END_LIMIT;
     pv_t x = {r_m, v_mps};
-    double exit_drag = FNPAG_EXIT_DRAG_FRAC * c->start_decel_mps2;
-    double floor_m = (double)c->atm_alt_m[0];
-    double e_exit = -c->gm_m3s2 / (m->ell.eq_radius_m + c->exit_alt_m);
-    uint32_t n_max = (uint32_t)fmin((double)FNPAG_STEPS_MAX, ceil(c->max_time_s / c->step_s));
-    uint32_t n = 0u;
+    /* time counts in step_s: a step is 1 of them, or coarse where the drag is low (fnpag.h) */
+    step_t fine = step_of(c, 1u);
+    step_t coarse = step_of(c, c->coarse_step_factor > 1u ? c->coarse_step_factor : 1u);
+    uint32_t units_max = (uint32_t)fmin((double)FNPAG_STEPS_MAX, ceil(c->max_time_s / c->step_s));
+    uint32_t n = 0u, units = 0u;
     double mag = p->bank_now_rad;
-    double max_move = c->bank_rate_radps * c->step_s;
-    /* the fast part of the density factor fades by this each step (fnpag.h) */
-    double fade = c->density_memory_s > 0.0 ? exp(-c->step_s / c->density_memory_s) : 1.0;
-    double k_fast = p->k_rho - p->k_bias;
-    while (n < n_max) {
-        bool before = fnpag_energy(c, x.r, x.v) > p->e_switch_jpkg;
+    double k_fast = p->k_rho - p->k_bias; /* fades over density_memory_s (fnpag.h) */
+    end_limits_t lim = end_limits(m);
+    /* a step's first derivative is evaluated at the end of the step before: it gives that
+     * step's end tests their altitude and drag (the drag does not depend on the bank) */
+    eval_t ev = {0u, 0.0, 0.0, false};
+    aero_t ae = aero_of(p->sign * mag, p->k_bias + k_fast, p->lift_drag);
+    pv_t k1 = deriv(m, x, ae, &ev);
+    double energy = fnpag_energy(c, x.r, x.v);
+    while (n < FNPAG_STEPS_MAX && units < units_max) {
+        bool before = energy > p->e_switch_jpkg;
         if (!before && out.switch_time_s < 0.0) {
-            out.switch_time_s = (double)n * c->step_s;
+            out.switch_time_s = (double)units * c->step_s;
         }
+        const step_t *st = ev.drag_mps2 < c->coarse_decel_mps2 ? &coarse : &fine;
         double want = before ? p->bank_0_rad : p->bank_d_rad;
-        aero_t ae = {p->sign * mag, p->k_bias + k_fast, p->lift_drag};
-        mag = clampd(want, mag - max_move, mag + max_move); /* for the next step */
-        k_fast *= fade;
-        x = rk4(m, x, ae, c->step_s);
+        mag = clampd(want, mag - st->max_move_rad, mag + st->max_move_rad); /* the next step's */
+        k_fast *= st->fade;
+        x = rk4(m, x, k1, ae, st, &ev);
         n++;
-        double alt_m = 0.0;
-        bool alt_ok = geodesy_altitude_m(&m->ell, x.r, &alt_m) == GEODESY_OK;
-        vec3_t v_rel = frames_relative_velocity(x.r, x.v, m->omega_radps);
-        double drag = (p->k_bias + k_fast) * fnpag_density(c, alt_m) * vec3_dot(v_rel, v_rel) /
-                      (2.0 * c->beta_kgm2); /* fnpag_accel's, without the rest of it */
-        bool climbing = vec3_dot(x.r, x.v) > 0.0;
-        if (climbing && (alt_m >= c->exit_alt_m || drag < exit_drag)) {
-            out.end = (uint32_t)FNPAG_END_EXIT;
-            break;
-        }
-        /* drag only lowers the energy: below that of rest at the exit altitude (above the
-         * equator) the vehicle never leaves */
-        if (!alt_ok || alt_m < floor_m || fnpag_energy(c, x.r, x.v) < e_exit) {
-            out.end = (uint32_t)FNPAG_END_IMPACT;
+        units += st->units;
+        ae = aero_of(p->sign * mag, p->k_bias + k_fast, p->lift_drag);
+        k1 = deriv(m, x, ae, &ev);
+        energy = fnpag_energy(c, x.r, x.v);
+        out.end = end_test(c, &lim, x, energy, &ev);
+        if (out.end != (uint32_t)FNPAG_END_LIMIT) {
             break;
         }
     }
-    out.r_m = x.r;
-    out.v_mps = x.v;
-    out.steps = n;
-    out.time_s = (double)n * c->step_s;
-    out.apo_radius_m = 0.0;
-    if (out.end == (uint32_t)FNPAG_END_EXIT) {
-        orbit_elements_t o;
-        /* a (1 + e): negative for an open orbit, so that f is continuous across e = 1 */
-        out.apo_radius_m = orbit_from_state(c->gm_m3s2, x.r, x.v, &o) == 0
-                               ? o.semi_major_axis_m * (1.0 + o.eccentricity)
-                               : INFINITY;
-    }
-    out.f = fnpag_apoapsis_error(c, m->ell.eq_radius_m, out.end, out.apo_radius_m);
+    predict_end(m, x, n, units, &out);
     return out;
 }
 
