@@ -8,7 +8,7 @@
 # closed-loop sweep across the Venus corridor (scripts/hypas_sweep.py: entry -6.4, -6.1, -5.8 deg
 # in the mean, 3-sigma-low and 3-sigma-high atmospheres; the full sweep and its corridor ends are
 # in docs/guidance/fnpag.md#corridor-sweep): all 9 captured within the 90 m/s budget and within
-# 5 % of the target apoapsis, the errors within -0.5 % .. +3 % (measured -0.23 % .. +1.53 %, the
+# 5 % of the target apoapsis, the errors within -0.5 % .. +3 % (measured -0.23 % .. +1.54 %, the
 # largest low3 at -6.4 deg; +3.16 % before the final-phase reserve); and the first 10 held-out
 # Venus trials of scenarios/campaigns/hypas_heldout.yaml (cases FNPAG was not tuned on,
 # docs/guidance/fnpag.md#held-out-robustness) flown with FNPAG, whose counts are exact (runs are
@@ -68,7 +68,7 @@ echo "$out" | grep -q '^within 5 % of the target apoapsis 100.00 %'
 check "sweep: all within 5 % of the target apoapsis" $? "$(echo "$out" | tail -4)"
 echo "$out" | awk '/^apoapsis error %:/ { e = 1; ok = ($5 + 0 >= -0.5) && ($NF + 0 <= 3.0) }
   END { exit !(e && ok) }'
-check "sweep: apoapsis errors within -0.5 % .. +3 % (measured -0.23 .. +1.53 %)" $? \
+check "sweep: apoapsis errors within -0.5 % .. +3 % (measured -0.23 .. +1.54 %)" $? \
   "$(echo "$out" | tail -1)"
 
 "$edl" mc "$src/scenarios/venus_fnpag_aerocapture.yaml" \
