@@ -431,7 +431,8 @@ static double final_reserve_rad(const fnpag_config_t *c, double x_rad)
 
 /* One corrector call: phase 1 solves the switch energy of the profile sigma_0 -> sigma_plan
  * (unknown *x in [lo, hi], first step *step), the final phase the constant bank (E_s = +inf:
- * switched); *x and *step are updated for the next call (trust: the step without a bracket). */
+ * switched), or with a reserve the bank flown before it; *x and *step are updated for the next
+ * call (trust: the step without a bracket). */
 static fnpag_prediction_t solve(fnpag_state_t *st, vec3_t r, vec3_t v, bool final, double *x,
                                 double lo, double hi, double *step, double trust, uint32_t *evals)
 {
