@@ -99,7 +99,7 @@ static bus_status_t send_transfer(bus_t *bus, const bus_msg_t *msg, int64_t corr
     can_end_t *e = end_of(bus);
     size_t n;
     const can_message_t *cat = can_catalogue(&n);
-    const can_message_t *m = can_catalogue_find(msg->type, e->opt.role);
+    const can_message_t *m = can_catalogue_for(msg, e->opt.role);
     if (m == NULL) {
         return BUS_E_ARG;
     }
@@ -203,15 +203,18 @@ static void read_link(can_end_t *e)
     e->stats.rx_errors = e->stats.have_berr ? bc.rxerr : 0u;
 }
 
-/* The peer's identifier ranges: one receive filter per catalogue entry it sends. */
+/* The peer's identifier ranges: one receive filter per CAN_ID_STRIDE block of the catalogue
+ * entries it sends (a short form shares its message's block; a frame matching two filters would
+ * be received twice). */
 static size_t peer_filters(bus_role_t role, uint32_t *ids, uint32_t *masks)
 {
     size_t n, k = 0u;
     const can_message_t *cat = can_catalogue(&n);
+    const uint32_t block = 0x7FFu & ~(CAN_ID_STRIDE - 1u);
     for (size_t i = 0u; i < n; i++) {
-        if (cat[i].sender != role) {
-            ids[k] = cat[i].base_id;
-            masks[k] = 0x7FFu & ~(CAN_ID_STRIDE - 1u);
+        if (cat[i].sender != role && (k == 0u || ids[k - 1u] != (cat[i].base_id & block))) {
+            ids[k] = cat[i].base_id & block; /* the catalogue is in identifier order */
+            masks[k] = block;
             k++;
         }
     }

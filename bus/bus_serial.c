@@ -78,7 +78,7 @@ static bus_status_t serial_send(bus_t *bus, const bus_msg_t *msg)
     serial_end_t *e = end_of(bus);
     size_t n;
     const can_message_t *cat = can_catalogue(&n);
-    const can_message_t *m = can_catalogue_find(msg->type, e->role);
+    const can_message_t *m = can_catalogue_for(msg, e->role);
     if (m == NULL) {
         return BUS_E_ARG;
     }

@@ -5,10 +5,12 @@
  *   0x080 Stop          plant -> FSW      0x280 TableLoad      plant -> FSW
  *   0x100 Commands      FSW -> plant      0x300 Hello          plant -> FSW
  *   0x180 Sensors       plant -> FSW      0x380 Hello          FSW -> plant
- *   0x200 TableAck      FSW -> plant      0x400 FswTelemetry   FSW -> plant
+ *   0x1C0 Sensors, short (no IMU, radar)  0x400 FswTelemetry   FSW -> plant
+ *   0x200 TableAck      FSW -> plant
  */
 #include "can_catalogue.h"
 
+#include <stdbool.h>
 #include <string.h>
 
 #include "byte_codec.h"
@@ -36,25 +38,56 @@ const can_message_t *can_catalogue(size_t *n)
 const can_message_t *can_catalogue_find(bus_msg_type_t type, bus_role_t sender)
 {
     size_t n;
-    const can_message_t *c = can_catalogue(&n);
+    const can_message_t *c = can_catalogue(&n), *full = NULL;
     for (size_t i = 0u; i < n; i++) {
-        if (c[i].type == type && c[i].sender == sender) {
-            return &c[i];
+        if (c[i].type == type && c[i].sender == sender &&
+            (full == NULL || c[i].n_fields > full->n_fields)) {
+            full = &c[i];
         }
     }
-    return NULL;
+    return full;
+}
+
+/* Fields [from, full->n_fields) of msg's body are all zero bytes. */
+static bool zero_tail(const can_message_t *full, size_t from, const bus_msg_t *msg)
+{
+    const uint8_t *body = (const uint8_t *)&msg->body;
+    for (size_t k = from; k < full->n_fields; k++) {
+        const edl_msg_field_t *f = &full->fields[k];
+        for (size_t j = 0u; j < field_bytes(f); j++) {
+            if (body[f->offset + j] != 0u) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+const can_message_t *can_catalogue_for(const bus_msg_t *msg, bus_role_t sender)
+{
+    const can_message_t *full = can_catalogue_find(msg->type, sender), *best = full;
+    size_t n;
+    const can_message_t *c = can_catalogue(&n);
+    for (size_t i = 0u; full != NULL && i < n; i++) {
+        if (c[i].type == full->type && c[i].sender == sender && c[i].fields == full->fields &&
+            c[i].n_fields < best->n_fields && zero_tail(full, c[i].n_fields, msg)) {
+            best = &c[i];
+        }
+    }
+    return best;
 }
 
 const can_message_t *can_catalogue_by_id(uint32_t can_id)
 {
     size_t n;
-    const can_message_t *c = can_catalogue(&n);
+    const can_message_t *c = can_catalogue(&n), *found = NULL;
     for (size_t i = 0u; i < n; i++) {
-        if (can_id >= c[i].base_id && can_id < c[i].base_id + CAN_ID_STRIDE) {
-            return &c[i];
+        if (can_id >= c[i].base_id && can_id / CAN_ID_STRIDE == c[i].base_id / CAN_ID_STRIDE &&
+            (found == NULL || c[i].base_id > found->base_id)) {
+            found = &c[i];
         }
     }
-    return NULL;
+    return found;
 }
 
 size_t can_payload_encode(const can_message_t *m, const bus_msg_t *msg, uint8_t *buf)

@@ -6,6 +6,13 @@
  * its payload (header {run_id, seq, t_ns} then the body fields in IDL order, little-endian,
  * doubles bit-exact) followed by the CRC-32 of the payload. The entries and their field lists
  * are generated from idl/messages.toml with the DDS IDL, so the two transports cannot drift.
+ *
+ * Short forms (a sender's can_short in idl/messages.toml): a second entry of the same message
+ * and sender, on its own base identifier, carrying only the first n_fields of the field list.
+ * can_catalogue_for sends a message in its short form when every field past those packs to
+ * zero bytes, and can_payload_decode leaves the missing fields zero, so a message arrives
+ * bit-identical in either form. The Sensors use one: without IMU and radar data (perfect
+ * navigation) they are 188 payload bytes, 28 classic frames, instead of 336 and 49.
  */
 #ifndef EDL_CAN_CATALOGUE_H
 #define EDL_CAN_CATALOGUE_H
@@ -34,10 +41,15 @@ typedef edl_msg_info_t can_message_t;
 /* The catalogue, in priority (identifier) order; n set to its length. */
 const can_message_t *can_catalogue(size_t *n);
 
-/* The entry for a message type and sender, or NULL. */
+/* The entry for a message type and sender with all its fields (not a short form), or NULL. */
 const can_message_t *can_catalogue_find(bus_msg_type_t type, bus_role_t sender);
 
-/* The entry whose identifier range holds can_id (frame index = can_id - base_id), or NULL. */
+/* The entry to send msg on from sender: its shortest form whose missing fields are all zero
+ * bytes in msg (the full entry when there is no such form), or NULL. */
+const can_message_t *can_catalogue_for(const bus_msg_t *msg, bus_role_t sender);
+
+/* The entry whose identifier range holds can_id (frame index = can_id - base_id), or NULL: the
+ * entry with the highest base_id at or below can_id in the same CAN_ID_STRIDE block. */
 const can_message_t *can_catalogue_by_id(uint32_t can_id);
 
 /* Bytes of the payload (header + fields, without the CRC). */

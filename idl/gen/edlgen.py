@@ -460,6 +460,11 @@ def message_model(msgs, where):
             if s.display == ("can_base" in snd):
                 fail(where, f"{s.name}: " + ("a display message has no can_base (DDS only)" if s.display
                                             else "sender without can_base"))
+            short = snd.get("can_short")
+            if short is not None and (set(short) != {"can_base", "from"} or
+                                      short["from"] not in [n for _, _, n, _, _ in s.fields[1:]]):
+                fail(where, f"{s.name}: can_short must be {{can_base, from}} with from naming a field "
+                            f"after the first, not {short!r}")
         messages.append(s)
         structs[s.name] = s
     for s in structs.values():
@@ -508,12 +513,29 @@ def packed_bytes(s, structs, core, mods):
     return 16 + n
 
 
-def layout_id(messages, chans, flat):
+def short_forms(messages, structs):
+    """The CAN short forms (a sender's can_short): (base id, message, sender, flattened fields
+    kept). A short form carries the fields before can_short.from and is sent when every field
+    from it on packs to zero bytes; the receiver decodes the rest as zeros (bus/can_catalogue.c)."""
+    forms = []
+    for s in messages:
+        for snd in s.senders:
+            if "can_short" in snd:
+                names = [n for _, _, n, _, _ in s.fields]
+                kept = s.fields[:names.index(snd["can_short"]["from"])]
+                n = sum(len(structs[b].fields) if b in structs else 1 for b, _, _, _, _ in kept)
+                forms.append((snd["can_short"]["can_base"], s, snd, n))
+    return forms
+
+
+def layout_id(messages, chans, flat, structs):
     """CRC-32 of every message's flattened layout and of the channel list: two builds talk only
     if they agree (FswTelemetry grows with the module list, which PROTOCOL_VERSION cannot see)."""
     parts = [f"{s.name}=" + ",".join(f"{label}:{base}[{count}]" for label, _, base, count, _u in flat[s.name])
              for s in messages]
     parts += [f"{base:03X}:{snd['role']}:{snd['topic']}" for base, s, snd in chans]
+    parts += [f"{base:03X}:{snd['role']}:{snd['topic']}:short:{n}"
+              for base, s, snd, n in short_forms(messages, structs)]
     return zlib.crc32("\n".join(parts).encode("ascii"))
 
 
@@ -526,7 +548,8 @@ def gen_msg_h(constants, structs, messages, core, mods, layout):
     o.append(f"#define BUS_MSG_LAYOUT_ID 0x{layout:08X}u /* CRC-32 of the message layouts (Hello.layout_id) */")
     packed = max(packed_bytes(s, structs, core, mods) for s in messages if not s.display)
     o.append(f"#define BUS_MSG_PACKED_MAX {packed}u /* bytes of the largest message packed (its CAN payload) */")
-    n_channels = sum(len(s.senders) for s in messages if not s.display)
+    n_channels = sum(len(s.senders) for s in messages if not s.display) + \
+        len(short_forms([s for s in messages if not s.display], structs))
     o.append(f"#define BUS_MSG_CHANNELS {n_channels}u /* messages x senders (the CAN catalogue's entries) */")
     o.append("")
     msgs = tomllib_cache["msgs"]
@@ -816,13 +839,24 @@ def gen_msg_desc_c(structs, messages, core, mods):
         for snd in s.senders:
             chans.append((snd["can_base"], s, snd))
     chans.sort(key=lambda c: c[0])
+    # The catalogue: every channel with all its fields, and the short forms with the first n.
+    entries = [(base, s, snd, len(flat[s.name])) for base, s, snd in chans] + short_forms(messages, structs)
+    entries.sort(key=lambda c: c[0])
+    for i, (base, s, snd, n) in enumerate(entries):
+        # frame k of a transfer is base + k: the classic frames (7 bytes each with the CRC-32)
+        # must end before the next entry's base and within one identifier block (CAN_ID_STRIDE)
+        payload = 16 + sum(TYPES[b][1] * c for _, _, b, c, _ in flat[s.name][:n])
+        frames = (payload + 4 + 6) // 7
+        end = min(entries[i + 1][0] if i + 1 < len(entries) else 0x800, (base // 0x80 + 1) * 0x80)
+        if base + frames > end:
+            raise DescError(f"{s.name} at 0x{base:03X}: {frames} classic CAN frames overlap 0x{end:03X}")
     o.append("\nconst edl_msg_info_t EDL_MSG_CHANNELS[] = {")
-    for base, s, snd in chans:
+    for base, s, snd, n in entries:
         role = "BUS_ROLE_PLANT" if snd["role"] == "plant" else "BUS_ROLE_FSW"
         o.append(f"    {{{s.type}, {role}, {c_str(s.name)}, {c_str(snd['topic'])}, 0x{base:03X}u, MSG_{s.name.upper()}, "
-                 f"{len(flat[s.name])}u, sizeof({s.c_type})}},")
+                 f"{n}u, sizeof({s.c_type})}},")
     o.append("};\n")
-    o.append(f"const size_t EDL_N_MSG_CHANNELS = {len(chans)}u;\n")
+    o.append(f"const size_t EDL_N_MSG_CHANNELS = {len(entries)}u;\n")
     o.append("/* Arrays sized per channel (the CAN reassembler's slots, the per-entry counters) use\n"
              " * BUS_MSG_CHANNELS: it must be the catalogue's real length. */")
     o.append("_Static_assert(sizeof EDL_MSG_CHANNELS / sizeof EDL_MSG_CHANNELS[0] == BUS_MSG_CHANNELS,\n"
@@ -1037,11 +1071,16 @@ def gen_docs(constants, structs, messages, core, mods, chans, flat, bus_msgs):
     msg.append("|---|---|---|---|---|")
     for base, s, snd in chans:
         msg.append(f"| {s.name} | {snd['role']} | `{snd['topic']}` | 0x{base:03X} | {packed_bytes(s, structs, core, mods)} |")
+    for base, s, snd, n in short_forms(bus_msgs, structs):
+        kept = 16 + sum(TYPES[b][1] * c for _, _, b, c, _ in flat[s.name][:n])
+        msg.append(f"| {s.name}, CAN short form: the fields before `{snd['can_short']['from']}`, sent when "
+                   f"those from it on are all zero (decoded as zeros) | {snd['role']} | `{snd['topic']}` | "
+                   f"0x{base:03X} | {kept} |")
     for s in messages:
         for snd in s.senders if s.display else []:
             msg.append(f"| {s.name} (display only) | {snd['role']} | `{snd['topic']}` | — (DDS only) | — |")
     msg.append("\nConstants: " + ", ".join(f"`{k} = {v}`" for k, v in constants.items()) +
-               f"; message layout id of this module list `0x{layout_id(bus_msgs, chans, flat):08X}` (Hello.layout_id).")
+               f"; message layout id of this module list `0x{layout_id(bus_msgs, chans, flat, structs):08X}` (Hello.layout_id).")
     for e in tomllib_cache["msgs"].get("enum", []) + tomllib_cache["msgs"].get("flags", []):
         msg.append(f"\n**{e['name']}** ({e['doc']}):\n")
         for row in e["values"]:
@@ -1270,7 +1309,7 @@ def main():
     if args.idl_dir:
         os.makedirs(args.idl_dir, exist_ok=True)
         write(os.path.join(args.idl_dir, "edl_msg.h"), gen_msg_h(constants, structs, messages, core, mods,
-                                                                    layout_id(bus_msgs, chans, flat)))
+                                                                    layout_id(bus_msgs, chans, flat, structs)))
         write(os.path.join(args.idl_dir, "edl_blocks.h"), gen_blocks_h(core, mods))
         write(os.path.join(args.idl_dir, "edl_table_desc.c"), gen_table_desc_c(core, mods))
         write(os.path.join(args.idl_dir, "edl_host_desc.c"), host_c)

@@ -132,7 +132,7 @@ static const can_message_t *entry_of(const bus_msg_t *m, size_t *index)
         (m->type == BUS_MSG_HELLO && m->body.hello.role == BUS_ROLE_FSW)) {
         sender = BUS_ROLE_FSW;
     }
-    const can_message_t *e = can_catalogue_find(m->type, sender);
+    const can_message_t *e = can_catalogue_for(m, sender);
     *index = (size_t)(e - cat);
     return e;
 }

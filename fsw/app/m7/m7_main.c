@@ -48,7 +48,7 @@ static void send_message(m7_app_t *a, const bus_msg_t *msg)
 {
     size_t n;
     const can_message_t *cat = can_catalogue(&n);
-    const can_message_t *m = can_catalogue_find(msg->type, BUS_ROLE_FSW);
+    const can_message_t *m = can_catalogue_for(msg, BUS_ROLE_FSW);
     if (m == NULL) {
         return;
     }

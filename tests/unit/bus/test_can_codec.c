@@ -5,7 +5,8 @@
  * round trips of every message, rejection and counting of frames with a bad CRC, a wrong
  * sequence, a wrong length or padding, unknown identifiers, and recovery afterwards; the
  * worst-case bus time of a classic frame against the published 135 bits for 8 bytes; and
- * candump -L lines both ways.
+ * candump -L lines both ways; the Sensors short form (sent exactly when the IMU and radar fields
+ * are all zero bytes, delivered bit-identical, its own identifiers and transfer counter).
  */
 #include <math.h>
 #include <setjmp.h>
@@ -54,18 +55,34 @@ static void test_catalogue_plan(void **state)
     size_t n;
     const can_message_t *c = can_catalogue(&n);
     assert_int_equal(n, BUS_MSG_CHANNELS);
+    size_t shorts = 0u;
     for (size_t i = 0u; i < n; i++) {
         assert_true(c[i].base_id + CAN_ID_STRIDE - 1u <= 0x7FFu); /* 11-bit */
-        assert_int_equal(c[i].base_id % CAN_ID_STRIDE, 0u);
+        uint8_t last;
+        size_t frames = can_transfer_frames(&c[i], false, &last);
+        if (c[i].base_id % CAN_ID_STRIDE != 0u) {
+            /* a short form: in its message's block, after that message's classic frames, with a
+             * prefix of its field list */
+            shorts++;
+            assert_true(i > 0u && c[i - 1u].type == c[i].type && c[i - 1u].sender == c[i].sender);
+            assert_ptr_equal(c[i].fields, c[i - 1u].fields);
+            assert_true(c[i].n_fields < c[i - 1u].n_fields);
+            uint8_t l;
+            assert_true(c[i - 1u].base_id + can_transfer_frames(&c[i - 1u], false, &l) <=
+                        c[i].base_id);
+            assert_ptr_equal(can_catalogue_find(c[i].type, c[i].sender), &c[i - 1u]);
+        } else {
+            assert_ptr_equal(can_catalogue_find(c[i].type, c[i].sender), &c[i]);
+        }
         if (i > 0u) {
             assert_true(c[i].base_id > c[i - 1u].base_id); /* disjoint, in priority order */
         }
+        assert_true(c[i].base_id % CAN_ID_STRIDE + frames <= CAN_ID_STRIDE);
         assert_ptr_equal(can_catalogue_by_id(c[i].base_id + 5u), &c[i]);
-        assert_ptr_equal(can_catalogue_find(c[i].type, c[i].sender), &c[i]);
-        uint8_t last;
-        assert_true(can_transfer_frames(&c[i], false, &last) <= CAN_ID_STRIDE);
+        assert_ptr_equal(can_catalogue_by_id(c[i].base_id + (uint32_t)frames - 1u), &c[i]);
         assert_true(can_payload_bytes(&c[i]) <= CAN_PAYLOAD_MAX);
     }
+    assert_int_equal(shorts, 1u); /* the Sensors' */
     /* Stop, then Commands: the highest priorities. */
     assert_int_equal(c[0].type, BUS_MSG_STOP);
     assert_int_equal(c[1].type, BUS_MSG_COMMANDS);
@@ -89,6 +106,132 @@ static void test_frame_counts_and_lengths(void **state)
     assert_int_equal(can_transfer_frames(stop, true, &last), 1u); /* 20 + 4 + counter = 25 */
     assert_int_equal(last, 32u);
     assert_int_equal(can_transfer_frames(stop, false, &last), 4u);
+    /* the short form: without IMU 48, radar 96 and mask 4: 188 bytes, + CRC 4 = 192 */
+    const can_message_t *sh = can_catalogue_by_id(0x1C0u);
+    assert_non_null(sh);
+    assert_true(sh != s && sh->type == BUS_MSG_SENSORS && sh->sender == BUS_ROLE_PLANT);
+    assert_int_equal(can_payload_bytes(sh), 188u);
+    assert_int_equal(can_transfer_frames(sh, true, &last), 4u); /* 3 x 63 + 3 */
+    assert_int_equal(last, 4u);
+    assert_int_equal(can_transfer_frames(sh, false, &last), 28u); /* 27 x 7 + 3 */
+    assert_int_equal(last, 4u);
+}
+
+/* Sensors of a perfect-navigation frame: state, mass, flags and attitude set, no IMU or radar. */
+static bus_msg_t perfect_nav_sensors(void)
+{
+    bus_msg_t m;
+    memset(&m, 0, sizeof m);
+    m.type = BUS_MSG_SENSORS;
+    m.header.run_id = 77u;
+    m.header.seq = 1234u;
+    m.header.t_ns = 61700000000LL;
+    fsw_sensors_t *b = &m.body.sensors;
+    b->t_ns = m.header.t_ns;
+    for (int i = 0; i < 3; i++) {
+        b->pos_pci_m[i] = 3.39e6 * (i + 1);
+        b->vel_pci_mps[i] = -5.8e3 / (i + 1);
+        b->pos_pcpf_m[i] = 3.38e6 * (i + 1);
+        b->vel_pcpf_mps[i] = -5.6e3 / (i + 1);
+        b->sensed_accel_pci_mps2[i] = 12.5 * (i + 1);
+    }
+    b->mass_kg = 3257.0;
+    b->status_flags = FSW_SENSORS_NAV_PERFECT;
+    b->q_pci_from_body[0] = 0.5;
+    b->q_pci_from_body[3] = -0.5;
+    return m;
+}
+
+/* Sent over fd or classic CAN through a fresh reassembler: the entry used and what arrived. */
+static const can_message_t *send_receive(const bus_msg_t *in, bool fd, uint8_t counter,
+                                         can_reassembler_t *r, bus_msg_t *out)
+{
+    const can_message_t *m = can_catalogue_for(in, BUS_ROLE_PLANT);
+    can_wire_frame_t f[CAN_ID_STRIDE];
+    size_t k = can_segment(m, in, fd, counter, f, CAN_ID_STRIDE);
+    int delivered = 0;
+    for (size_t j = 0u; j < k; j++) {
+        delivered += can_reassemble(r, &f[j], out);
+    }
+    assert_int_equal(delivered, 1);
+    return m;
+}
+
+/* The short form goes out exactly when the IMU and radar fields are all zero bytes (-0.0 is
+ * not: its sign bit is set), and either form arrives bit-identical to what was sent. */
+static void test_sensors_short_form(void **state)
+{
+    (void)state;
+    const can_message_t *full = can_catalogue_find(BUS_MSG_SENSORS, BUS_ROLE_PLANT);
+    const can_message_t *sh = can_catalogue_by_id(0x1C0u);
+    for (int fd = 0; fd < 2; fd++) {
+        can_reassembler_t r;
+        can_reassembler_init(&r, BUS_ROLE_PLANT, fd == 1);
+        uint8_t counter[2] = {0u, 0u};
+        for (int variant = 0; variant < 8; variant++) {
+            bus_msg_t in = perfect_nav_sensors(), out;
+            fsw_sensors_t *b = &in.body.sensors;
+            switch (variant) {
+            case 1:
+                b->imu_dv_body_mps[0] = 1e-3;
+                break;
+            case 2:
+                b->imu_dtheta_body_rad[2] = -2e-6;
+                break;
+            case 3:
+                b->radar_range_m[5] = 1500.0;
+                break;
+            case 4:
+                b->radar_vel_mps[0] = -0.0;
+                break;
+            case 5:
+                b->radar_valid_mask = 0x20u;
+                break;
+            case 6:
+                memset(b->q_pci_from_body, 0, sizeof b->q_pci_from_body);
+                break; /* still short */
+            case 7:
+                b->status_flags = FSW_SENSORS_NAV_INIT;
+                break; /* still short */
+            default:
+                break;
+            }
+            bool want_short = variant == 0 || variant >= 6;
+            size_t which = want_short ? 0u : 1u;
+            const can_message_t *m = send_receive(&in, fd == 1, counter[which]++, &r, &out);
+            assert_ptr_equal(m, want_short ? sh : full);
+            assert_int_equal(out.type, BUS_MSG_SENSORS);
+            assert_memory_equal(&out.header, &in.header, sizeof in.header);
+            assert_memory_equal(&out.body.sensors, &in.body.sensors, sizeof in.body.sensors);
+        }
+        /* the two forms alternated, each with its own transfer counter: no gap seen */
+        assert_int_equal(r.counters.transfers, 8u);
+        assert_int_equal(r.counters.transfer_gaps, 0u);
+        /* a frame past the short form's last one, and one past the full form's, are refused */
+        can_wire_frame_t f[CAN_ID_STRIDE];
+        bus_msg_t in = perfect_nav_sensors(), out;
+        size_t k = can_segment(sh, &in, fd == 1, counter[0], f, CAN_ID_STRIDE);
+        f[k - 1u].can_id += 1u;
+        for (size_t j = 0u; j < k; j++) {
+            assert_int_equal(can_reassemble(&r, &f[j], &out), 0);
+        }
+        can_wire_frame_t beyond = f[0];
+        beyond.can_id = full->base_id + (fd == 1 ? 6u : 49u);
+        assert_int_equal(can_reassemble(&r, &beyond, &out), 0);
+        assert_int_equal(r.counters.rejected_length, 2u);
+    }
+    /* Every other message has a single form. */
+    size_t n;
+    const can_message_t *c = can_catalogue(&n);
+    for (size_t i = 0u; i < n; i++) {
+        if (c[i].type != BUS_MSG_SENSORS) {
+            bus_msg_t zero;
+            memset(&zero, 0, sizeof zero);
+            zero.type = (bus_msg_type_t)c[i].type;
+            assert_ptr_equal(can_catalogue_for(&zero, c[i].sender),
+                             can_catalogue_find(zero.type, c[i].sender));
+        }
+    }
 }
 
 static void round_trip(bool fd)
@@ -353,6 +496,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_catalogue_plan),
         cmocka_unit_test(test_frame_counts_and_lengths),
+        cmocka_unit_test(test_sensors_short_form),
         cmocka_unit_test(test_round_trip_fd),
         cmocka_unit_test(test_round_trip_classic),
         cmocka_unit_test(test_doubles_bit_exact),
