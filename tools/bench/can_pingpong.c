@@ -2,10 +2,11 @@
  *
  * edl-can-pingpong: the raw SocketCAN floor for one lockstep frame. Two processes on one
  * interface: the pinger writes the frames of a Sensors-sized transfer (the catalogue's sizes,
- * CAN FD or classic) and waits for the frames of a Commands-sized reply, which the echoer
- * writes as soon as it has read the last request frame; no reassembly, no CRC check, no
- * physics. Prints round trips per second and the round-trip p50/p99 (rt/timing_hist).
- * usage: edl-can-pingpong IF [ROUND_TRIPS (default 5000)] [--can-classic]
+ * CAN FD or classic; the Sensors' short form, which a perfect-navigation run sends) and waits for
+ * the frames of a Commands-sized reply, which the echoer writes as soon as it has read the last
+ * request frame; no reassembly, no CRC check, no physics. Prints round trips per second and the
+ * round-trip p50/p99 (rt/timing_hist). usage: edl-can-pingpong IF [ROUND_TRIPS (default 5000)]
+ * [--can-classic]
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -28,13 +29,13 @@ static int64_t now_ns(void)
     return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
 }
 
-/* Frames of one transfer of (type, sender), content irrelevant. */
+/* Frames of one transfer of (type, sender), all zero: the entry can_catalogue_for picks. */
 static size_t frames_of(bus_msg_type_t type, bus_role_t sender, bool fd, can_wire_frame_t *f)
 {
     bus_msg_t m;
     memset(&m, 0, sizeof m);
     m.type = type;
-    return can_segment(can_catalogue_find(type, sender), &m, fd, 0u, f, CAN_ID_STRIDE);
+    return can_segment(can_catalogue_for(&m, sender), &m, fd, 0u, f, CAN_ID_STRIDE);
 }
 
 /* Reads until the frame with identifier last_id arrives; 0 ok, -1 on error or 2 s silence. */
