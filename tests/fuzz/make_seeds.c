@@ -3,7 +3,8 @@
  * Writes the generated part of the fuzz seed corpora (tests/fuzz/corpus, docs/testing.md#fuzzing)
  * from the shipped scenarios: each scenario's FSW table image (plant_setup, as edl-plant sends
  * it), and for a few scenarios the lockstep messages of a run's start (Hello both ways, the
- * TableLoad segments, TableAck, Sensors of the initial state, the FSW's Commands and
+ * TableLoad segments, TableAck, Sensors of the initial state in the full and the CAN short form
+ * (can_catalogue.h), the FSW's Commands and
  * FswTelemetry of frame 0 from the real partition, Stop), as CAN payloads, FD and classic
  * frames, candump -L lines and SLCAN text, and as a bus recording (bus_record.h). Run by hand after
  * a message or table change: fuzz_make_seeds SOURCE_DIR OUT_DIR   (OUT_DIR: the corpus folder;
@@ -132,7 +133,7 @@ static const can_message_t *entry_of(const bus_msg_t *m, size_t *index)
         (m->type == BUS_MSG_HELLO && m->body.hello.role == BUS_ROLE_FSW)) {
         sender = BUS_ROLE_FSW;
     }
-    const can_message_t *e = can_catalogue_for(m, sender);
+    const can_message_t *e = can_catalogue_find(m->type, sender);
     *index = (size_t)(e - cat);
     return e;
 }
@@ -157,6 +158,15 @@ static void message_seeds(const char *tag, const bus_msg_t *msgs, size_t n)
             snprintf(name, sizeof name, "%s-%02zu-%s-%s", tag, i, e->name,
                      e->sender == BUS_ROLE_PLANT ? "plant" : "fsw");
             write_file("bus_decode", name, buf, len);
+        }
+        /* the short form too where the wire carries it (Sensors without IMU or radar data) */
+        const can_message_t *wire = can_catalogue_for(&msgs[i], e->sender);
+        if (wire != e) {
+            size_t n_cat;
+            buf[0] = (uint8_t)(wire - can_catalogue(&n_cat));
+            size_t wlen = 1u + can_payload_encode(wire, &msgs[i], buf + 1);
+            snprintf(name, sizeof name, "%s-%02zu-%s-short-plant", tag, i, e->name);
+            write_file("bus_decode", name, buf, wlen);
         }
         int side = e->sender == BUS_ROLE_PLANT ? 0 : 1;
         if (side == 0 && msgs[i].type != BUS_MSG_STOP && plen + 1u + len < sizeof proto) {

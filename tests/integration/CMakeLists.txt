@@ -4,14 +4,26 @@
 add_test(NAME integration_cli_bad_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_bad_input.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-add_test(NAME integration_scenarios
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_scenarios.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+# Every shipped scenario in process against its golden and digests, in shards so that parallel
+# ctest balances them; one scenario of each guidance family over DDS against the same digests.
+set(scenario_shards 2)
+math(EXPR last_shard "${scenario_shards} - 1")
+foreach(shard RANGE ${last_shard})
+  add_test(NAME integration_scenarios_inproc_${shard}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_scenarios.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+      inproc ${shard} ${scenario_shards}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(integration_scenarios_inproc_${shard} PROPERTIES
+    ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600 COST 100)
+endforeach()
+add_test(NAME integration_scenarios_dds
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_scenarios.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR} dds
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # Each test that may open DDS has its own domain ids (parallel ctest never mixes runs).
 set_tests_properties(integration_cli_bad_input PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=40" TIMEOUT 600)
-set_tests_properties(integration_scenarios PROPERTIES
-  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=41" TIMEOUT 600)
+set_tests_properties(integration_scenarios_dds PROPERTIES
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=41" TIMEOUT 600 COST 100)
 if(EDL_WITH_DDS)
   # Two processes over DDS: start order, killed peers, SIGTERM, two runs on one domain
   # (domains 60-65).
@@ -58,13 +70,23 @@ add_test(NAME integration_aero_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_aero_cli.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_aero_cli PROPERTIES ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
-# HYPAS aerocapture: five scenarios, their summary.json aerocapture block, the sweep script.
-add_test(NAME integration_hypas
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+# HYPAS aerocapture: five scenarios, their summary.json aerocapture block, the sweep script
+# (integration_hypas_nominal), and each body's closed-loop corridor (integration_hypas_<body>):
+# separate entries so that parallel ctest balances them (about 190 s together under ASan on an
+# idle 2-core machine).
+add_test(NAME integration_hypas_nominal
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR} nominal
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-# About 190 s under ASan on an idle 2-core machine, 550 s on a loaded one: the time-out is a guard.
-set_tests_properties(integration_hypas PROPERTIES
-  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 1200)
+set_tests_properties(integration_hypas_nominal PROPERTIES
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+foreach(body earth venus mars neptune titan)
+  add_test(NAME integration_hypas_${body}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+      corridor ${body}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(integration_hypas_${body} PROPERTIES
+    ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600 COST 50)
+endforeach()
 # NPC precision landing, MSL-like: nominal, +-3 sigma density and +-10 % L/D, each miss within
 # about twice its measured value, the density estimate at its measured k_rho.
 add_test(NAME integration_npc_precision_landing

@@ -9,15 +9,40 @@
 # corridor of the same vehicle (steepest angle at which full lift up still reaches the target
 # apoapsis, shallowest at which full lift down still captures to it) and flies the guided
 # vehicle at 5 angles across it, both edges included. Every case of every body must capture
-# within 2 % of the target apoapsis (the issue's bound for the nominal cases).
-# usage: test_hypas.sh EDL_BINARY SOURCE_DIR
+# within 2 % of the target apoapsis (the issue's bound for the nominal cases). Each part is its
+# own ctest entry (parallel ctest balances them): `nominal` the five scenarios and the sweep
+# script, `corridor BODY` one body's corridor.
+# usage: test_hypas.sh EDL_BINARY SOURCE_DIR nominal | corridor BODY
 set -u
 edl=$1
 src=$2
+part=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failed=0
 fail() { failed=1; echo "FAIL: $*"; }
+
+corridor() { # every body across its corridor, within 2 % of the target apoapsis
+  body=$1
+  out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/${body}_aerocapture.yaml" \
+    --edl "$edl" --corridor --points 5 --atmos mean,low3,high3 --apo-tol-pct 2)
+  echo "$out"
+  [ "$(echo "$out" | grep -c '^corridor ')" -eq 3 ] || fail "$body corridor: not 3 corridors"
+  [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 15 ] || fail "$body corridor: not 15 rows"
+  echo "$out" | grep -q '^captured 100.00 %' || fail "$body corridor: not all captured"
+  echo "$out" | grep -q "^within 2 % of the target apoapsis 100.00 %" ||
+    fail "$body corridor: apoapsis error above 2 %"
+}
+case $part in
+nominal) ;;
+corridor)
+  [ -f "$src/scenarios/${4:-}_aerocapture.yaml" ] || { echo "test_hypas.sh: no body ${4:-}" >&2; exit 2; }
+  corridor "$4"
+  [ $failed -eq 0 ] && echo "hypas: $4 corridor passed"
+  exit $failed
+  ;;
+*) echo "usage: test_hypas.sh EDL_BINARY SOURCE_DIR nominal | corridor BODY" >&2; exit 2 ;;
+esac
 
 # scenario  |apoapsis error| bound in %
 bounds="titan 0.5 earth 0.5 mars 2 neptune 1 venus 0.5"
@@ -52,16 +77,5 @@ out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/earth_aeroc
 echo "$out"
 [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 4 ] || fail "sweep: not 4 captured rows"
 echo "$out" | grep -q '^captured 100.00 %' || fail "sweep: summary line"
-# every body across its corridor, within 2 % of the target apoapsis
-for body in earth venus mars neptune titan; do
-  out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/${body}_aerocapture.yaml" \
-    --edl "$edl" --corridor --points 5 --atmos mean,low3,high3 --apo-tol-pct 2)
-  echo "$out"
-  [ "$(echo "$out" | grep -c '^corridor ')" -eq 3 ] || fail "$body corridor: not 3 corridors"
-  [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 15 ] || fail "$body corridor: not 15 rows"
-  echo "$out" | grep -q '^captured 100.00 %' || fail "$body corridor: not all captured"
-  echo "$out" | grep -q "^within 2 % of the target apoapsis 100.00 %" ||
-    fail "$body corridor: apoapsis error above 2 %"
-done
-[ $failed -eq 0 ] && echo "hypas: all passed"
+[ $failed -eq 0 ] && echo "hypas: nominal cases and sweep passed"
 exit $failed
