@@ -14,7 +14,7 @@ foreach(shard RANGE ${last_shard})
       inproc ${shard} ${scenario_shards}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(integration_scenarios_inproc_${shard} PROPERTIES
-    ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600 COST 100)
+    ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
 endforeach()
 add_test(NAME integration_scenarios_dds
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_scenarios.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR} dds
@@ -23,7 +23,7 @@ add_test(NAME integration_scenarios_dds
 set_tests_properties(integration_cli_bad_input PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=40" TIMEOUT 600)
 set_tests_properties(integration_scenarios_dds PROPERTIES
-  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=41" TIMEOUT 600 COST 100)
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=41" TIMEOUT 600)
 if(EDL_WITH_DDS)
   # Two processes over DDS: start order, killed peers, SIGTERM, two runs on one domain
   # (domains 60-65).
@@ -85,7 +85,7 @@ foreach(body earth venus mars neptune titan)
       corridor ${body}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(integration_hypas_${body} PROPERTIES
-    ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600 COST 50)
+    ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
 endforeach()
 # NPC precision landing, MSL-like: nominal, +-3 sigma density and +-10 % L/D, each miss within
 # about twice its measured value, the density estimate at its measured k_rho.
@@ -180,3 +180,16 @@ add_test(NAME integration_gravity_sh
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_gravity_sh PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
+
+# Scheduling: a fresh build has no CTest timing data, so parallel ctest would start the tests in
+# the order above and the long ones last. COST ranks them: the PIL chain (1000, tests/pil),
+# vcan_can_transport (500, tests/vcan), these (100: each 30-120 s under ASan in CI), then the
+# rest (0: most under 20 s).
+foreach(t integration_fnpag integration_scenarios_inproc_0 integration_scenarios_inproc_1
+    integration_scenarios_dds integration_reports integration_hypas_nominal integration_hypas_earth
+    integration_hypas_venus integration_hypas_mars integration_hypas_neptune integration_hypas_titan
+    integration_mc integration_drag_modulation)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES COST 100)
+  endif()
+endforeach()

@@ -3,7 +3,9 @@
 # aarch64): the cross-builds and the budgets, one short fixture of each guidance family on the
 # emulated Cortex-M7 (compared with the host run: identical, or within the bounds below, each
 # naming the libm functions that differ), the fault cases, and the aarch64 edl-fsw over DDS.
-# The PIL runs take one core each (QEMU polls): they hold one resource lock between them.
+# The PIL runs take one core each (QEMU polls): they hold one resource lock between them, and
+# the highest COST, so that in a parallel ctest (scripts/test) their chain starts first and runs
+# on one core beside the other tests.
 find_program(EDL_QEMU_ARM qemu-system-arm)
 find_program(EDL_QEMU_A64 qemu-aarch64)
 set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
@@ -12,7 +14,7 @@ set(pil_env "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
 function(pil_test name)
   add_test(NAME ${name} COMMAND ${ARGN} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES LABELS pil ENVIRONMENT "${pil_env}" TIMEOUT 600
-    RESOURCE_LOCK pil_cpu)
+    RESOURCE_LOCK pil_cpu COST 1000)
 endfunction()
 
 if(EDL_M7_IMAGE)

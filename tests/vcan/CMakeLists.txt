@@ -65,6 +65,8 @@ if(EDL_WITH_CAN)
     ARGS ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:edl> $<TARGET_FILE:edl-candecode>
          $<TARGET_FILE:edl-can-pingpong>
     TIMEOUT 600)
+  # the longest test but the PIL chain (about 240 s in CI, the guest under TCG): started first
+  set_tests_properties(vcan_can_transport PROPERTIES COST 500)
 endif()
 
 # Bus fault injection over CAN FD inside the VM (docs/faults.md), one run: recoverable faults
