@@ -4,7 +4,7 @@
 # SmallSat-class and Titan scenarios leave captured with the apoapsis error within about twice
 # the measured one (Venus +1.33 %, Titan +0.51 %), the skirt jettison's bookkeeping in
 # summary.json (mass, reference area and C_D after it, the final mass and C_D), the dm_* columns
-# (both scenarios over DDS against in-process and their goldens: integration_scenarios); and the
+# (both in process against their goldens and digests, Venus also over DDS: integration_scenarios_*); and the
 # Venus guided capture range (edl corridor
 # --guided) equal to the theoretical corridor (skirt kept on the shallow side, jettisoned at
 # entry on the steep side) to the bisection tolerance.
