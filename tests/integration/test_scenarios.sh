@@ -26,7 +26,7 @@ required="time_s altitude_m latitude_deg longitude_deg velocity_mps fpa_deg azim
 # (docs/testing.md#regression-goldens-and-digests).
 dds_scenarios="earth_aerocapture earth_circular_orbit mer_aero_db pioneer_venus_probe
   mars_human_entry_to_touchdown mars_human_entry_to_touchdown_eguidance
-  mars_human_entry_to_touchdown_imu_radar msl_npc_precision_landing mars_human_npc_powered
+  mars_human_entry_to_touchdown_imu_radar msl_npc_precision_landing mars_human_npc_terminal
   msl_npc_precision_landing_imu_radar venus_fnpag_aerocapture stardust_earth_return
   venus_drag_modulation"
 
