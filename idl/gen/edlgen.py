@@ -528,6 +528,11 @@ def short_forms(messages, structs):
     return forms
 
 
+def prefix_bytes(rows, n):
+    """Packed bytes of the header and the first n flattened field rows (a CAN payload)."""
+    return 16 + sum(TYPES[b][1] * c for _, _, b, c, _ in rows[:n])
+
+
 def layout_id(messages, chans, flat, structs):
     """CRC-32 of every message's flattened layout and of the channel list: two builds talk only
     if they agree (FswTelemetry grows with the module list, which PROTOCOL_VERSION cannot see)."""
@@ -550,7 +555,7 @@ def gen_msg_h(constants, structs, messages, core, mods, layout):
     o.append(f"#define BUS_MSG_PACKED_MAX {packed}u /* bytes of the largest message packed (its CAN payload) */")
     n_channels = sum(len(s.senders) for s in messages if not s.display) + \
         len(short_forms([s for s in messages if not s.display], structs))
-    o.append(f"#define BUS_MSG_CHANNELS {n_channels}u /* messages x senders (the CAN catalogue's entries) */")
+    o.append(f"#define BUS_MSG_CHANNELS {n_channels}u /* messages x senders, and the CAN short forms: the CAN catalogue's entries */")
     o.append("")
     msgs = tomllib_cache["msgs"]
     for e in msgs.get("enum", []):
@@ -845,8 +850,7 @@ def gen_msg_desc_c(structs, messages, core, mods):
     for i, (base, s, snd, n) in enumerate(entries):
         # frame k of a transfer is base + k: the classic frames (7 bytes each with the CRC-32)
         # must end before the next entry's base and within one identifier block (CAN_ID_STRIDE)
-        payload = 16 + sum(TYPES[b][1] * c for _, _, b, c, _ in flat[s.name][:n])
-        frames = (payload + 4 + 6) // 7
+        frames = (prefix_bytes(flat[s.name], n) + 4 + 6) // 7
         end = min(entries[i + 1][0] if i + 1 < len(entries) else 0x800, (base // 0x80 + 1) * 0x80)
         if base + frames > end:
             raise DescError(f"{s.name} at 0x{base:03X}: {frames} classic CAN frames overlap 0x{end:03X}")
@@ -1072,7 +1076,7 @@ def gen_docs(constants, structs, messages, core, mods, chans, flat, bus_msgs):
     for base, s, snd in chans:
         msg.append(f"| {s.name} | {snd['role']} | `{snd['topic']}` | 0x{base:03X} | {packed_bytes(s, structs, core, mods)} |")
     for base, s, snd, n in short_forms(bus_msgs, structs):
-        kept = 16 + sum(TYPES[b][1] * c for _, _, b, c, _ in flat[s.name][:n])
+        kept = prefix_bytes(flat[s.name], n)
         msg.append(f"| {s.name}, CAN short form: the fields before `{snd['can_short']['from']}`, sent when "
                    f"those from it on are all zero (decoded as zeros) | {snd['role']} | `{snd['topic']}` | "
                    f"0x{base:03X} | {kept} |")
