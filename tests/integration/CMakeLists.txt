@@ -71,21 +71,24 @@ add_test(NAME integration_aero_cli
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_aero_cli PROPERTIES ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
 # HYPAS aerocapture: five scenarios, their summary.json aerocapture block, the sweep script
-# (integration_hypas_nominal), and each body's closed-loop corridor (integration_hypas_<body>):
-# separate entries so that parallel ctest balances them (about 190 s together under ASan on an
-# idle 2-core machine).
+# (integration_hypas_nominal), and each body's closed-loop corridor in each of the mean and
+# +-3 sigma atmospheres (integration_hypas_<body>_<atmos>): separate entries so that parallel
+# ctest balances them (about 190 s together under ASan on an idle 2-core machine, Titan's
+# corridors half of it).
 add_test(NAME integration_hypas_nominal
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR} nominal
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_hypas_nominal PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
 foreach(body earth venus mars neptune titan)
-  add_test(NAME integration_hypas_${body}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
-      corridor ${body}
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(integration_hypas_${body} PROPERTIES
-    ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+  foreach(atmos mean low3 high3)
+    add_test(NAME integration_hypas_${body}_${atmos}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+        corridor ${body} ${atmos}
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(integration_hypas_${body}_${atmos} PROPERTIES
+      ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+  endforeach()
 endforeach()
 # NPC precision landing, MSL-like: nominal, +-3 sigma density and +-10 % L/D, each miss within
 # about twice its measured value, the density estimate at its measured k_rho.
@@ -182,14 +185,19 @@ set_tests_properties(integration_gravity_sh PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
 
 # Scheduling: a fresh build has no CTest timing data, so parallel ctest would start the tests in
-# the order above and the long ones last. COST ranks them: the PIL chain (1000, tests/pil),
-# vcan_can_transport (500, tests/vcan), these (100: each 30-120 s under ASan in CI), then the
-# rest (0: most under 20 s).
-foreach(t integration_fnpag integration_scenarios_inproc_0 integration_scenarios_inproc_1
-    integration_scenarios_dds integration_reports integration_hypas_nominal integration_hypas_earth
-    integration_hypas_venus integration_hypas_mars integration_hypas_neptune integration_hypas_titan
-    integration_mc integration_drag_modulation)
+# the order above and the long ones last. COST orders them, longest first: the PIL chain (1000,
+# tests/pil), vcan_can_transport (500, tests/vcan), then these with their seconds under ASan in
+# the CI run of this change (2 cores, load average 6-7 from other work), then the rest (0: most
+# under 20 s).
+set(edl_test_costs integration_fnpag 240 integration_mc 100 integration_hypas_titan_mean 100
+  integration_hypas_titan_low3 100 integration_hypas_titan_high3 100 integration_scenarios_dds 90
+  integration_scenarios_inproc_0 75 integration_reports 60 integration_scenarios_inproc_1 50
+  integration_drag_modulation 93 integration_hypas_mars_mean 32 integration_hypas_mars_low3 32
+  integration_hypas_mars_high3 32 integration_hypas_neptune_mean 32
+  integration_hypas_neptune_low3 32 integration_hypas_neptune_high3 32)
+while(edl_test_costs)
+  list(POP_FRONT edl_test_costs t cost)
   if(TEST ${t})
-    set_tests_properties(${t} PROPERTIES COST 100)
+    set_tests_properties(${t} PROPERTIES COST ${cost})
   endif()
-endforeach()
+endwhile()

@@ -11,8 +11,8 @@
 # vehicle at 5 angles across it, both edges included. Every case of every body must capture
 # within 2 % of the target apoapsis (the issue's bound for the nominal cases). Each part is its
 # own ctest entry (parallel ctest balances them): `nominal` the five scenarios and the sweep
-# script, `corridor BODY` one body's corridor.
-# usage: test_hypas.sh EDL_BINARY SOURCE_DIR nominal | corridor BODY
+# script, `corridor BODY ATMOS` one body's corridor in one atmosphere (mean, low3, high3).
+# usage: test_hypas.sh EDL_BINARY SOURCE_DIR nominal | corridor BODY ATMOS
 set -u
 edl=$1
 src=$2
@@ -22,26 +22,28 @@ trap 'rm -rf "$work"' EXIT
 failed=0
 fail() { failed=1; echo "FAIL: $*"; }
 
-corridor() { # every body across its corridor, within 2 % of the target apoapsis
-  body=$1
+corridor() { # a body across its corridor in one atmosphere, within 2 % of the target apoapsis
+  body=$1 atmos=$2
   out=$(/usr/bin/python3 "$src/scripts/hypas_sweep.py" "$src/scenarios/${body}_aerocapture.yaml" \
-    --edl "$edl" --corridor --points 5 --atmos mean,low3,high3 --apo-tol-pct 2)
+    --edl "$edl" --corridor --points 5 --atmos "$atmos" --apo-tol-pct 2)
   echo "$out"
-  [ "$(echo "$out" | grep -c '^corridor ')" -eq 3 ] || fail "$body corridor: not 3 corridors"
-  [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 15 ] || fail "$body corridor: not 15 rows"
-  echo "$out" | grep -q '^captured 100.00 %' || fail "$body corridor: not all captured"
+  [ "$(echo "$out" | grep -c '^corridor ')" -eq 1 ] || fail "$body $atmos corridor: not 1 corridor"
+  [ "$(echo "$out" | awk '$5 == "captured"' | wc -l)" -eq 5 ] || fail "$body $atmos corridor: not 5 rows"
+  echo "$out" | grep -q '^captured 100.00 %' || fail "$body $atmos corridor: not all captured"
   echo "$out" | grep -q "^within 2 % of the target apoapsis 100.00 %" ||
-    fail "$body corridor: apoapsis error above 2 %"
+    fail "$body $atmos corridor: apoapsis error above 2 %"
 }
+usage="usage: test_hypas.sh EDL_BINARY SOURCE_DIR nominal | corridor BODY mean|low3|high3"
 case $part in
 nominal) ;;
 corridor)
-  [ -f "$src/scenarios/${4:-}_aerocapture.yaml" ] || { echo "test_hypas.sh: no body ${4:-}" >&2; exit 2; }
-  corridor "$4"
-  [ $failed -eq 0 ] && echo "hypas: $4 corridor passed"
+  [ -f "$src/scenarios/${4:-}_aerocapture.yaml" ] || { echo "test_hypas.sh: no body ${4:-}; $usage" >&2; exit 2; }
+  case ${5:-} in mean | low3 | high3) ;; *) echo "test_hypas.sh: atmosphere '${5:-}'; $usage" >&2; exit 2 ;; esac
+  corridor "$4" "$5"
+  [ $failed -eq 0 ] && echo "hypas: $4 corridor in the $5 atmosphere passed"
   exit $failed
   ;;
-*) echo "usage: test_hypas.sh EDL_BINARY SOURCE_DIR nominal | corridor BODY" >&2; exit 2 ;;
+*) echo "$usage" >&2; exit 2 ;;
 esac
 
 # scenario  |apoapsis error| bound in %
