@@ -4,13 +4,25 @@
 add_test(NAME integration_cli_bad_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_bad_input.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-add_test(NAME integration_scenarios
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_scenarios.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+# Every shipped scenario in process against its golden and digests, in shards so that parallel
+# ctest balances them; one scenario of each guidance family over DDS against the same digests.
+set(scenario_shards 2)
+math(EXPR last_shard "${scenario_shards} - 1")
+foreach(shard RANGE ${last_shard})
+  add_test(NAME integration_scenarios_inproc_${shard}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_scenarios.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+      inproc ${shard} ${scenario_shards}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(integration_scenarios_inproc_${shard} PROPERTIES
+    ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+endforeach()
+add_test(NAME integration_scenarios_dds
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_scenarios.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR} dds
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # Each test that may open DDS has its own domain ids (parallel ctest never mixes runs).
 set_tests_properties(integration_cli_bad_input PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=40" TIMEOUT 600)
-set_tests_properties(integration_scenarios PROPERTIES
+set_tests_properties(integration_scenarios_dds PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data;EDL_DDS_DOMAIN=41" TIMEOUT 600)
 if(EDL_WITH_DDS)
   # Two processes over DDS: start order, killed peers, SIGTERM, two runs on one domain
@@ -58,13 +70,26 @@ add_test(NAME integration_aero_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_aero_cli.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_aero_cli PROPERTIES ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
-# HYPAS aerocapture: five scenarios, their summary.json aerocapture block, the sweep script.
-add_test(NAME integration_hypas
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+# HYPAS aerocapture: five scenarios, their summary.json aerocapture block, the sweep script
+# (integration_hypas_nominal), and each body's closed-loop corridor in each of the mean and
+# +-3 sigma atmospheres (integration_hypas_<body>_<atmos>): separate entries so that parallel
+# ctest balances them (about 190 s together under ASan on an idle 2-core machine, Titan's
+# corridors half of it).
+add_test(NAME integration_hypas_nominal
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR} nominal
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-# About 190 s under ASan on an idle 2-core machine, 550 s on a loaded one: the time-out is a guard.
-set_tests_properties(integration_hypas PROPERTIES
-  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 1200)
+set_tests_properties(integration_hypas_nominal PROPERTIES
+  ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+foreach(body earth venus mars neptune titan)
+  foreach(atmos mean low3 high3)
+    add_test(NAME integration_hypas_${body}_${atmos}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_hypas.sh $<TARGET_FILE:edl> ${CMAKE_SOURCE_DIR}
+        corridor ${body} ${atmos}
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(integration_hypas_${body}_${atmos} PROPERTIES
+      ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 600)
+  endforeach()
+endforeach()
 # NPC precision landing, MSL-like: nominal, +-3 sigma density and +-10 % L/D, each miss within
 # about twice its measured value, the density estimate at its measured k_rho.
 add_test(NAME integration_npc_precision_landing
@@ -158,3 +183,21 @@ add_test(NAME integration_gravity_sh
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(integration_gravity_sh PROPERTIES
   ENVIRONMENT "EDL_DATA_DIR=${CMAKE_SOURCE_DIR}/data" TIMEOUT 300)
+
+# Scheduling: a fresh build has no CTest timing data, so parallel ctest would start the tests in
+# the order above and the long ones last. COST orders them, longest first: the PIL chain (1000,
+# tests/pil), vcan_can_transport (500, tests/vcan), then these with their seconds under ASan in
+# the CI run of this change (2 cores, load average 6-7 from other work), then the rest (0: most
+# under 20 s).
+set(edl_test_costs integration_fnpag 240 integration_mc 100 integration_hypas_titan_mean 100
+  integration_hypas_titan_low3 100 integration_hypas_titan_high3 100 integration_scenarios_dds 90
+  integration_scenarios_inproc_0 75 integration_reports 60 integration_scenarios_inproc_1 50
+  integration_drag_modulation 93 integration_hypas_mars_mean 32 integration_hypas_mars_low3 32
+  integration_hypas_mars_high3 32 integration_hypas_neptune_mean 32
+  integration_hypas_neptune_low3 32 integration_hypas_neptune_high3 32)
+while(edl_test_costs)
+  list(POP_FRONT edl_test_costs t cost)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES COST ${cost})
+  endif()
+endwhile()
