@@ -3,8 +3,9 @@
 # FNPAG aerocapture (docs/guidance/fnpag.md) through the real CLI: the Venus FNPAG scenario
 # leaves the atmosphere captured, with summary.json's aerocapture block and the fn_* columns in
 # fsw.csv, the apoapsis error within 0.1 % (measured -0.04 %) and the correction dV within
-# 1.2 m/s of the measured 66.8 m/s (Titan's and Neptune's nominal cases, 9 s and 4 s a run, are
-# pinned by their goldens in integration_scenarios, over DDS and in-process); the reduced
+# 1.2 m/s of the measured 66.8 m/s (Titan's and Neptune's nominal cases are pinned by their
+# goldens in integration_scenarios_inproc_*, Venus's also over DDS in integration_scenarios_dds);
+# the reduced
 # closed-loop sweep across the Venus corridor (scripts/hypas_sweep.py: entry -6.4, -6.1, -5.8 deg
 # in the mean, 3-sigma-low and 3-sigma-high atmospheres; the full sweep and its corridor ends are
 # in docs/guidance/fnpag.md#corridor-sweep): all 9 captured within the 90 m/s budget and within

@@ -26,7 +26,9 @@
 #include "run_common.h"
 #include "run_realtime.h"
 
-#define FSW_GRACE_MS  3000 /* after the plant exits: time for the FSW to see Stop and exit */
+#define FSW_GRACE_MS                                                                               \
+    10000 /* after the plant exits: time for the FSW to see Stop and exit (a                       \
+           * loaded CI machine under ASan took more than 3 s) */
 #define KILL_GRACE_MS 2000
 
 typedef struct {
