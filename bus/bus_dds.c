@@ -35,10 +35,9 @@ _Static_assert(edl_PROTOCOL_VERSION == BUS_PROTOCOL_VERSION, "protocol version")
 _Static_assert(edl_TABLE_SEGMENT_BYTES == BUS_TABLE_SEGMENT_BYTES, "table segment size");
 
 static const dds_channel_t CHANNELS[] = {EDL_DDS_CHANNELS_INIT};
-#define N_CHANNELS (sizeof CHANNELS / sizeof CHANNELS[0])
-#define N_READS    4u /* each role reads four of the eight channels */
-#define CLOSE_ACK_WAIT_MS                                                                          \
-    3000 /* at close: the peer acknowledges Stop (returns at once when it has) */
+#define N_CHANNELS        (sizeof CHANNELS / sizeof CHANNELS[0])
+#define N_READS           4u   /* each role reads four of the eight channels */
+#define CLOSE_ACK_WAIT_MS 3000 /* at close, for the peer's acks of Stop (at once when prompt) */
 
 typedef struct {
     bus_t bus;
