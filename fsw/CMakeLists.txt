@@ -18,6 +18,7 @@ add_library(edl_fsw STATIC
   nav/nav.c
   nav/strapdown.c
   nav/ekf.c
+  nav/beam_check.c
   control/bank_controller.c
   ${module_sources}
   ${EDL_GEN_DIR}/fsw/fsw_modules.c)

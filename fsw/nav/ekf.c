@@ -450,6 +450,13 @@ nav_ekf_status_t nav_ekf_update_radar(nav_ekf_t *f, strapdown_state_t *s, const 
     return st;
 }
 
+void nav_ekf_inflate_position(nav_ekf_t *f, double sigma_m)
+{
+    for (int i = NAV_EKF_IR; i < NAV_EKF_IR + 3; i++) {
+        f->p[i][i] += sigma_m * sigma_m;
+    }
+}
+
 double nav_ekf_sigma(const nav_ekf_t *f, int i)
 {
     if (f == NULL || i < 0 || i >= NAV_EKF_N || !(f->p[i][i] > 0.0)) {

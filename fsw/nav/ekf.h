@@ -136,6 +136,11 @@ nav_ekf_status_t nav_ekf_update_radar(nav_ekf_t *f, strapdown_state_t *s, const 
  * zeroes dx. The covariance reset Jacobian is taken as identity (first order in dtheta). */
 void nav_ekf_feedback(nav_ekf_t *f, strapdown_state_t *s);
 
+/* Adds sigma_m^2 to the variance of each position axis (a PSD addition: P stays a
+ * covariance). Used when an excluded radar beam had been steering the estimate, so that the
+ * other beams, which the gate would reject against the too-small P, can correct it. */
+void nav_ekf_inflate_position(nav_ekf_t *f, double sigma_m);
+
 /* 1-sigma of state i (sqrt P_ii), 0 for i out of range. */
 double nav_ekf_sigma(const nav_ekf_t *f, int i);
 

@@ -71,6 +71,7 @@ void inertial_nav_module_reset(inertial_nav_module_t *m)
     m->nav_cfg = nav_cfg;
     m->ekf_cfg = e;
     (void)nav_ekf_init(&m->ekf, &m->ekf_cfg); /* accepted at init: cannot fail now */
+    beam_check_init(&m->beam_check);
 }
 
 static vec3_t from_array(const double a[3])
@@ -100,20 +101,55 @@ static bool take_initial(inertial_nav_module_t *m, const fsw_sensors_t *s)
     return true;
 }
 
-/* The radar beams of this frame (mode imu_radar): a range and a velocity update each. */
+/* The cross-beam check of this frame's ranges (beam_check.h), at the navigated state before
+ * any update. A newly excluded beam that had been used: the position covariance is reopened by
+ * the range error it implies (its deviation times its range), so that the other beams can
+ * correct what it pulled in. */
+static void check_beams(inertial_nav_module_t *m, const fsw_sensors_t *s, double t_s)
+{
+    double q[RADAR_BEAM_COUNT] = {0};
+    double range_pred_m[RADAR_BEAM_COUNT] = {0};
+    uint32_t mask = 0u;
+    for (int b = 0; b < RADAR_BEAM_COUNT; b++) {
+        double hr[NAV_EKF_N], hv[NAV_EKF_N], vel_pred_mps;
+        if ((s->radar_valid_mask & (1u << (unsigned)b)) == 0u ||
+            nav_ekf_radar_rows(&m->sd, &m->nav_cfg.ellipsoid, m->omega_radps, t_s, b, hr,
+                               &range_pred_m[b], hv, &vel_pred_mps) != NAV_EKF_OK ||
+            !(range_pred_m[b] > 0.0)) {
+            continue;
+        }
+        q[b] = s->radar_range_m[b] / range_pred_m[b] - 1.0;
+        mask |= 1u << (unsigned)b;
+    }
+    uint32_t newly = beam_check_update(&m->beam_check, q, mask);
+    for (int b = 0; b < RADAR_BEAM_COUNT; b++) {
+        if ((newly & (1u << (unsigned)b)) != 0u && m->range_used[b] > 0u) {
+            nav_ekf_inflate_position(&m->ekf, fabs(m->beam_check.dev_frac[b]) * range_pred_m[b]);
+        }
+    }
+}
+
+/* The radar beams of this frame (mode imu_radar): a range (unless the cross-beam check has
+ * excluded the beam) and a velocity update each. */
 static void radar_updates(inertial_nav_module_t *m, const fsw_sensors_t *s)
 {
     double t_s = (double)s->t_ns * 1.0e-9;
+    check_beams(m, s, t_s);
     for (int b = 0; b < RADAR_BEAM_COUNT; b++) {
-        if ((s->radar_valid_mask & (1u << (unsigned)b)) == 0u) {
+        uint32_t bit = 1u << (unsigned)b;
+        if ((s->radar_valid_mask & bit) == 0u) {
             continue;
         }
+        bool excluded = (m->beam_check.excluded_mask & bit) != 0u;
+        double range_m = excluded ? NAN : s->radar_range_m[b];
         nav_radar_result_t res;
         if (nav_ekf_update_radar(&m->ekf, &m->sd, &m->nav_cfg.ellipsoid, m->omega_radps, t_s, b,
-                                 s->radar_range_m[b], s->radar_vel_mps[b], &res) != NAV_EKF_OK) {
+                                 range_m, s->radar_vel_mps[b], &res) != NAV_EKF_OK) {
             continue; /* the navigated beam misses the ellipsoid: no prediction to compare */
         }
-        m->radar_updated_mask |= 1u << (unsigned)b;
+        m->range_excluded += excluded ? 1u : 0u;
+        m->range_used[b] += res.range_accepted ? 1u : 0u;
+        m->radar_updated_mask |= bit;
         m->range_innov_norm[b] =
             res.range_sigma_m > 0.0 ? res.range_innov_m / res.range_sigma_m : 0.0;
         double v = res.vel_sigma_mps > 0.0 ? fabs(res.vel_innov_mps / res.vel_sigma_mps) : 0.0;
@@ -197,7 +233,7 @@ void inertial_nav_module_telemetry(const inertial_nav_module_t *m, const fsw_tlm
     put3(tlm->vel_pci_mps, m->sd.v_pci_mps);
     tlm->sigma_pos_m = sigma_rss(&m->ekf, NAV_EKF_IR);
     tlm->radar_accepted = m->ekf.range_accepted + m->ekf.vel_accepted;
-    tlm->radar_rejected = m->ekf.range_rejected + m->ekf.vel_rejected;
+    tlm->radar_rejected = m->ekf.range_rejected + m->ekf.vel_rejected + m->range_excluded;
 }
 
 int32_t inertial_nav_config_check(const inertial_nav_config_t *cfg, const fsw_core_config_t *core)

@@ -5,8 +5,10 @@
  * position, velocity, attitude); every later frame its IMU increments (FSW_SENSORS_IMU), which
  * the strapdown (fsw/nav/strapdown.h) integrates with the block's zonal J2-J4 gravity while the
  * error-state EKF (fsw/nav/ekf.h) propagates its covariance; in imu_radar each valid TDS beam
- * is a range and a velocity update, chi-square gated. Guidance gets nav_state_t built from the
- * navigated PCI state by nav_from_pci (fsw/nav/nav.h), its sensed acceleration the bias-
+ * is a range and a velocity update, chi-square gated, its range also checked against the other
+ * beams' (fsw/nav/beam_check.h: a beam that departs from them is excluded, and if it had been
+ * steering the estimate the position covariance is reopened). Guidance gets nav_state_t built from
+ * the navigated PCI state by nav_from_pci (fsw/nav/nav.h), its sensed acceleration the bias-
  * corrected IMU velocity increment / dt rotated to PCI. Embedded rules (docs/design.md §5).
  */
 #ifndef EDL_INERTIAL_NAV_MODULE_H
@@ -15,6 +17,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "beam_check.h"
 #include "ekf.h"
 #include "fsw_module.h"
 #include "radar_beams.h"
@@ -33,6 +36,9 @@ typedef struct {
     double range_innov_norm[RADAR_BEAM_COUNT]; /* nu / sqrt(S) of each beam's range */
     double vel_innov_norm_max;                 /* largest |nu / sqrt(S)| of the velocities */
     uint32_t radar_updated_mask;
+    beam_check_t beam_check;
+    uint32_t range_used[RADAR_BEAM_COUNT]; /* each beam's accepted range updates */
+    uint32_t range_excluded;               /* ranges of excluded beams not used */
 } inertial_nav_module_t;
 
 int inertial_nav_module_init(inertial_nav_module_t *m, const inertial_nav_config_t *cfg,

@@ -395,9 +395,9 @@ static void test_radar_and_gate(void **state)
     assert_true(res.final_velocity_mps <= 3.0);
     /* beam 0 (along the axis, so along the velocity: it meets the ground within its 65 deg
      * incidence only in the steep last kilometre, after the other beams have brought the
-     * filter down to metres) sees a 500 m cliff: every one of its ranges is rejected and the
-     * landing does not notice. (A beam biased from the start while it is the only one, as
-     * beam 1 is from 8 km down, is not caught: docs/navigation.md, limitations.) */
+     * filter down to metres) sees a 500 m cliff: every one of its ranges is rejected (by the
+     * gate or, once the cross-beam check has excluded the beam, not used) and the landing
+     * does not notice. test_biased_first_beam: a beam biased while it is the only one. */
     memset(&cliff, 0, sizeof cliff);
     const scenario_override_t ov[] = {{"output.rate_hz", "50", false, false},
                                       {"plant.sensors.radar",
@@ -419,6 +419,33 @@ static void test_radar_and_gate(void **state)
     assert_true(fabs(cliff.alt_err_at_100m_m) < 5.0);
     assert_true(fabs(cliff.alt_err_at_1km_m) < 20.0);
     assert_true(res.final_velocity_mps <= 3.0);
+}
+
+/* Beam 1 is the only beam on the ground from 8 km down (525-563 s), and it reads 500 m long
+ * from its first range: the filter follows it, as nothing contradicts it. When a third beam is
+ * valid (575 s) the cross-beam check (fsw/nav/beam_check.h) excludes it and reopens the
+ * position covariance, and the other beams bring the altitude error back to metres: 1.26 m at
+ * 100 m, where it is 358 m without the check. That is too late for this landing: the vehicle
+ * still reaches the ground at 77 m/s (148 m/s without the check; docs/navigation.md). */
+static void test_biased_first_beam(void **state)
+{
+    (void)state;
+    static probe_t probe;
+    static plant_setup_t ps;
+    plant_result_t res;
+    memset(&probe, 0, sizeof probe);
+    const scenario_override_t ov[] = {{"output.rate_hz", "50", false, false},
+                                      {"plant.sensors.radar",
+                                       "{rate_hz: 25, outlier_beam: 1, outlier_bias_m: 500}", false,
+                                       true}};
+    fly(HUMAN, ov, 2u, &probe, &ps, &res);
+    assert_int_equal(res.exit_code, 0);
+    print_message("beam 1 +500 m from its first range: altitude error %.4g m at 9 km, %.6g m at "
+                  "1 km, %.4g m at 100 m; touchdown %.4g m/s\n",
+                  probe.alt_err_at_9km_m, probe.alt_err_at_1km_m, probe.alt_err_at_100m_m,
+                  res.final_velocity_mps);
+    assert_true(fabs(probe.alt_err_at_100m_m) < 5.0);
+    assert_true(probe.alt_err_at_1km_m > 250.0); /* followed beam 1 until the third beam */
 }
 
 /* The MSL-like NPC on navigated states with the IMU's errors and exact initial knowledge
@@ -508,9 +535,10 @@ static void test_consistency(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_scenario_keys),    cmocka_unit_test(test_truth_never_read),
-        cmocka_unit_test(test_error_free_entry), cmocka_unit_test(test_radar_and_gate),
-        cmocka_unit_test(test_msl_lands),        cmocka_unit_test(test_consistency),
+        cmocka_unit_test(test_scenario_keys),     cmocka_unit_test(test_truth_never_read),
+        cmocka_unit_test(test_error_free_entry),  cmocka_unit_test(test_radar_and_gate),
+        cmocka_unit_test(test_biased_first_beam), cmocka_unit_test(test_msl_lands),
+        cmocka_unit_test(test_consistency),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
