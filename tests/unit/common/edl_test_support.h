@@ -41,6 +41,15 @@ static inline void edl_test_reseal(uint8_t *image, size_t len)
     }
 }
 
+/* Encodes t into an image and decodes it into *d, asserting that both succeed. */
+static inline void edl_test_table_round_trip(const fsw_table_t *t, fsw_table_t *d)
+{
+    uint8_t image[FSW_TABLE_IMAGE_MAX];
+    size_t len = fsw_table_encode(t, image, sizeof image);
+    assert_true(len > 0u && len <= FSW_TABLE_IMAGE_MAX);
+    assert_int_equal(fsw_table_decode(image, len, d).code, FSW_TABLE_OK);
+}
+
 /* Core block of the Mars ellipsoid with the given frame, telemetry divisor and guidance every
  * frame. */
 static inline fsw_core_config_t edl_test_core(int64_t period_ns, uint32_t tlm_divisor)

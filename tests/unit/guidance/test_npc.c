@@ -439,11 +439,8 @@ static void test_table_round_trip(void **state)
     c->gispv_s[0] = 360.0f;
     c->bnkmode_pc = -2;
     assert_int_equal(fsw_table_check(&t).code, FSW_TABLE_OK);
-    uint8_t image[FSW_TABLE_IMAGE_MAX];
-    size_t len = fsw_table_encode(&t, image, sizeof image);
-    assert_true(len > 0u && len <= FSW_TABLE_IMAGE_MAX);
     fsw_table_t d;
-    assert_int_equal(fsw_table_decode(image, len, &d).code, FSW_TABLE_OK);
+    edl_test_table_round_trip(&t, &d);
     const npc_config_t *e = &d.guidance.npc;
     assert_int_equal(d.module[EDL_SLOT_GUIDANCE], EDL_MODULE_NPC);
     assert_memory_equal(&c->gre_m, &e->gre_m, sizeof(double));

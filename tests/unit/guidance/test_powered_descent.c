@@ -320,11 +320,8 @@ static void test_table_round_trip(void **state)
     t.module[EDL_SLOT_TERMINAL] = EDL_MODULE_POWERED_DESCENT;
     t.terminal.powered_descent = config();
     assert_int_equal(fsw_table_check(&t).code, FSW_TABLE_OK);
-    uint8_t image[FSW_TABLE_IMAGE_MAX];
-    size_t len = fsw_table_encode(&t, image, sizeof image);
-    assert_true(len > 0u && len <= FSW_TABLE_IMAGE_MAX);
     fsw_table_t d;
-    assert_int_equal(fsw_table_decode(image, len, &d).code, FSW_TABLE_OK);
+    edl_test_table_round_trip(&t, &d);
     assert_memory_equal(&t.terminal.powered_descent, &d.terminal.powered_descent,
                         sizeof t.terminal.powered_descent);
     t.terminal.powered_descent.min_thrust_n = 3.0e6;
